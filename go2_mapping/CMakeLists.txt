@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.16)
+project(go2_mapping)
+
+add_compile_options(-Wall -Wextra)
+find_package(catkin REQUIRED)
+catkin_package()

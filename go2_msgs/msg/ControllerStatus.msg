@@ -1,0 +1,14 @@
+# State of the shared local controller, for the planner and the supervisor.
+uint8 IDLE=0
+uint8 ACTIVE=1
+uint8 REACHED=2
+uint8 ABORTED=3        # the goal could not be reached: the planner blacklists it
+uint8 PREEMPTED=4      # replaced by a newer plan: not a failure
+
+std_msgs/Header header
+uint8 state
+uint32 plan_seq                  # header.seq of the plan this status refers to
+geometry_msgs/Pose goal
+float64 distance_to_goal_m
+float64 path_length_m            # odometer: distance walked since mission start [m]
+string message                   # reason for ABORTED, free text otherwise

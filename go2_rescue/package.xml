@@ -1,0 +1,27 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>go2_rescue</name>
+  <version>0.1.0</version>
+  <description>Bring-up of the go2_rescue stack: launch files, method configs, scenarios, rviz, evaluator scripts and the rostest regression suite.</description>
+  <maintainer email="maintainers@go2-rescue.org">go2_rescue maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>go2_msgs</depend>
+  <depend>std_msgs</depend>
+  <exec_depend>go2_sim_bullet</exec_depend>
+  <exec_depend>go2_mapping</exec_depend>
+  <exec_depend>go2_frontier</exec_depend>
+  <exec_depend>go2_victims</exec_depend>
+  <exec_depend>go2_control</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/test/test_nodelets.xml"/>
+  </export>
+</package>

@@ -1,0 +1,51 @@
+#!/usr/bin/python3
+"""Totals over every JUnit XML catkin wrote; exits non-zero on any failure,
+on zero tests, or when a test did not run (catkin writes MISSING-*.xml then)."""
+import glob
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+
+def main():
+    results_dir, run_rc = sys.argv[1], int(sys.argv[2])
+    passed = failed = skipped = 0
+    problems = []
+    files = sorted(glob.glob(os.path.join(results_dir, "**", "*.xml"), recursive=True))
+    for path in files:
+        name = os.path.relpath(path, results_dir)
+        try:
+            root = ET.parse(path).getroot()
+        except ET.ParseError as exc:
+            problems.append(f"{name}: unreadable result ({exc})")
+            failed += 1
+            continue
+        suites = [root] if root.tag == "testsuite" else root.findall("testsuite")
+        if root.tag == "testsuites" and not suites:
+            suites = [root]
+        for suite in suites:
+            for case in suite.iter("testcase"):
+                if case.find("failure") is not None or case.find("error") is not None:
+                    failed += 1
+                    problems.append(f"{name}: {case.get('classname', '')}.{case.get('name', '')} FAILED")
+                elif case.find("skipped") is not None:
+                    skipped += 1
+                else:
+                    passed += 1
+        if os.path.basename(path).startswith("MISSING"):
+            problems.append(f"{name}: test did not produce results (crashed or did not run)")
+    for p in problems:
+        print(p)
+    if not files or passed + failed == 0:
+        print("no test results found: no test ran")
+        failed = max(failed, 1)
+    if run_rc != 0 and failed == 0:
+        print(f"run_tests exited {run_rc} although every result passed: see build/run_tests.log")
+        failed = 1
+    tail = f", {skipped} skipped" if skipped else ""
+    print(f"{passed} passed, {failed} failed{tail}")
+    sys.exit(1 if failed else 0)
+
+
+if __name__ == "__main__":
+    main()
