@@ -1,0 +1,40 @@
+// The static world of a scenario as primitives in the `map` frame. Shared by
+// the physics (collision shapes) and the sensors (ray casting, rendering), so
+// both see exactly the same geometry. ROS-free.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace go2_sim_bullet {
+
+struct Rgb {
+  float r = 0.5f, g = 0.5f, b = 0.5f;  // linear colour, each in [0, 1]
+};
+
+enum class ObjectKind { Wall, Box, Cylinder, Rubble, Victim, Distractor };
+enum class Shape { Box, Cylinder };
+
+struct WorldObject {
+  ObjectKind kind = ObjectKind::Box;
+  Shape shape = Shape::Box;
+  Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();  // centre of the shape in map
+  double yaw_rad = 0.0;                                // rotation about map z
+  // Box: full extents along its own x, y, z. Cylinder: (diameter, diameter, height).
+  Eigen::Vector3d size_m = Eigen::Vector3d::Ones();
+  Rgb colour;
+  bool is_static = true;  // false: a dynamic rigid body (mass from density)
+  int id = -1;            // victim id for victims, -1 otherwise
+  std::string name;       // for messages and rviz
+};
+
+struct World {
+  // Axis-aligned extent of the building in map [m].
+  double min_x_m = 0.0, min_y_m = 0.0, max_x_m = 10.0, max_y_m = 10.0;
+  Rgb ground_colour{0.45f, 0.43f, 0.40f};
+  std::vector<WorldObject> objects;  // the ground plane z = 0 is implicit
+};
+
+}  // namespace go2_sim_bullet
