@@ -1,6 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(go2_msgs)
 
+add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs roscpp)
 
 add_message_files(FILES
