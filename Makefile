@@ -22,7 +22,8 @@ deps:
 	@bash scripts/install_deps.sh
 
 configure: deps
-	@mkdir -p $(BUILD) $(ROS_LOG_DIR)
+	@# catkin caches PYTHONPATH at configure time only for folders that exist then
+	@mkdir -p $(BUILD) $(ROS_LOG_DIR) $(DEVEL)/lib/python3/dist-packages
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
 	  -DCATKIN_DEVEL_PREFIX=$(DEVEL) -DCATKIN_ENABLE_TESTING=ON $(LAUNCHER) >$(BUILD)/configure.log 2>&1 \
 	  || { tail -40 $(BUILD)/configure.log; echo "configure failed (full log: build/configure.log)"; exit 1; }
