@@ -1,0 +1,16 @@
+# Ray casting (Embree and Bullet backends) and the sensor models: lidar, RGB-D
+# camera, IMU, odometry drift, fault injection. Library go2_sim_sensors is
+# ROS-free and independent of go2_sim_physics.
+add_library(go2_sim_sensors
+  src/ray_caster.cpp
+  src/embree_ray_caster.cpp
+  src/bullet_ray_caster.cpp)
+target_include_directories(go2_sim_sensors PUBLIC include ${EIGEN3_INCLUDE_DIR}
+  PRIVATE ${BULLET_INCLUDE_DIRS})
+target_compile_options(go2_sim_sensors PRIVATE ${BULLET_CFLAGS_OTHER})
+target_link_libraries(go2_sim_sensors PRIVATE embree ${BULLET_LIBRARIES})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_ray_caster test/test_ray_caster.cpp)
+  target_link_libraries(test_ray_caster go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
+endif()

@@ -1,0 +1,31 @@
+// Embree 3 backend of RayCaster: every box and cylinder of the World as one
+// static triangle mesh (cylinders tessellated), ground plane analytic. Queries
+// use single rays, 8/16-wide COHERENT packets or 1M streams; flush-to-zero and
+// denormals-are-zero are set for the duration of a cast and restored after.
+#pragma once
+
+#include <go2_sim_bullet/ray_caster.h>
+
+#include <memory>
+
+namespace go2_sim_bullet {
+
+class EmbreeRayCaster : public RayCaster {
+ public:
+  EmbreeRayCaster(const World& world, const RayCasterOptions& options);
+  ~EmbreeRayCaster() override;
+  EmbreeRayCaster(const EmbreeRayCaster&) = delete;
+  EmbreeRayCaster& operator=(const EmbreeRayCaster&) = delete;
+
+  void cast(const std::vector<Ray>& rays, float min_range_m, float max_range_m,
+            std::vector<RayHit>& hits) const override;
+  std::string name() const override;
+
+  std::size_t triangleCount() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace go2_sim_bullet

@@ -1,0 +1,82 @@
+// Ray casting against a World (boxes, cylinders and the implicit ground plane
+// z = 0). One interface, two backends (Embree, Bullet) so the lidar and the
+// camera do not care which one is used. ROS-free.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace go2_sim_bullet {
+
+struct World;
+
+// One ray: origin and unit direction, both in the map frame.
+struct Ray {
+  Eigen::Vector3f origin_m = Eigen::Vector3f::Zero();
+  Eigen::Vector3f direction = Eigen::Vector3f::UnitX();  // unit length
+};
+
+// Result of one ray. `object_index` indexes World::objects; kGroundIndex is the
+// ground plane; kMissIndex (with hit == false) means nothing within the range.
+struct RayHit {
+  static constexpr int kMissIndex = -1;
+  static constexpr int kGroundIndex = -2;
+
+  bool hit = false;
+  float range_m = std::numeric_limits<float>::infinity();  // along the ray; +inf on a miss
+  Eigen::Vector3f normal = Eigen::Vector3f::Zero();  // unit, facing the ray origin; 0 on a miss
+  int object_index = kMissIndex;
+};
+
+class RayCaster {
+ public:
+  virtual ~RayCaster() = default;
+
+  // Casts every ray; hits[i] is the closest surface of rays[i] with range in
+  // [min_range_m, max_range_m]. Deterministic: the same rays give the same hits.
+  virtual void cast(const std::vector<Ray>& rays, float min_range_m, float max_range_m,
+                    std::vector<RayHit>& hits) const = 0;
+
+  // Human-readable backend name, e.g. "embree/packet8" or "bullet".
+  virtual std::string name() const = 0;
+};
+
+enum class RayBackend { Embree, Bullet };
+
+// How the Embree backend traverses: one ray at a time, 8- or 16-wide packets
+// (COHERENT context), or rtcIntersect1M streams.
+enum class EmbreeRayMode { Single, Packet8, Packet16, Stream };
+
+struct RayCasterOptions {
+  RayBackend backend = RayBackend::Embree;
+  EmbreeRayMode embree_mode = EmbreeRayMode::Packet8;
+  int cylinder_segments = 32;  // Embree tessellation of cylinders (Bullet is exact)
+  int embree_threads = 1;      // threads Embree may use for BVH builds
+};
+
+// Parses "embree" / "bullet" (throws std::invalid_argument naming `param`).
+RayBackend parseRayBackend(const std::string& text, const std::string& param);
+// Parses "single" / "packet8" / "packet16" / "stream".
+EmbreeRayMode parseEmbreeRayMode(const std::string& text, const std::string& param);
+
+// Builds the backend selected in `options` over `world` (copied geometry; the
+// World may be destroyed afterwards). Throws std::invalid_argument on bad options
+// or bad geometry (non-finite or non-positive sizes), naming the object.
+std::unique_ptr<RayCaster> makeRayCaster(const World& world,
+                                         const RayCasterOptions& options = RayCasterOptions());
+
+// Range to the ground plane z = 0 along a ray, or +inf if the ray does not go
+// down (shared by both backends so they agree exactly on the ground).
+inline float groundRange(const Ray& ray) {
+  if (ray.direction.z() >= -1e-9f || ray.origin_m.z() < 0.f) {
+    return std::numeric_limits<float>::infinity();
+  }
+  return -ray.origin_m.z() / ray.direction.z();
+}
+
+}  // namespace go2_sim_bullet

@@ -1,0 +1,36 @@
+// Geometry helpers shared by the ray-casting backends: validation of the World
+// primitives and the exact cylinder normal. ROS-free.
+#pragma once
+
+#include <go2_sim_bullet/world.h>
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace go2_sim_bullet {
+
+// "world object 3 'wall_n'": for error messages.
+std::string objectLabel(const World& world, std::size_t index);
+
+// Throws std::invalid_argument naming the object if a centre, yaw or size is
+// not finite or a size is not > 0.
+void validateWorldGeometry(const World& world);
+
+// Outward unit normal of a cylinder (axis along map z) at a surface point:
+// radial on the side, +-z on the caps (whichever is nearer).
+inline Eigen::Vector3f cylinderNormal(const WorldObject& cylinder, const Eigen::Vector3f& p) {
+  const Eigen::Vector3f c = cylinder.centre_m.cast<float>();
+  const float radius = 0.5f * static_cast<float>(cylinder.size_m.x());
+  const float half_h = 0.5f * static_cast<float>(cylinder.size_m.z());
+  const Eigen::Vector2f radial(p.x() - c.x(), p.y() - c.y());
+  const float radial_norm = radial.norm();
+  const float side_gap = std::abs(radial_norm - radius);
+  const float cap_gap = std::abs(std::abs(p.z() - c.z()) - half_h);
+  if (cap_gap < side_gap || radial_norm < 1e-6f) {
+    return Eigen::Vector3f(0.f, 0.f, p.z() > c.z() ? 1.f : -1.f);
+  }
+  return Eigen::Vector3f(radial.x() / radial_norm, radial.y() / radial_norm, 0.f);
+}
+
+}  // namespace go2_sim_bullet

@@ -1,0 +1,99 @@
+#include <go2_sim_bullet/bullet_ray_caster.h>
+#include <go2_sim_bullet/ray_caster_geometry.h>
+#include <go2_sim_bullet/world.h>
+
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
+#include <btBulletCollisionCommon.h>
+
+#include <memory>
+#include <vector>
+
+namespace go2_sim_bullet {
+
+struct BulletRayCaster::Impl {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  std::unique_ptr<btCollisionWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> objects;
+  std::vector<WorldObject> world_objects;
+
+  ~Impl() {
+    for (auto& o : objects)
+      world->removeCollisionObject(o.get());
+  }
+};
+
+BulletRayCaster::BulletRayCaster(const World& world) : impl_(std::make_unique<Impl>()) {
+  validateWorldGeometry(world);
+  impl_->world =
+      std::make_unique<btCollisionWorld>(&impl_->dispatcher, &impl_->broadphase, &impl_->config);
+  impl_->world_objects = world.objects;
+  for (std::size_t i = 0; i < world.objects.size(); ++i) {
+    const WorldObject& o = world.objects[i];
+    std::unique_ptr<btCollisionShape> shape;
+    if (o.shape == Shape::Box) {
+      shape = std::make_unique<btBoxShape>(
+          btVector3(0.5 * o.size_m.x(), 0.5 * o.size_m.y(), 0.5 * o.size_m.z()));
+    } else {
+      const double r = 0.5 * o.size_m.x();
+      shape = std::make_unique<btCylinderShapeZ>(btVector3(r, r, 0.5 * o.size_m.z()));
+    }
+    // Default margin (0.04 m) kept: Bullet keeps the outer size, so faces are
+    // exact, only edges are rounded. With margin 0 the GJK ray cast misses.
+    auto object = std::make_unique<btCollisionObject>();
+    btTransform tf;
+    tf.setIdentity();
+    tf.setOrigin(btVector3(o.centre_m.x(), o.centre_m.y(), o.centre_m.z()));
+    tf.setRotation(btQuaternion(btVector3(0, 0, 1), o.yaw_rad));
+    object->setWorldTransform(tf);
+    object->setCollisionShape(shape.get());
+    object->setUserIndex(static_cast<int>(i));
+    impl_->world->addCollisionObject(object.get());
+    impl_->shapes.push_back(std::move(shape));
+    impl_->objects.push_back(std::move(object));
+  }
+  impl_->world->updateAabbs();
+}
+
+BulletRayCaster::~BulletRayCaster() = default;
+
+void BulletRayCaster::cast(const std::vector<Ray>& rays, float min_range_m, float max_range_m,
+                           std::vector<RayHit>& hits) const {
+  hits.resize(rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const Ray& r = rays[i];
+    RayHit& out = hits[i];
+    out = RayHit();
+    const float g = groundRange(r);
+    const bool ground = g >= min_range_m && g <= max_range_m;
+    const float far = ground ? g : max_range_m;
+    const Eigen::Vector3f a = r.origin_m + min_range_m * r.direction;
+    const Eigen::Vector3f b = r.origin_m + far * r.direction;
+    const btVector3 from(a.x(), a.y(), a.z()), to(b.x(), b.y(), b.z());
+    btCollisionWorld::ClosestRayResultCallback cb(from, to);
+    // GJK is exact on faces; the default sub-simplex cast is off by up to 1 cm.
+    cb.m_flags = btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
+    impl_->world->rayTest(from, to, cb);
+    if (cb.hasHit()) {
+      out.hit = true;
+      out.range_m = min_range_m + cb.m_closestHitFraction * (far - min_range_m);
+      out.object_index = cb.m_collisionObject->getUserIndex();
+      Eigen::Vector3f n(cb.m_hitNormalWorld.x(), cb.m_hitNormalWorld.y(), cb.m_hitNormalWorld.z());
+      const WorldObject& o = impl_->world_objects[static_cast<std::size_t>(out.object_index)];
+      if (o.shape == Shape::Cylinder) {
+        n = cylinderNormal(o, r.origin_m + out.range_m * r.direction);
+      }
+      n.normalize();
+      out.normal = n.dot(r.direction) > 0.f ? Eigen::Vector3f(-n) : n;
+    } else if (ground) {
+      out.hit = true;
+      out.range_m = g;
+      out.object_index = RayHit::kGroundIndex;
+      out.normal = Eigen::Vector3f::UnitZ();
+    }
+  }
+}
+
+}  // namespace go2_sim_bullet

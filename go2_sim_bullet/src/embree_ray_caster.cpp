@@ -1,0 +1,337 @@
+#include <go2_sim_bullet/embree_ray_caster.h>
+#include <go2_sim_bullet/ray_caster_geometry.h>
+#include <go2_sim_bullet/world.h>
+
+#include <embree3/rtcore.h>
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace go2_sim_bullet {
+namespace {
+
+// Sets FTZ/DAZ for the calling thread and restores the previous MXCSR on exit,
+// so casting does not change the caller's floating-point environment.
+class FlushToZeroScope {
+ public:
+  FlushToZeroScope() : saved_(_mm_getcsr()) {
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+  }
+  ~FlushToZeroScope() { _mm_setcsr(saved_); }
+  FlushToZeroScope(const FlushToZeroScope&) = delete;
+  FlushToZeroScope& operator=(const FlushToZeroScope&) = delete;
+
+ private:
+  unsigned int saved_;
+};
+
+struct Mesh {
+  std::vector<float> vertices;       // x, y, z per vertex
+  std::vector<unsigned> triangles;   // 3 indices per triangle
+  std::vector<int> triangle_object;  // World::objects index per triangle
+};
+
+void addBox(const WorldObject& o, int index, Mesh& mesh) {
+  const Eigen::Matrix3d rot = Eigen::AngleAxisd(o.yaw_rad, Eigen::Vector3d::UnitZ()).matrix();
+  const unsigned base = static_cast<unsigned>(mesh.vertices.size() / 3);
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d local((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
+    const Eigen::Vector3d v = o.centre_m + rot * local.cwiseProduct(o.size_m);
+    mesh.vertices.insert(mesh.vertices.end(), {static_cast<float>(v.x()), static_cast<float>(v.y()),
+                                               static_cast<float>(v.z())});
+  }
+  // Two triangles per face; vertex bit 0 = +x, bit 1 = +y, bit 2 = +z.
+  static const unsigned kFaces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
+                                        {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+  for (const auto& f : kFaces) {
+    mesh.triangles.insert(mesh.triangles.end(), {base + f[0], base + f[1], base + f[2]});
+    mesh.triangles.insert(mesh.triangles.end(), {base + f[0], base + f[2], base + f[3]});
+    mesh.triangle_object.insert(mesh.triangle_object.end(), {index, index});
+  }
+}
+
+// Prism with `segments` sides whose vertex radius balances the chord error: the
+// facet midpoints are as far inside the true circle as the vertices are outside.
+void addCylinder(const WorldObject& o, int index, int segments, Mesh& mesh) {
+  const double radius = 0.5 * o.size_m.x();
+  const double half_angle = M_PI / segments;
+  const double vertex_radius = 2.0 * radius / (1.0 + std::cos(half_angle));
+  const double half_h = 0.5 * o.size_m.z();
+  const unsigned base = static_cast<unsigned>(mesh.vertices.size() / 3);
+  auto push = [&mesh](double x, double y, double z) {
+    mesh.vertices.insert(mesh.vertices.end(),
+                         {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)});
+  };
+  push(o.centre_m.x(), o.centre_m.y(), o.centre_m.z() - half_h);  // base + 0: bottom centre
+  push(o.centre_m.x(), o.centre_m.y(), o.centre_m.z() + half_h);  // base + 1: top centre
+  for (int s = 0; s < segments; ++s) {
+    const double a = o.yaw_rad + 2.0 * M_PI * s / segments;
+    const double x = o.centre_m.x() + vertex_radius * std::cos(a);
+    const double y = o.centre_m.y() + vertex_radius * std::sin(a);
+    push(x, y, o.centre_m.z() - half_h);  // base + 2 + 2s
+    push(x, y, o.centre_m.z() + half_h);  // base + 3 + 2s
+  }
+  for (int s = 0; s < segments; ++s) {
+    const unsigned b0 = base + 2 + 2 * s, t0 = b0 + 1;
+    const unsigned b1 = base + 2 + 2 * ((s + 1) % segments), t1 = b1 + 1;
+    mesh.triangles.insert(mesh.triangles.end(),
+                          {b0, b1, t1, b0, t1, t0, base, b1, b0, base + 1, t0, t1});
+    mesh.triangle_object.insert(mesh.triangle_object.end(), {index, index, index, index});
+  }
+}
+
+}  // namespace
+
+struct EmbreeRayCaster::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  EmbreeRayMode mode = EmbreeRayMode::Packet8;
+  std::vector<int> triangle_object;
+  std::vector<WorldObject> objects;  // for exact cylinder normals
+
+  ~Impl() {
+    if (scene)
+      rtcReleaseScene(scene);
+    if (device)
+      rtcReleaseDevice(device);
+  }
+
+  // Range limit of one ray: the ground plane if it is nearer than max_range_m.
+  static float farLimit(const Ray& r, float min_range_m, float max_range_m, bool& ground) {
+    const float g = groundRange(r);
+    ground = g >= min_range_m && g <= max_range_m;
+    return ground ? g : max_range_m;
+  }
+
+  void finish(const Ray& r, float tfar, unsigned geom_id, unsigned prim_id, float ng_x, float ng_y,
+              float ng_z, bool ground, RayHit& out) const {
+    out = RayHit();
+    if (geom_id != RTC_INVALID_GEOMETRY_ID) {
+      out.hit = true;
+      out.range_m = tfar;
+      out.object_index = triangle_object[prim_id];
+      const WorldObject& o = objects[static_cast<std::size_t>(out.object_index)];
+      Eigen::Vector3f n(ng_x, ng_y, ng_z);
+      if (o.shape == Shape::Cylinder) {
+        n = cylinderNormal(o, r.origin_m + tfar * r.direction);
+      }
+      n.normalize();
+      out.normal = n.dot(r.direction) > 0.f ? Eigen::Vector3f(-n) : n;
+    } else if (ground) {
+      out.hit = true;
+      out.range_m = tfar;
+      out.object_index = RayHit::kGroundIndex;
+      out.normal = Eigen::Vector3f::UnitZ();
+    }
+  }
+
+  void castSingle(const std::vector<Ray>& rays, float min_r, float max_r,
+                  std::vector<RayHit>& hits) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const Ray& r = rays[i];
+      bool ground = false;
+      RTCRayHit rh;
+      rh.ray.org_x = r.origin_m.x();
+      rh.ray.org_y = r.origin_m.y();
+      rh.ray.org_z = r.origin_m.z();
+      rh.ray.dir_x = r.direction.x();
+      rh.ray.dir_y = r.direction.y();
+      rh.ray.dir_z = r.direction.z();
+      rh.ray.tnear = min_r;
+      rh.ray.tfar = farLimit(r, min_r, max_r, ground);
+      rh.ray.time = 0.f;
+      rh.ray.mask = 0xFFFFFFFFu;
+      rh.ray.id = 0;
+      rh.ray.flags = 0;
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(scene, &ctx, &rh);
+      finish(r, rh.ray.tfar, rh.hit.geomID, rh.hit.primID, rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z,
+             ground, hits[i]);
+    }
+  }
+
+  template <int N, typename RayHitN>
+  void castPackets(const std::vector<Ray>& rays, float min_r, float max_r,
+                   std::vector<RayHit>& hits,
+                   void (*intersect)(const int*, RTCScene, RTCIntersectContext*, RayHitN*)) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    RayHitN rh;
+    alignas(64) int valid[N];
+    bool ground[N];
+    for (std::size_t start = 0; start < rays.size(); start += N) {
+      const std::size_t count = std::min<std::size_t>(N, rays.size() - start);
+      for (int k = 0; k < N; ++k) {
+        if (static_cast<std::size_t>(k) >= count) {
+          valid[k] = 0;
+          continue;
+        }
+        const Ray& r = rays[start + k];
+        valid[k] = -1;
+        rh.ray.org_x[k] = r.origin_m.x();
+        rh.ray.org_y[k] = r.origin_m.y();
+        rh.ray.org_z[k] = r.origin_m.z();
+        rh.ray.dir_x[k] = r.direction.x();
+        rh.ray.dir_y[k] = r.direction.y();
+        rh.ray.dir_z[k] = r.direction.z();
+        rh.ray.tnear[k] = min_r;
+        rh.ray.tfar[k] = farLimit(r, min_r, max_r, ground[k]);
+        rh.ray.time[k] = 0.f;
+        rh.ray.mask[k] = 0xFFFFFFFFu;
+        rh.ray.id[k] = static_cast<unsigned>(k);
+        rh.ray.flags[k] = 0;
+        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+      }
+      intersect(valid, scene, &ctx, &rh);
+      for (std::size_t k = 0; k < count; ++k) {
+        finish(rays[start + k], rh.ray.tfar[k], rh.hit.geomID[k], rh.hit.primID[k], rh.hit.Ng_x[k],
+               rh.hit.Ng_y[k], rh.hit.Ng_z[k], ground[k], hits[start + k]);
+      }
+    }
+  }
+
+  void castStream(const std::vector<Ray>& rays, float min_r, float max_r,
+                  std::vector<RayHit>& hits) const {
+    constexpr std::size_t kChunk = 64;
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    RTCRayHit rh[kChunk];
+    bool ground[kChunk];
+    for (std::size_t start = 0; start < rays.size(); start += kChunk) {
+      const std::size_t count = std::min(kChunk, rays.size() - start);
+      for (std::size_t k = 0; k < count; ++k) {
+        const Ray& r = rays[start + k];
+        RTCRayHit& h = rh[k];
+        h.ray.org_x = r.origin_m.x();
+        h.ray.org_y = r.origin_m.y();
+        h.ray.org_z = r.origin_m.z();
+        h.ray.dir_x = r.direction.x();
+        h.ray.dir_y = r.direction.y();
+        h.ray.dir_z = r.direction.z();
+        h.ray.tnear = min_r;
+        h.ray.tfar = farLimit(r, min_r, max_r, ground[k]);
+        h.ray.time = 0.f;
+        h.ray.mask = 0xFFFFFFFFu;
+        h.ray.id = static_cast<unsigned>(k);
+        h.ray.flags = 0;
+        h.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        h.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect1M(scene, &ctx, rh, static_cast<unsigned>(count), sizeof(RTCRayHit));
+      for (std::size_t k = 0; k < count; ++k) {
+        finish(rays[start + k], rh[k].ray.tfar, rh[k].hit.geomID, rh[k].hit.primID, rh[k].hit.Ng_x,
+               rh[k].hit.Ng_y, rh[k].hit.Ng_z, ground[k], hits[start + k]);
+      }
+    }
+  }
+};
+
+EmbreeRayCaster::EmbreeRayCaster(const World& world, const RayCasterOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  validateWorldGeometry(world);
+  if (options.cylinder_segments < 8 || options.cylinder_segments > 1024) {
+    throw std::invalid_argument(
+        "ray caster option 'cylinder_segments' = " + std::to_string(options.cylinder_segments) +
+        ": must be in [8, 1024]");
+  }
+  if (options.embree_threads < 1 || options.embree_threads > 64) {
+    throw std::invalid_argument("ray caster option 'embree_threads' = " +
+                                std::to_string(options.embree_threads) + ": must be in [1, 64]");
+  }
+  impl_->mode = options.embree_mode;
+  impl_->objects = world.objects;
+
+  Mesh mesh;
+  for (std::size_t i = 0; i < world.objects.size(); ++i) {
+    const WorldObject& o = world.objects[i];
+    if (o.shape == Shape::Box) {
+      addBox(o, static_cast<int>(i), mesh);
+    } else {
+      addCylinder(o, static_cast<int>(i), options.cylinder_segments, mesh);
+    }
+  }
+  impl_->triangle_object = mesh.triangle_object;
+
+  const std::string config =
+      "threads=" + std::to_string(options.embree_threads) + ",set_affinity=0,verbose=0";
+  impl_->device = rtcNewDevice(config.c_str());
+  if (!impl_->device) {
+    throw std::runtime_error("Embree: rtcNewDevice('" + config + "') failed (error " +
+                             std::to_string(rtcGetDeviceError(nullptr)) + ")");
+  }
+  impl_->scene = rtcNewScene(impl_->device);
+  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
+  if (!mesh.triangle_object.empty()) {
+    RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_HIGH);
+    const std::size_t nv = mesh.vertices.size() / 3, nt = mesh.triangles.size() / 3;
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv + 1));
+    std::copy(mesh.vertices.begin(), mesh.vertices.end(), v);  // +1: Embree reads 16 bytes
+    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nt));
+    std::copy(mesh.triangles.begin(), mesh.triangles.end(), t);
+    rtcCommitGeometry(geom);
+    rtcAttachGeometry(impl_->scene, geom);
+    rtcReleaseGeometry(geom);
+  }
+  rtcCommitScene(impl_->scene);
+  const RTCError err = rtcGetDeviceError(impl_->device);
+  if (err != RTC_ERROR_NONE) {
+    throw std::runtime_error("Embree: scene build failed (error " + std::to_string(err) + ")");
+  }
+}
+
+EmbreeRayCaster::~EmbreeRayCaster() = default;
+
+std::size_t EmbreeRayCaster::triangleCount() const {
+  return impl_->triangle_object.size();
+}
+
+std::string EmbreeRayCaster::name() const {
+  switch (impl_->mode) {
+    case EmbreeRayMode::Single:
+      return "embree/single";
+    case EmbreeRayMode::Packet8:
+      return "embree/packet8";
+    case EmbreeRayMode::Packet16:
+      return "embree/packet16";
+    case EmbreeRayMode::Stream:
+      return "embree/stream";
+  }
+  return "embree";
+}
+
+void EmbreeRayCaster::cast(const std::vector<Ray>& rays, float min_range_m, float max_range_m,
+                           std::vector<RayHit>& hits) const {
+  hits.resize(rays.size());
+  FlushToZeroScope ftz;
+  switch (impl_->mode) {
+    case EmbreeRayMode::Single:
+      impl_->castSingle(rays, min_range_m, max_range_m, hits);
+      break;
+    case EmbreeRayMode::Packet8:
+      impl_->castPackets<8, RTCRayHit8>(rays, min_range_m, max_range_m, hits, &rtcIntersect8);
+      break;
+    case EmbreeRayMode::Packet16:
+      impl_->castPackets<16, RTCRayHit16>(rays, min_range_m, max_range_m, hits, &rtcIntersect16);
+      break;
+    case EmbreeRayMode::Stream:
+      impl_->castStream(rays, min_range_m, max_range_m, hits);
+      break;
+  }
+}
+
+}  // namespace go2_sim_bullet

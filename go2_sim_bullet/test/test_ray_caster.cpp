@@ -1,0 +1,241 @@
+// Ray casting against analytic answers in a box room, for every backend.
+#include <go2_sim_bullet/ray_caster.h>
+#include <go2_sim_bullet/world.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace go2_sim_bullet {
+namespace {
+
+constexpr double kHalfX = 5.0, kHalfY = 4.0, kWallT = 0.2, kWallH = 2.5;
+constexpr float kTol = 1e-3f;
+
+WorldObject box(ObjectKind kind, double x, double y, double z, double sx, double sy, double sz,
+                double yaw = 0.0, const std::string& name = "") {
+  WorldObject o;
+  o.kind = kind;
+  o.shape = Shape::Box;
+  o.centre_m = Eigen::Vector3d(x, y, z);
+  o.size_m = Eigen::Vector3d(sx, sy, sz);
+  o.yaw_rad = yaw;
+  o.name = name;
+  return o;
+}
+
+// Room with inner faces at x = +-5, y = +-4; walls 2.5 m high, no ceiling.
+World boxRoom() {
+  World w;
+  w.min_x_m = -kHalfX - kWallT;
+  w.max_x_m = kHalfX + kWallT;
+  w.min_y_m = -kHalfY - kWallT;
+  w.max_y_m = kHalfY + kWallT;
+  const double h = kWallH / 2;
+  w.objects.push_back(box(ObjectKind::Wall, kHalfX + kWallT / 2, 0, h, kWallT,
+                          2 * kHalfY + 2 * kWallT, kWallH, 0, "wall_east"));
+  w.objects.push_back(box(ObjectKind::Wall, -kHalfX - kWallT / 2, 0, h, kWallT,
+                          2 * kHalfY + 2 * kWallT, kWallH, 0, "wall_west"));
+  w.objects.push_back(box(ObjectKind::Wall, 0, kHalfY + kWallT / 2, h, 2 * kHalfX, kWallT, kWallH,
+                          0, "wall_north"));
+  w.objects.push_back(box(ObjectKind::Wall, 0, -kHalfY - kWallT / 2, h, 2 * kHalfX, kWallT, kWallH,
+                          0, "wall_south"));
+  return w;
+}
+
+struct BackendCase {
+  RayBackend backend;
+  EmbreeRayMode mode;
+  const char* label;
+};
+
+class RayCasterTest : public ::testing::TestWithParam<BackendCase> {
+ protected:
+  std::unique_ptr<RayCaster> make(const World& w) {
+    RayCasterOptions opt;
+    opt.backend = GetParam().backend;
+    opt.embree_mode = GetParam().mode;
+    return makeRayCaster(w, opt);
+  }
+};
+
+Ray ray(float ox, float oy, float oz, float dx, float dy, float dz) {
+  Ray r;
+  r.origin_m = Eigen::Vector3f(ox, oy, oz);
+  r.direction = Eigen::Vector3f(dx, dy, dz).normalized();
+  return r;
+}
+
+TEST_P(RayCasterTest, HorizontalRingMatchesAnalyticRanges) {
+  const World w = boxRoom();
+  auto caster = make(w);
+  std::vector<Ray> rays;
+  const float ox = 0.7f, oy = -0.3f, oz = 1.2f;
+  for (int i = 0; i < 361; ++i) {  // 361: not a multiple of any packet width
+    const double a = 2 * M_PI * i / 361.0 + 0.001;
+    rays.push_back(ray(ox, oy, oz, std::cos(a), std::sin(a), 0));
+  }
+  std::vector<RayHit> hits;
+  caster->cast(rays, 0.f, 30.f, hits);
+  ASSERT_EQ(hits.size(), rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const double dx = rays[i].direction.x(), dy = rays[i].direction.y();
+    const double tx = dx > 0 ? (kHalfX - ox) / dx : (-kHalfX - ox) / dx;
+    const double ty = dy > 0 ? (kHalfY - oy) / dy : (-kHalfY - oy) / dy;
+    const double expected =
+        std::min(std::abs(dx) < 1e-12 ? 1e9 : tx, std::abs(dy) < 1e-12 ? 1e9 : ty);
+    const int expected_obj = tx < ty ? (dx > 0 ? 0 : 1) : (dy > 0 ? 2 : 3);
+    ASSERT_TRUE(hits[i].hit) << "beam " << i;
+    EXPECT_NEAR(hits[i].range_m, expected, kTol) << "beam " << i;
+    EXPECT_EQ(hits[i].object_index, expected_obj) << "beam " << i;
+    const Eigen::Vector3f n_expected = expected_obj == 0   ? Eigen::Vector3f(-1, 0, 0)
+                                       : expected_obj == 1 ? Eigen::Vector3f(1, 0, 0)
+                                       : expected_obj == 2 ? Eigen::Vector3f(0, -1, 0)
+                                                           : Eigen::Vector3f(0, 1, 0);
+    EXPECT_LT((hits[i].normal - n_expected).norm(), 1e-3f) << "beam " << i;
+  }
+}
+
+TEST_P(RayCasterTest, MissesAreFlaggedAndGroundIsHit) {
+  auto caster = make(boxRoom());
+  std::vector<Ray> rays = {ray(0, 0, 1, 0, 0, 1),    // straight up: no ceiling
+                           ray(0, 0, 1, 1, 0, 1),    // over the 2.5 m wall
+                           ray(0, 0, 1, 1, 0, 0),    // wall at 5 m, beyond 3 m
+                           ray(0, 0, 1, 1, 0, -1),   // ground at sqrt(2) m
+                           ray(0, 0, 1, 0, 0, -1)};  // ground at 1 m
+  std::vector<RayHit> hits;
+  caster->cast(rays, 0.f, 3.f, hits);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_FALSE(hits[i].hit) << "ray " << i;
+    EXPECT_EQ(hits[i].object_index, RayHit::kMissIndex) << "ray " << i;
+    EXPECT_TRUE(std::isinf(hits[i].range_m)) << "ray " << i;
+    EXPECT_EQ(hits[i].normal, Eigen::Vector3f::Zero()) << "ray " << i;
+  }
+  EXPECT_TRUE(hits[3].hit);
+  EXPECT_EQ(hits[3].object_index, RayHit::kGroundIndex);
+  EXPECT_NEAR(hits[3].range_m, std::sqrt(2.f), kTol);
+  EXPECT_LT((hits[3].normal - Eigen::Vector3f::UnitZ()).norm(), 1e-6f);
+  EXPECT_NEAR(hits[4].range_m, 1.f, kTol);
+  // Over the wall with a long range: still a miss (the world has no ceiling).
+  caster->cast(rays, 0.f, 100.f, hits);
+  EXPECT_FALSE(hits[0].hit);
+  EXPECT_FALSE(hits[1].hit);
+  EXPECT_TRUE(hits[2].hit);
+  EXPECT_NEAR(hits[2].range_m, 5.f, kTol);
+}
+
+TEST_P(RayCasterTest, MinRangeSkipsNearSurfaces) {
+  auto caster = make(boxRoom());
+  std::vector<RayHit> hits;
+  caster->cast({ray(4.5f, 0, 1, 1, 0, 0)}, 0.f, 10.f, hits);
+  EXPECT_NEAR(hits[0].range_m, 0.5f, kTol);
+  // The whole 0.2 m east wall is nearer than min_range: skipped, a miss.
+  caster->cast({ray(4.5f, 0, 1, 1, 0, 0)}, 0.8f, 10.f, hits);
+  EXPECT_FALSE(hits[0].hit);
+}
+
+TEST_P(RayCasterTest, RotatedBoxAndCylinder) {
+  World w = boxRoom();
+  w.objects.push_back(box(ObjectKind::Box, 3, 0, 1, 1, 1, 2, M_PI / 4, "diamond"));  // index 4
+  WorldObject cyl;
+  cyl.kind = ObjectKind::Victim;
+  cyl.shape = Shape::Cylinder;
+  cyl.centre_m = Eigen::Vector3d(-2, 2, 0.5);
+  cyl.size_m = Eigen::Vector3d(1.0, 1.0, 1.0);  // radius 0.5
+  w.objects.push_back(cyl);                     // index 5
+  auto caster = make(w);
+  std::vector<RayHit> hits;
+  caster->cast({ray(0, 0.1f, 1, 1, 0, 0), ray(0, 0, 0.5f, -1, 1, 0), ray(-2, 2, 3, 0, 0, -1)}, 0.f,
+               20.f, hits);
+  // Diamond |x - 3| + |y| = sqrt(2)/2 at y = 0.1.
+  ASSERT_TRUE(hits[0].hit);
+  EXPECT_EQ(hits[0].object_index, 4);
+  EXPECT_NEAR(hits[0].range_m, 3.0 - (std::sqrt(0.5) - 0.1), kTol);
+  EXPECT_LT((hits[0].normal - Eigen::Vector3f(-1, 1, 0).normalized()).norm(), 1e-3f);
+  // Cylinder side: |c| - r; the Embree prism is within 1 mm of the circle.
+  ASSERT_TRUE(hits[1].hit);
+  EXPECT_EQ(hits[1].object_index, 5);
+  EXPECT_NEAR(hits[1].range_m, std::sqrt(8.0) - 0.5, 1.5e-3);
+  EXPECT_LT((hits[1].normal - Eigen::Vector3f(1, -1, 0).normalized()).norm(), 1e-3f);
+  // Cylinder top cap from above.
+  ASSERT_TRUE(hits[2].hit);
+  EXPECT_EQ(hits[2].object_index, 5);
+  EXPECT_NEAR(hits[2].range_m, 2.0, kTol);
+  EXPECT_LT((hits[2].normal - Eigen::Vector3f::UnitZ()).norm(), 1e-3f);
+}
+
+TEST_P(RayCasterTest, DeterministicAcrossCallsAndInstances) {
+  const World w = boxRoom();
+  auto a = make(w);
+  auto b = make(w);
+  std::vector<Ray> rays;
+  for (int i = 0; i < 1000; ++i) {
+    rays.push_back(ray(0.1f * (i % 7), -0.2f, 0.3f + 0.001f * i, std::cos(0.37 * i),
+                       std::sin(0.37 * i), std::sin(0.11 * i)));
+  }
+  std::vector<RayHit> h1, h2, h3;
+  a->cast(rays, 0.f, 8.f, h1);
+  a->cast(rays, 0.f, 8.f, h2);
+  b->cast(rays, 0.f, 8.f, h3);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    EXPECT_EQ(h1[i].hit, h2[i].hit);
+    EXPECT_EQ(h1[i].range_m, h2[i].range_m);
+    EXPECT_EQ(h1[i].object_index, h2[i].object_index);
+    EXPECT_EQ(h1[i].range_m, h3[i].range_m);
+    EXPECT_EQ(h1[i].object_index, h3[i].object_index);
+  }
+}
+
+TEST_P(RayCasterTest, EmptyWorldHasOnlyGround) {
+  auto caster = make(World());
+  std::vector<RayHit> hits;
+  caster->cast({ray(0, 0, 2, 1, 0, -1), ray(0, 0, 2, 1, 0, 0)}, 0.f, 10.f, hits);
+  EXPECT_EQ(hits[0].object_index, RayHit::kGroundIndex);
+  EXPECT_NEAR(hits[0].range_m, 2 * std::sqrt(2.f), kTol);
+  EXPECT_FALSE(hits[1].hit);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Backends, RayCasterTest,
+    ::testing::Values(BackendCase{RayBackend::Bullet, EmbreeRayMode::Single, "bullet"},
+                      BackendCase{RayBackend::Embree, EmbreeRayMode::Single, "embree_single"},
+                      BackendCase{RayBackend::Embree, EmbreeRayMode::Packet8, "embree_packet8"},
+                      BackendCase{RayBackend::Embree, EmbreeRayMode::Packet16, "embree_packet16"},
+                      BackendCase{RayBackend::Embree, EmbreeRayMode::Stream, "embree_stream"}),
+    [](const ::testing::TestParamInfo<BackendCase>& info) { return info.param.label; });
+
+TEST(RayCasterValidation, BadGeometryNamesTheObject) {
+  World w = boxRoom();
+  w.objects[2].size_m.y() = 0.0;
+  for (RayBackend b : {RayBackend::Embree, RayBackend::Bullet}) {
+    RayCasterOptions opt;
+    opt.backend = b;
+    try {
+      makeRayCaster(w, opt);
+      FAIL() << "expected std::invalid_argument";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("wall_north"), std::string::npos) << e.what();
+    }
+  }
+  w = boxRoom();
+  w.objects[0].centre_m.x() = std::nan("");
+  EXPECT_THROW(makeRayCaster(w), std::invalid_argument);
+}
+
+TEST(RayCasterValidation, OptionsAndParsing) {
+  RayCasterOptions opt;
+  opt.cylinder_segments = 3;
+  EXPECT_THROW(makeRayCaster(boxRoom(), opt), std::invalid_argument);
+  EXPECT_EQ(parseRayBackend("bullet", "p"), RayBackend::Bullet);
+  EXPECT_EQ(parseEmbreeRayMode("packet16", "p"), EmbreeRayMode::Packet16);
+  try {
+    parseRayBackend("optix", "ray_backend");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ray_backend"), std::string::npos);
+  }
+  EXPECT_THROW(parseEmbreeRayMode("packet4", "embree_mode"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace go2_sim_bullet
