@@ -4,7 +4,9 @@
 add_library(go2_sim_sensors
   src/ray_caster.cpp
   src/embree_ray_caster.cpp
-  src/bullet_ray_caster.cpp)
+  src/bullet_ray_caster.cpp
+  src/lidar_model.cpp
+  src/camera_model.cpp)
 target_include_directories(go2_sim_sensors PUBLIC include ${EIGEN3_INCLUDE_DIR}
   PRIVATE ${BULLET_INCLUDE_DIRS})
 target_compile_options(go2_sim_sensors PRIVATE ${BULLET_CFLAGS_OTHER})
@@ -13,4 +15,8 @@ target_link_libraries(go2_sim_sensors PRIVATE embree ${BULLET_LIBRARIES})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_ray_caster test/test_ray_caster.cpp)
   target_link_libraries(test_ray_caster go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
+  catkin_add_gtest(test_lidar_model test/test_lidar_model.cpp)
+  target_link_libraries(test_lidar_model go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
+  catkin_add_gtest(test_camera_model test/test_camera_model.cpp)
+  target_link_libraries(test_camera_model go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
 endif()
