@@ -1,0 +1,20 @@
+# go2_sim_bullet physics fragment: URDF -> btMultiBody, trot controller, scenario loader,
+# simulator core (ROS-free library go2_sim_physics), the sim nodelet/node, tests, bench.
+find_package(urdfdom REQUIRED)
+
+add_library(go2_sim_physics
+  src/robot_model.cpp
+  src/urdf_builder.cpp
+  src/multibody_robot.cpp
+  src/leg_ik.cpp
+  src/trot_controller.cpp
+  src/simulator.cpp
+)
+target_include_directories(go2_sim_physics PUBLIC include)
+target_include_directories(go2_sim_physics SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${BULLET_INCLUDE_DIRS}
+  ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(go2_sim_physics PUBLIC ${BULLET_LIBRARIES} ${urdfdom_LIBRARIES} yaml-cpp)
+target_compile_options(go2_sim_physics PRIVATE -O3)
+
+add_executable(bench_sim_physics bench/bench_sim_physics.cpp)
+target_link_libraries(bench_sim_physics go2_sim_physics)

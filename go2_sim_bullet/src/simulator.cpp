@@ -1,0 +1,347 @@
+#include "go2_sim_bullet/simulator.h"
+
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace go2_sim_bullet {
+
+struct Simulator::Bullet {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+};
+
+namespace {
+
+constexpr int kStaticGroup = btBroadphaseProxy::StaticFilter;
+constexpr int kStaticMask = btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter;
+constexpr double kFootRadiusM = 0.022;
+
+btTransform objectTransform(const WorldObject& o) {
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(btVector3(o.centre_m.x(), o.centre_m.y(), o.centre_m.z()));
+  t.setRotation(btQuaternion(btVector3(0, 0, 1), o.yaw_rad));
+  return t;
+}
+
+}  // namespace
+
+const char* toString(LocomotionState s) {
+  switch (s) {
+    case LocomotionState::Standing:
+      return "standing";
+    case LocomotionState::Walking:
+      return "walking";
+    case LocomotionState::Sitting:
+      return "sitting";
+    case LocomotionState::Fallen:
+      return "fallen";
+    case LocomotionState::Recovering:
+      return "recovering";
+  }
+  return "?";
+}
+
+Simulator::Simulator(const RobotModel& model, const World& world, const SimulatorConfig& config)
+    : model_(model), world_(world), config_(config), controller_(model, config.trot) {
+  if (!(config_.physics_dt_s > 0.0 && config_.physics_dt_s <= 0.01)) {
+    throw std::runtime_error("physics_dt_s must be in (0, 0.01]");
+  }
+  if (config_.control_decimation < 1) {
+    throw std::runtime_error("control_decimation must be >= 1");
+  }
+  bt_ = std::make_unique<Bullet>();
+  btMultiBodyDynamicsWorld& w = bt_->world;
+  w.setGravity(btVector3(0, 0, -9.81));
+  btContactSolverInfo& si = w.getSolverInfo();
+  si.m_numIterations = config_.solver_iterations;
+  si.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
+  buildWorld();
+  last_tau_ = Eigen::VectorXd::Zero(model_.numActuated());
+  if (config_.rigid_base) {
+    // The trunk with the legs' footprint as one body sliding at standing height.
+    const double m = model_.totalMassKg();
+    auto shape = std::make_unique<btBoxShape>(btVector3(0.30, 0.15, 0.057));
+    btVector3 inertia;
+    shape->calculateLocalInertia(m, inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(m, nullptr, shape.get(), inertia);
+    info.m_friction = 0.0;
+    rigid_base_ = std::make_unique<btRigidBody>(info);
+    rigid_base_->setActivationState(DISABLE_DEACTIVATION);
+    rigid_base_->setLinearFactor(btVector3(1, 1, 0));
+    rigid_base_->setAngularFactor(btVector3(0, 0, 1));
+    rigid_base_->setGravity(btVector3(0, 0, 0));
+    w.addRigidBody(rigid_base_.get(), config_.build.collision_group, config_.build.collision_mask);
+    rigid_base_->setGravity(btVector3(0, 0, 0));
+    shapes_.push_back(std::move(shape));
+  } else {
+    robot_ = buildMultiBody(model_, w, config_.build);
+  }
+  resetRobot(0.0, 0.0, 0.0);
+}
+
+Simulator::~Simulator() {
+  btMultiBodyDynamicsWorld& w = bt_->world;
+  robot_.reset();
+  if (rigid_base_) {
+    w.removeRigidBody(rigid_base_.get());
+  }
+  for (auto& b : dynamics_) {
+    w.removeRigidBody(b.get());
+  }
+  for (auto& o : statics_) {
+    w.removeCollisionObject(o.get());
+  }
+}
+
+void Simulator::buildWorld() {
+  btMultiBodyDynamicsWorld& w = bt_->world;
+  auto plane = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0);
+  auto ground = std::make_unique<btCollisionObject>();
+  ground->setCollisionShape(plane.get());
+  ground->setFriction(config_.ground_friction);
+  ground->setRestitution(0.0);
+  w.addCollisionObject(ground.get(), kStaticGroup, kStaticMask);
+  ground_like_.push_back(ground.get());
+  shapes_.push_back(std::move(plane));
+  statics_.push_back(std::move(ground));
+  for (const WorldObject& o : world_.objects) {
+    std::unique_ptr<btCollisionShape> shape;
+    if (o.shape == Shape::Box) {
+      shape = std::make_unique<btBoxShape>(
+          btVector3(o.size_m.x() * 0.5, o.size_m.y() * 0.5, o.size_m.z() * 0.5));
+    } else {
+      shape = std::make_unique<btCylinderShapeZ>(
+          btVector3(o.size_m.x() * 0.5, o.size_m.x() * 0.5, o.size_m.z() * 0.5));
+    }
+    shape->setMargin(std::min(0.004, 0.2 * o.size_m.minCoeff()));
+    if (o.is_static) {
+      auto obj = std::make_unique<btCollisionObject>();
+      obj->setCollisionShape(shape.get());
+      obj->setWorldTransform(objectTransform(o));
+      obj->setFriction(o.kind == ObjectKind::Rubble ? config_.ground_friction
+                                                    : config_.object_friction);
+      w.addCollisionObject(obj.get(), kStaticGroup, kStaticMask);
+      if (o.kind == ObjectKind::Rubble) {
+        ground_like_.push_back(obj.get());
+      }
+      statics_.push_back(std::move(obj));
+    } else {
+      const double mass = 200.0 * o.size_m.prod() * (o.shape == Shape::Box ? 1.0 : M_PI / 4.0);
+      btVector3 inertia;
+      shape->calculateLocalInertia(mass, inertia);
+      btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape.get(), inertia);
+      info.m_startWorldTransform = objectTransform(o);
+      info.m_friction = config_.object_friction;
+      auto body = std::make_unique<btRigidBody>(info);
+      w.addRigidBody(body.get());
+      dynamics_.push_back(std::move(body));
+    }
+    shapes_.push_back(std::move(shape));
+  }
+}
+
+void Simulator::resetRobot(double x, double y, double yaw) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(x, y, config_.trot.body_height_m + kFootRadiusM + 0.003);
+  pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  controller_.requestSit(false);
+  controller_.reset(config_.trot.body_height_m);
+  if (robot_) {
+    robot_->resetState(pose, controller_.standingPose());
+  } else {
+    btTransform t;
+    t.setIdentity();
+    t.setOrigin(btVector3(x, y, pose.translation().z()));
+    t.setRotation(btQuaternion(btVector3(0, 0, 1), yaw));
+    rigid_base_->setWorldTransform(t);
+    rigid_base_->setLinearVelocity(btVector3(0, 0, 0));
+    rigid_base_->setAngularVelocity(btVector3(0, 0, 0));
+  }
+  state_ = LocomotionState::Standing;
+}
+
+void Simulator::setCmdVel(double vx, double vy, double wz) {
+  controller_.setCommand(vx, vy, wz);
+  cmd_ = controller_.command();
+}
+
+void Simulator::requestSit(bool sit) { controller_.requestSit(sit); }
+
+bool Simulator::trunkOnGround() const {
+  const btCollisionDispatcher& d = bt_->dispatcher;
+  for (int i = 0; i < d.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = d.getManifoldByIndexInternal(i);
+    if (m->getNumContacts() == 0) {
+      continue;
+    }
+    bool base0 = false, base1 = false;
+    const bool r0 = robot_->owns(m->getBody0(), &base0);
+    const bool r1 = robot_->owns(m->getBody1(), &base1);
+    const btCollisionObject* other = nullptr;
+    if (r0 && base0) {
+      other = m->getBody1();
+    } else if (r1 && base1) {
+      other = m->getBody0();
+    } else {
+      continue;
+    }
+    for (const btCollisionObject* g : ground_like_) {
+      if (g == other) {
+        for (int c = 0; c < m->getNumContacts(); ++c) {
+          if (m->getContactPoint(c).getDistance() < 0.002) {
+            return true;
+          }
+        }
+      }
+    }
+  }
+  return false;
+}
+
+void Simulator::startRecovery() {
+  // Scripted recovery: the robot is placed sitting, upright, where it fell, then stands.
+  const Eigen::Isometry3d b = basePose();
+  const double yaw = std::atan2(b.linear()(1, 0), b.linear()(0, 0));
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(b.translation().x(), b.translation().y(),
+                                       config_.trot.sit_height_m + kFootRadiusM + 0.06);
+  pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  controller_.requestSit(false);
+  controller_.reset(config_.trot.sit_height_m);
+  robot_->resetState(pose, controller_.sittingPose());
+  state_ = LocomotionState::Recovering;
+}
+
+void Simulator::controlUpdate() {
+  const double dt = config_.physics_dt_s * config_.control_decimation;
+  if (state_ == LocomotionState::Fallen) {
+    if (config_.auto_recover && timeS() - fallen_since_s_ >= config_.recover_delay_s) {
+      startRecovery();
+    }
+    return;
+  }
+  RobotStateView s;
+  s.base_pose = robot_->basePose();
+  s.lin_vel_world = robot_->baseLinearVelocityWorld();
+  s.ang_vel_world = robot_->baseAngularVelocityWorld();
+  s.q = robot_->jointPositions();
+  s.qd = robot_->jointVelocities();
+  const double tilt = std::acos(std::clamp(s.base_pose.linear()(2, 2), -1.0, 1.0));
+  if (tilt > config_.fall_tilt_rad || trunkOnGround()) {
+    state_ = LocomotionState::Fallen;
+    ++fall_count_;
+    fallen_since_s_ = timeS();
+    return;
+  }
+  controller_.update(s, dt);
+  const auto mode = controller_.mode();
+  if (state_ == LocomotionState::Recovering && mode == TrotController::Mode::Stand &&
+      std::abs(s.base_pose.translation().z() - config_.trot.body_height_m - kFootRadiusM) > 0.03) {
+    return;  // still standing up
+  }
+  state_ = mode == TrotController::Mode::Walk  ? LocomotionState::Walking
+           : mode == TrotController::Mode::Sit ? LocomotionState::Sitting
+                                               : LocomotionState::Standing;
+}
+
+void Simulator::step() {
+  const double h = config_.physics_dt_s;
+  if (rigid_base_) {
+    const Eigen::Vector3d c = controller_.command();
+    const btTransform& t = rigid_base_->getWorldTransform();
+    const double yaw = btScalar(2.0) * std::atan2(t.getRotation().z(), t.getRotation().w());
+    rigid_base_->setLinearVelocity(btVector3(c.x() * std::cos(yaw) - c.y() * std::sin(yaw),
+                                             c.x() * std::sin(yaw) + c.y() * std::cos(yaw), 0));
+    rigid_base_->setAngularVelocity(btVector3(0, 0, c.z()));
+    state_ = c.cwiseAbs().maxCoeff() > 1e-3 ? LocomotionState::Walking : LocomotionState::Standing;
+  } else {
+    if (steps_ % static_cast<std::uint64_t>(config_.control_decimation) == 0) {
+      controlUpdate();
+    }
+    const Eigen::VectorXd qd = robot_->jointVelocities();
+    if (state_ == LocomotionState::Fallen) {
+      last_tau_ = -0.5 * qd;  // limp with a little damping
+    } else {
+      last_tau_ = controller_.torques(robot_->jointPositions(), qd);
+    }
+    robot_->addJointTorques(last_tau_);
+  }
+  bt_->world.stepSimulation(h, 0, h);
+  ++steps_;
+}
+
+void Simulator::stepFor(double duration_s) {
+  const auto n = static_cast<std::uint64_t>(std::llround(duration_s / config_.physics_dt_s));
+  for (std::uint64_t i = 0; i < n; ++i) {
+    step();
+  }
+}
+
+Eigen::Isometry3d Simulator::basePose() const {
+  if (robot_) {
+    return robot_->basePose();
+  }
+  const btTransform& t = rigid_base_->getWorldTransform();
+  const btQuaternion q = t.getRotation();
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  p.translation() = Eigen::Vector3d(t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z());
+  return p;
+}
+
+Eigen::Vector3d Simulator::baseLinearVelocityWorld() const {
+  if (robot_) {
+    return robot_->baseLinearVelocityWorld();
+  }
+  const btVector3 v = rigid_base_->getLinearVelocity();
+  return Eigen::Vector3d(v.x(), v.y(), v.z());
+}
+
+Eigen::Vector3d Simulator::baseLinearVelocity() const {
+  return basePose().linear().transpose() * baseLinearVelocityWorld();
+}
+
+Eigen::Vector3d Simulator::baseAngularVelocity() const {
+  Eigen::Vector3d w;
+  if (robot_) {
+    w = robot_->baseAngularVelocityWorld();
+  } else {
+    const btVector3 a = rigid_base_->getAngularVelocity();
+    w = Eigen::Vector3d(a.x(), a.y(), a.z());
+  }
+  return basePose().linear().transpose() * w;
+}
+
+Eigen::Isometry3d Simulator::linkPose(const std::string& link) const {
+  const int i = model_.linkIndex(link);
+  if (i < 0) {
+    throw std::out_of_range("unknown URDF link '" + link + "'");
+  }
+  return basePose() * model_.linkPoseInRoot(i, jointPositions());
+}
+
+std::vector<std::string> Simulator::jointNames() const {
+  std::vector<std::string> names;
+  for (int j : model_.actuatedJoints()) {
+    names.push_back(model_.joints()[j].name);
+  }
+  return names;
+}
+
+Eigen::VectorXd Simulator::jointPositions() const {
+  return robot_ ? robot_->jointPositions() : controller_.standingPose();
+}
+
+Eigen::VectorXd Simulator::jointVelocities() const {
+  return robot_ ? robot_->jointVelocities() : Eigen::VectorXd::Zero(model_.numActuated());
+}
+
+}  // namespace go2_sim_bullet
