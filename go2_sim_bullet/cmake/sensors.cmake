@@ -6,7 +6,10 @@ add_library(go2_sim_sensors
   src/embree_ray_caster.cpp
   src/bullet_ray_caster.cpp
   src/lidar_model.cpp
-  src/camera_model.cpp)
+  src/camera_model.cpp
+  src/imu_model.cpp
+  src/sensor_odometry_drift.cpp
+  src/sensor_fault_injector.cpp)
 target_include_directories(go2_sim_sensors PUBLIC include ${EIGEN3_INCLUDE_DIR}
   PRIVATE ${BULLET_INCLUDE_DIRS})
 target_compile_options(go2_sim_sensors PRIVATE ${BULLET_CFLAGS_OTHER})
@@ -19,4 +22,6 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_lidar_model go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
   catkin_add_gtest(test_camera_model test/test_camera_model.cpp)
   target_link_libraries(test_camera_model go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
+  catkin_add_gtest(test_sensor_models test/sensor_models_test.cpp)
+  target_link_libraries(test_sensor_models go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
 endif()

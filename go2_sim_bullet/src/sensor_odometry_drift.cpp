@@ -6,7 +6,9 @@
 namespace go2_sim_bullet {
 namespace {
 
-double yawOf(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
+double yawOf(const Eigen::Matrix3d& r) {
+  return std::atan2(r(1, 0), r(0, 0));
+}
 
 // Roll/pitch part of a rotation: R = Rz(yaw) * tilt.
 Eigen::Matrix3d tiltOf(const Eigen::Matrix3d& r) {
@@ -64,8 +66,8 @@ const Eigen::Isometry3d& OdometryDriftModel::update(const Eigen::Isometry3d& T_m
   y_ += step.y();
   yaw_ = std::remainder(yaw_ + dyaw_drifted, 2 * M_PI);
   T_odom_base_.translation() = Eigen::Vector3d(x_, y_, T_map_base_true.translation().z());
-  T_odom_base_.linear() = Eigen::AngleAxisd(yaw_, Eigen::Vector3d::UnitZ()).matrix() *
-                          tiltOf(T_map_base_true.linear());
+  T_odom_base_.linear() =
+      Eigen::AngleAxisd(yaw_, Eigen::Vector3d::UnitZ()).matrix() * tiltOf(T_map_base_true.linear());
   return T_odom_base_;
 }
 
