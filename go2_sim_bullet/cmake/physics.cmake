@@ -9,6 +9,7 @@ add_library(go2_sim_physics
   src/leg_ik.cpp
   src/trot_controller.cpp
   src/simulator.cpp
+  src/scenario_loader.cpp
 )
 target_include_directories(go2_sim_physics PUBLIC include)
 target_include_directories(go2_sim_physics SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${BULLET_INCLUDE_DIRS}
@@ -18,3 +19,13 @@ target_compile_options(go2_sim_physics PRIVATE -O3)
 
 add_executable(bench_sim_physics bench/bench_sim_physics.cpp)
 target_link_libraries(bench_sim_physics go2_sim_physics)
+
+if(CATKIN_ENABLE_TESTING)
+  set(_go2_test_defs GO2_URDF_PATH="${PROJECT_SOURCE_DIR}/urdf/go2.urdf"
+      GO2_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios")
+  foreach(_t test_urdf_builder test_leg_ik test_scenario_loader test_locomotion)
+    catkin_add_gtest(${_t} test/${_t}.cpp)
+    target_link_libraries(${_t} go2_sim_physics gtest_main)
+    target_compile_definitions(${_t} PRIVATE ${_go2_test_defs})
+  endforeach()
+endif()

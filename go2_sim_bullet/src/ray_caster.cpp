@@ -4,10 +4,70 @@
 #include <go2_sim_bullet/ray_caster_geometry.h>
 #include <go2_sim_bullet/world.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
 
 namespace go2_sim_bullet {
+namespace {
+
+struct Mesh {
+  std::vector<float> vertices;       // x, y, z per vertex
+  std::vector<unsigned> triangles;   // 3 indices per triangle
+  std::vector<int> triangle_object;  // World::objects index per triangle
+};
+
+void addBox(const WorldObject& o, int index, WorldMesh& mesh) {
+  const Eigen::Matrix3d rot = Eigen::AngleAxisd(o.yaw_rad, Eigen::Vector3d::UnitZ()).matrix();
+  const unsigned base = static_cast<unsigned>(mesh.vertices.size() / 3);
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d local((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
+    const Eigen::Vector3d v = o.centre_m + rot * local.cwiseProduct(o.size_m);
+    mesh.vertices.insert(mesh.vertices.end(), {static_cast<float>(v.x()), static_cast<float>(v.y()),
+                                               static_cast<float>(v.z())});
+  }
+  // Two triangles per face; vertex bit 0 = +x, bit 1 = +y, bit 2 = +z.
+  static const unsigned kFaces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
+                                        {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+  for (const auto& f : kFaces) {
+    mesh.triangles.insert(mesh.triangles.end(), {base + f[0], base + f[1], base + f[2]});
+    mesh.triangles.insert(mesh.triangles.end(), {base + f[0], base + f[2], base + f[3]});
+    mesh.triangle_object.insert(mesh.triangle_object.end(), {index, index});
+  }
+}
+
+// Prism with `segments` sides whose vertex radius balances the chord error: the
+// facet midpoints are as far inside the true circle as the vertices are outside.
+void addCylinder(const WorldObject& o, int index, int segments, WorldMesh& mesh) {
+  const double radius = 0.5 * o.size_m.x();
+  const double half_angle = M_PI / segments;
+  const double vertex_radius = 2.0 * radius / (1.0 + std::cos(half_angle));
+  const double half_h = 0.5 * o.size_m.z();
+  const unsigned base = static_cast<unsigned>(mesh.vertices.size() / 3);
+  auto push = [&mesh](double x, double y, double z) {
+    mesh.vertices.insert(mesh.vertices.end(),
+                         {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)});
+  };
+  push(o.centre_m.x(), o.centre_m.y(), o.centre_m.z() - half_h);  // base + 0: bottom centre
+  push(o.centre_m.x(), o.centre_m.y(), o.centre_m.z() + half_h);  // base + 1: top centre
+  for (int s = 0; s < segments; ++s) {
+    const double a = o.yaw_rad + 2.0 * M_PI * s / segments;
+    const double x = o.centre_m.x() + vertex_radius * std::cos(a);
+    const double y = o.centre_m.y() + vertex_radius * std::sin(a);
+    push(x, y, o.centre_m.z() - half_h);  // base + 2 + 2s
+    push(x, y, o.centre_m.z() + half_h);  // base + 3 + 2s
+  }
+  for (int s = 0; s < segments; ++s) {
+    const unsigned b0 = base + 2 + 2 * s, t0 = b0 + 1;
+    const unsigned b1 = base + 2 + 2 * ((s + 1) % segments), t1 = b1 + 1;
+    mesh.triangles.insert(mesh.triangles.end(),
+                          {b0, b1, t1, b0, t1, t0, base, b1, b0, base + 1, t0, t1});
+    mesh.triangle_object.insert(mesh.triangle_object.end(), {index, index, index, index});
+  }
+}
+
+}  // namespace
+
 
 RayBackend parseRayBackend(const std::string& text, const std::string& param) {
   if (text == "embree")
@@ -49,10 +109,27 @@ void validateWorldGeometry(const World& world) {
   }
 }
 
+WorldMesh buildWorldMesh(const World& world, int cylinder_segments) {
+  if (cylinder_segments < 8 || cylinder_segments > 1024) {
+    throw std::invalid_argument("ray caster option 'cylinder_segments' = " +
+                                std::to_string(cylinder_segments) + ": must be in [8, 1024]");
+  }
+  WorldMesh mesh;
+  for (std::size_t i = 0; i < world.objects.size(); ++i) {
+    const WorldObject& o = world.objects[i];
+    if (o.shape == Shape::Box) {
+      addBox(o, static_cast<int>(i), mesh);
+    } else {
+      addCylinder(o, static_cast<int>(i), cylinder_segments, mesh);
+    }
+  }
+  return mesh;
+}
+
 std::unique_ptr<RayCaster> makeRayCaster(const World& world, const RayCasterOptions& options) {
   validateWorldGeometry(world);
   if (options.backend == RayBackend::Bullet) {
-    return std::make_unique<BulletRayCaster>(world);
+    return std::make_unique<BulletRayCaster>(world, options);
   }
   return std::make_unique<EmbreeRayCaster>(world, options);
 }

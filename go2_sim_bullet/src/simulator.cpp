@@ -168,6 +168,15 @@ void Simulator::resetRobot(double x, double y, double yaw) {
   state_ = LocomotionState::Standing;
 }
 
+void Simulator::setBasePose(const Eigen::Isometry3d& pose) {
+  if (robot_) {
+    robot_->resetState(pose, robot_->jointPositions());
+  } else {
+    resetRobot(pose.translation().x(), pose.translation().y(),
+               std::atan2(pose.linear()(1, 0), pose.linear()(0, 0)));
+  }
+}
+
 void Simulator::setCmdVel(double vx, double vy, double wz) {
   controller_.setCommand(vx, vy, wz);
   cmd_ = controller_.command();

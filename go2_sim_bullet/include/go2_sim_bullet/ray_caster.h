@@ -55,7 +55,11 @@ enum class EmbreeRayMode { Single, Packet8, Packet16, Stream };
 struct RayCasterOptions {
   RayBackend backend = RayBackend::Embree;
   EmbreeRayMode embree_mode = EmbreeRayMode::Packet8;
-  int cylinder_segments = 32;  // Embree tessellation of cylinders (Bullet is exact)
+  int cylinder_segments = 32;  // tessellation of cylinders in triangle meshes
+  // Bullet: true = one static btBvhTriangleMeshShape of the same mesh as Embree
+  // (exact triangle ray tests); false = one btBoxShape / btCylinderShapeZ per object
+  // (the physics' shapes; GJK ray cast, misses about 0.4% of beams on S2).
+  bool bullet_triangle_mesh = true;
   int embree_threads = 1;      // threads Embree may use for BVH builds
 };
 

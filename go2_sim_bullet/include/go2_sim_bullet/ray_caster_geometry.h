@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <vector>
 
 namespace go2_sim_bullet {
 
@@ -16,6 +17,16 @@ std::string objectLabel(const World& world, std::size_t index);
 // Throws std::invalid_argument naming the object if a centre, yaw or size is
 // not finite or a size is not > 0.
 void validateWorldGeometry(const World& world);
+
+// All boxes and cylinders as one triangle mesh (cylinders as prisms of
+// `cylinder_segments` sides whose chord error is balanced: facet midpoints are as
+// far inside the circle as the vertices are outside, < 1 mm for r = 0.5 m, 32 sides).
+struct WorldMesh {
+  std::vector<float> vertices;       // x, y, z per vertex
+  std::vector<unsigned> triangles;   // 3 vertex indices per triangle
+  std::vector<int> triangle_object;  // World::objects index per triangle
+};
+WorldMesh buildWorldMesh(const World& world, int cylinder_segments);
 
 // Outward unit normal of a cylinder (axis along map z) at a surface point:
 // radial on the side, +-z on the caps (whichever is nearer).

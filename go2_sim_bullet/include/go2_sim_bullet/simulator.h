@@ -53,6 +53,8 @@ class Simulator {
 
   // Places the robot standing at (x, y) with heading yaw, zero velocity, time unchanged.
   void resetRobot(double x_m, double y_m, double yaw_rad);
+  // Teleports the trunk (joints kept, velocities zeroed); for tests and scripted pushes.
+  void setBasePose(const Eigen::Isometry3d& pose);
   void setCmdVel(double vx_mps, double vy_mps, double wz_radps);
   void requestSit(bool sit);
   void step();  // one physics step
