@@ -9,11 +9,16 @@ add_library(go2_sim_sensors
   src/camera_model.cpp
   src/imu_model.cpp
   src/sensor_odometry_drift.cpp
-  src/sensor_fault_injector.cpp)
+  src/sensor_fault_injector.cpp
+  src/sensor_bench_world.cpp)
 target_include_directories(go2_sim_sensors PUBLIC include ${EIGEN3_INCLUDE_DIR}
   PRIVATE ${BULLET_INCLUDE_DIRS})
 target_compile_options(go2_sim_sensors PRIVATE ${BULLET_CFLAGS_OTHER})
 target_link_libraries(go2_sim_sensors PRIVATE embree ${BULLET_LIBRARIES})
+
+# Benchmark: devel/lib/go2_sim_bullet/bench_sim_sensors -> $GO2_BENCH_DIR/sim_sensors.json
+add_executable(bench_sim_sensors src/bench_sim_sensors.cpp)
+target_link_libraries(bench_sim_sensors go2_sim_sensors)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_ray_caster test/test_ray_caster.cpp)

@@ -1,5 +1,6 @@
 // Sensor benchmark on the S2-like world (makeS2LikeWorld; swap in the loader's
-// S2 world when it exists): lidar rays/s for Bullet rayTest (baseline) and every
+// S2 world when it exists): lidar rays/s for Bullet rayTest (baseline: primitives
+// and triangle mesh) and every
 // Embree mode on the same scans, one core; camera ms per frame; writes
 // $GO2_BENCH_DIR/sim_sensors.json (default build/bench).
 #include <go2_sim_bullet/camera_model.h>
@@ -8,6 +9,7 @@
 #include <go2_sim_bullet/ray_caster.h>
 #include <go2_sim_bullet/sensor_bench_world.h>
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,7 +18,6 @@
 #include <functional>
 #include <map>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 using namespace go2_sim_bullet;
@@ -24,8 +25,7 @@ using namespace go2_sim_bullet;
 namespace {
 
 double nowS() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 // Best of `repeats` timings of `fn` (seconds); best-of filters out the other
@@ -75,19 +75,29 @@ int main() {
     const double t = bestOf(repeats, [&] {
       for (std::size_t s = 0; s < scans.size(); ++s) {
         caster.cast(scans[s], 0.f, max_r, hits);
-        if (keep) reference[s] = hits;
+        if (keep)
+          reference[s] = hits;
       }
     });
     return rays_total / t / 1e6;
   };
 
-  // Baseline: Bullet rayTest on primitives.
-  RayCasterOptions bullet_opt;
-  bullet_opt.backend = RayBackend::Bullet;
+  // Baselines: Bullet rayTest on the physics' primitives and on the triangle mesh.
+  RayCasterOptions prim_opt;
+  prim_opt.backend = RayBackend::Bullet;
+  prim_opt.bullet_triangle_mesh = false;
   double t0 = nowS();
-  auto bullet = makeRayCaster(world, bullet_opt);
+  auto bullet_prim = makeRayCaster(world, prim_opt);
   out["bullet_build_ms"] = 1e3 * (nowS() - t0);
-  out["lidar_mrays_per_s_bullet"] = time_backend(*bullet, 2, true);
+  out["lidar_mrays_per_s_bullet"] = time_backend(*bullet_prim, 2, false);
+  RayCasterOptions mesh_opt;
+  mesh_opt.backend = RayBackend::Bullet;
+  t0 = nowS();
+  auto bullet = makeRayCaster(world, mesh_opt);
+  out["bullet_mesh_build_ms"] = 1e3 * (nowS() - t0);
+  out["lidar_mrays_per_s_bullet_mesh"] = time_backend(*bullet, 2, true);
+  const double bullet_best =
+      std::max(out["lidar_mrays_per_s_bullet"], out["lidar_mrays_per_s_bullet_mesh"]);
 
   const std::pair<EmbreeRayMode, const char*> modes[] = {{EmbreeRayMode::Single, "single"},
                                                          {EmbreeRayMode::Packet8, "packet8"},
@@ -107,8 +117,7 @@ int main() {
       out["lidar_mrays_per_s_embree"] = mrays;
       out["embree_build_ms"] = build_ms;
       out["embree_triangles"] = static_cast<double>(embree.triangleCount());
-      // Agreement with Bullet on the same beams (edges: Bullet rounds by 4 cm,
-      // cylinders: Embree tessellates).
+      // Agreement with the Bullet mesh on the same beams (same triangles).
       std::vector<RayHit> hits;
       for (std::size_t s = 0; s < scans.size(); ++s) {
         embree.cast(scans[s], 0.f, max_r, hits);
@@ -116,20 +125,21 @@ int main() {
           const RayHit& a = hits[i];
           const RayHit& b = reference[s][i];
           compared += 1;
-          if (a.hit == b.hit && (!a.hit || std::abs(a.range_m - b.range_m) < 0.02f)) agree += 1;
+          if (a.hit == b.hit && (!a.hit || std::abs(a.range_m - b.range_m) < 0.02f))
+            agree += 1;
         }
       }
     }
   }
   out["backend_agreement_fraction"] = agree / compared;
-  out["embree_speedup_vs_bullet"] =
-      out["lidar_mrays_per_s_embree"] / out["lidar_mrays_per_s_bullet"];
+  out["embree_speedup_vs_bullet"] = out["lidar_mrays_per_s_embree"] / bullet_best;
 
   // Full lidar model (rays + noise + points) with the default backend.
   auto caster = makeRayCaster(world, default_opt);
   LidarScan scan;
   const double t_lidar = bestOf(3, [&] {
-    for (const auto& T : poses) lidar.scan(*caster, T, scan);
+    for (const auto& T : poses)
+      lidar.scan(*caster, T, scan);
   });
   out["lidar_ms_per_scan"] = 1e3 * t_lidar / poses.size();
 

@@ -37,7 +37,8 @@ struct BulletRayCaster::Impl {
   std::unique_ptr<btTriangleIndexVertexArray> mesh_arrays;
 
   ~Impl() {
-    for (auto& o : objects) world->removeCollisionObject(o.get());
+    for (auto& o : objects)
+      world->removeCollisionObject(o.get());
   }
 
   void add(std::unique_ptr<btCollisionShape> shape, const btTransform& tf, int user_index) {
@@ -123,8 +124,7 @@ void BulletRayCaster::cast(const std::vector<Ray>& rays, float min_range_m, floa
       out.object_index = impl_->mesh_mode
                              ? impl_->mesh.triangle_object[static_cast<std::size_t>(cb.triangle)]
                              : cb.m_collisionObject->getUserIndex();
-      Eigen::Vector3f n(cb.m_hitNormalWorld.x(), cb.m_hitNormalWorld.y(),
-                        cb.m_hitNormalWorld.z());
+      Eigen::Vector3f n(cb.m_hitNormalWorld.x(), cb.m_hitNormalWorld.y(), cb.m_hitNormalWorld.z());
       const WorldObject& o = impl_->world_objects[static_cast<std::size_t>(out.object_index)];
       if (o.shape == Shape::Cylinder) {
         n = cylinderNormal(o, r.origin_m + out.range_m * r.direction);

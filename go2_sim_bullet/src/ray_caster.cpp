@@ -68,7 +68,6 @@ void addCylinder(const WorldObject& o, int index, int segments, WorldMesh& mesh)
 
 }  // namespace
 
-
 RayBackend parseRayBackend(const std::string& text, const std::string& param) {
   if (text == "embree")
     return RayBackend::Embree;

@@ -61,7 +61,8 @@ World makeS2LikeWorld(std::uint32_t seed) {
     const int room = i % (2 * rooms);
     const double x0 = (room % rooms) * kRoomW;
     const bool south = room < rooms;
-    const double y_lo = south ? 0.8 : kCorridorY1 + 0.8, y_hi = south ? kCorridorY0 - 1.5 : kWidthY - 0.8;
+    const double y_lo = south ? 0.8 : kCorridorY1 + 0.8,
+                 y_hi = south ? kCorridorY0 - 1.5 : kWidthY - 0.8;
     WorldObject o;
     o.centre_m.x() = uniform(x0 + 0.8, x0 + kRoomW - 0.8);
     o.centre_m.y() = uniform(y_lo, y_hi);
@@ -122,14 +123,14 @@ std::vector<Eigen::Isometry3d> s2LikeSensorPoses(const World& world, int count, 
   auto clear = [&world](const Eigen::Vector3d& p) {
     for (const WorldObject& o : world.objects) {
       const double radius = 0.5 * o.size_m.head<2>().norm() + 0.3;
-      if ((o.centre_m.head<2>() - p.head<2>()).norm() < radius &&
-          o.kind != ObjectKind::Wall) {
+      if ((o.centre_m.head<2>() - p.head<2>()).norm() < radius && o.kind != ObjectKind::Wall) {
         return false;
       }
       if (o.kind == ObjectKind::Wall) {  // walls: distance to the axis-aligned slab
-        const Eigen::Vector2d d = (p.head<2>() - o.centre_m.head<2>()).cwiseAbs() -
-                                  0.5 * o.size_m.head<2>();
-        if (d.x() < 0.3 && d.y() < 0.3) return false;
+        const Eigen::Vector2d d =
+            (p.head<2>() - o.centre_m.head<2>()).cwiseAbs() - 0.5 * o.size_m.head<2>();
+        if (d.x() < 0.3 && d.y() < 0.3)
+          return false;
       }
     }
     return true;
@@ -145,7 +146,8 @@ std::vector<Eigen::Isometry3d> s2LikeSensorPoses(const World& world, int count, 
                           room < 5 ? 11.0 + 2.0 * u01(rng) : 17.0 + 2.0 * u01(rng), height_m);
     }
     const double yaw = 2 * M_PI * u01(rng);
-    if (!clear(p)) continue;
+    if (!clear(p))
+      continue;
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = p;
     T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).matrix();

@@ -1,8 +1,11 @@
 // Ray casting against analytic answers in a box room, for every backend.
+#include <go2_sim_bullet/lidar_model.h>
 #include <go2_sim_bullet/ray_caster.h>
+#include <go2_sim_bullet/sensor_bench_world.h>
 #include <go2_sim_bullet/world.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
 
@@ -46,6 +49,7 @@ World boxRoom() {
 struct BackendCase {
   RayBackend backend;
   EmbreeRayMode mode;
+  bool bullet_mesh;
   const char* label;
 };
 
@@ -55,6 +59,7 @@ class RayCasterTest : public ::testing::TestWithParam<BackendCase> {
     RayCasterOptions opt;
     opt.backend = GetParam().backend;
     opt.embree_mode = GetParam().mode;
+    opt.bullet_triangle_mesh = GetParam().bullet_mesh;
     return makeRayCaster(w, opt);
   }
 };
@@ -197,12 +202,125 @@ TEST_P(RayCasterTest, EmptyWorldHasOnlyGround) {
 
 INSTANTIATE_TEST_SUITE_P(
     Backends, RayCasterTest,
-    ::testing::Values(BackendCase{RayBackend::Bullet, EmbreeRayMode::Single, "bullet"},
-                      BackendCase{RayBackend::Embree, EmbreeRayMode::Single, "embree_single"},
-                      BackendCase{RayBackend::Embree, EmbreeRayMode::Packet8, "embree_packet8"},
-                      BackendCase{RayBackend::Embree, EmbreeRayMode::Packet16, "embree_packet16"},
-                      BackendCase{RayBackend::Embree, EmbreeRayMode::Stream, "embree_stream"}),
+    ::testing::Values(
+        BackendCase{RayBackend::Bullet, EmbreeRayMode::Single, true, "bullet_mesh"},
+        BackendCase{RayBackend::Bullet, EmbreeRayMode::Single, false, "bullet_primitives"},
+        BackendCase{RayBackend::Embree, EmbreeRayMode::Single, true, "embree_single"},
+        BackendCase{RayBackend::Embree, EmbreeRayMode::Packet8, true, "embree_packet8"},
+        BackendCase{RayBackend::Embree, EmbreeRayMode::Packet16, true, "embree_packet16"},
+        BackendCase{RayBackend::Embree, EmbreeRayMode::Stream, true, "embree_stream"}),
     [](const ::testing::TestParamInfo<BackendCase>& info) { return info.param.label; });
+
+// Exact reference: slab test for boxes, quadric + caps for cylinders, ground.
+// Returns the range (or -1 for a miss within max_range) and the object.
+double exactRange(const World& w, const Ray& r, double max_range, int& obj) {
+  double best = max_range;
+  obj = RayHit::kMissIndex;
+  if (r.direction.z() < 0 && -r.origin_m.z() / r.direction.z() < best) {
+    best = -r.origin_m.z() / r.direction.z();
+    obj = RayHit::kGroundIndex;
+  }
+  for (std::size_t i = 0; i < w.objects.size(); ++i) {
+    const WorldObject& o = w.objects[i];
+    const Eigen::Matrix3d rt =
+        Eigen::AngleAxisd(o.yaw_rad, Eigen::Vector3d::UnitZ()).matrix().transpose();
+    const Eigen::Vector3d p = rt * (r.origin_m.cast<double>() - o.centre_m);
+    const Eigen::Vector3d d = rt * r.direction.cast<double>();
+    const Eigen::Vector3d h = 0.5 * o.size_m;
+    double t0 = 0, t1 = 1e9;
+    auto slab = [&](int k) {
+      if (std::abs(d[k]) < 1e-12) {
+        if (std::abs(p[k]) > h[k])
+          t0 = 2e9;
+        return;
+      }
+      double a = (-h[k] - p[k]) / d[k], b = (h[k] - p[k]) / d[k];
+      if (a > b)
+        std::swap(a, b);
+      t0 = std::max(t0, a);
+      t1 = std::min(t1, b);
+    };
+    if (o.shape == Shape::Box) {
+      slab(0);
+      slab(1);
+    } else {
+      const double qa = d.x() * d.x() + d.y() * d.y(), qb = 2 * (p.x() * d.x() + p.y() * d.y());
+      const double qc = p.x() * p.x() + p.y() * p.y() - h.x() * h.x();
+      const double disc = qb * qb - 4 * qa * qc;
+      if (qa < 1e-12 || disc < 0) {
+        if (qc > 0)
+          t0 = 2e9;
+      } else {
+        t0 = std::max(t0, (-qb - std::sqrt(disc)) / (2 * qa));
+        t1 = std::min(t1, (-qb + std::sqrt(disc)) / (2 * qa));
+      }
+    }
+    slab(2);
+    if (t0 <= t1 && t0 > 0 && t0 < best) {
+      best = t0;
+      obj = static_cast<int>(i);
+    }
+  }
+  return obj == RayHit::kMissIndex ? -1.0 : best;
+}
+
+// Every backend against the exact reference on lidar scans of the S2-like world
+// (338 objects). Embree and the Bullet mesh are exact up to a few grazing edge
+// rays; Bullet's GJK on primitives misses some thin walls at close range.
+TEST(RayCasterS2, BackendsAgreeWithExactReference) {
+  const World w = makeS2LikeWorld();
+  LidarModel lidar{LidarConfig()};
+  const auto poses = s2LikeSensorPoses(w, 10, 0.45);
+  ASSERT_EQ(poses.size(), 10u);
+  struct Case {
+    RayCasterOptions opt;
+    double max_wrong_fraction;
+  };
+  std::vector<Case> cases(4);
+  cases[0].opt.embree_mode = EmbreeRayMode::Packet8;
+  cases[0].max_wrong_fraction = 2e-5;
+  cases[1].opt.embree_mode = EmbreeRayMode::Stream;
+  cases[1].max_wrong_fraction = 2e-5;
+  cases[2].opt.backend = RayBackend::Bullet;
+  cases[2].max_wrong_fraction = 5e-4;
+  cases[3].opt.backend = RayBackend::Bullet;
+  cases[3].opt.bullet_triangle_mesh = false;
+  cases[3].max_wrong_fraction = 1e-2;
+  std::vector<std::unique_ptr<RayCaster>> casters;
+  for (const Case& c : cases)
+    casters.push_back(makeRayCaster(w, c.opt));
+  std::vector<int> wrong(cases.size(), 0);
+  int total = 0, hits = 0;
+  std::vector<Ray> rays(lidar.beamsPerScan());
+  std::vector<RayHit> out;
+  for (const auto& T : poses) {
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      rays[i].origin_m = T.translation().cast<float>();
+      rays[i].direction = T.linear().cast<float>() * lidar.directions()[i];
+    }
+    std::vector<double> expected(rays.size());
+    std::vector<int> expected_obj(rays.size());
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      expected[i] = exactRange(w, rays[i], 12.0, expected_obj[i]);
+      hits += expected[i] >= 0;
+    }
+    total += static_cast<int>(rays.size());
+    for (std::size_t c = 0; c < cases.size(); ++c) {
+      casters[c]->cast(rays, 0.f, 12.f, out);
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        const bool ok = expected[i] < 0
+                            ? !out[i].hit
+                            : out[i].hit && std::abs(out[i].range_m - expected[i]) < 0.02;
+        wrong[c] += !ok;
+      }
+    }
+  }
+  EXPECT_GT(hits, total / 2);
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    EXPECT_LE(wrong[c], cases[c].max_wrong_fraction * total)
+        << casters[c]->name() << ": " << wrong[c] << " of " << total << " beams wrong";
+  }
+}
 
 TEST(RayCasterValidation, BadGeometryNamesTheObject) {
   World w = boxRoom();

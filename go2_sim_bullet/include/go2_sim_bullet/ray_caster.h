@@ -60,7 +60,7 @@ struct RayCasterOptions {
   // (exact triangle ray tests); false = one btBoxShape / btCylinderShapeZ per object
   // (the physics' shapes; GJK ray cast, misses about 0.4% of beams on S2).
   bool bullet_triangle_mesh = true;
-  int embree_threads = 1;      // threads Embree may use for BVH builds
+  int embree_threads = 1;  // threads Embree may use for BVH builds
 };
 
 // Parses "embree" / "bullet" (throws std::invalid_argument naming `param`).
