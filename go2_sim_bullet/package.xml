@@ -23,4 +23,9 @@
   <depend>eigen</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>rospy</test_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <export>
+    <nodelet plugin="${prefix}/sim_nodelet_plugins.xml"/>
+  </export>
 </package>
