@@ -1,6 +1,92 @@
 cmake_minimum_required(VERSION 3.16)
 project(go2_frontier)
 
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
-find_package(catkin REQUIRED)
-catkin_package()
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib tf2 tf2_ros tf2_geometry_msgs nav_msgs geometry_msgs
+  visualization_msgs go2_msgs)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES go2_frontier_core
+  CATKIN_DEPENDS roscpp nodelet pluginlib tf2_ros nav_msgs geometry_msgs visualization_msgs go2_msgs
+  DEPENDS EIGEN3)
+
+# ROS-free core: extraction, planner, features, normalisation, scorers, goal choice.
+add_library(go2_frontier_core
+  src/occupancy_grid.cpp
+  src/distance_field.cpp
+  src/grid_planner.cpp
+  src/frontier_extractor.cpp
+  src/feature_computer.cpp
+  src/feature_normalizer.cpp
+  src/scorer_params.cpp
+  src/scorers.cpp
+  src/goal_selector.cpp
+  src/frontier_planner_core.cpp)
+target_include_directories(go2_frontier_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
+
+# pluginlib library of the four scorers (plugins.xml: lib/libgo2_frontier_scorers).
+add_library(go2_frontier_scorers src/scorer_plugins.cpp)
+target_include_directories(go2_frontier_scorers PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(go2_frontier_scorers go2_frontier_core ${catkin_LIBRARIES})
+
+# ROS layer: the frontier_planner class, its nodelet and its node.
+add_library(go2_frontier_nodelet src/frontier_planner_ros.cpp src/frontier_planner_nodelet.cpp)
+target_include_directories(go2_frontier_nodelet PRIVATE src ${catkin_INCLUDE_DIRS})
+target_link_libraries(go2_frontier_nodelet go2_frontier_core ${catkin_LIBRARIES})
+add_dependencies(go2_frontier_nodelet ${catkin_EXPORTED_TARGETS})
+
+add_executable(frontier_planner_node src/frontier_planner_node.cpp)
+target_include_directories(frontier_planner_node PRIVATE src ${catkin_INCLUDE_DIRS})
+target_link_libraries(frontier_planner_node go2_frontier_nodelet ${catkin_LIBRARIES})
+
+# Benchmark: devel/lib/go2_frontier/bench_frontier -> $GO2_BENCH_DIR/frontier.json
+add_executable(bench_frontier src/bench_frontier.cpp src/synthetic_building.cpp)
+target_include_directories(bench_frontier PRIVATE src)
+target_link_libraries(bench_frontier go2_frontier_core)
+
+install(TARGETS go2_frontier_core go2_frontier_scorers go2_frontier_nodelet
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS frontier_planner_node bench_frontier
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES plugins.xml nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  # Third-party style scorer: only the public header, exported from test/test_scorers.xml.
+  add_library(go2_frontier_test_scorer test/farthest_frontier_scorer.cpp)
+  target_include_directories(go2_frontier_test_scorer PRIVATE include ${EIGEN3_INCLUDE_DIRS}
+                             ${catkin_INCLUDE_DIRS})
+  target_link_libraries(go2_frontier_test_scorer go2_frontier_core ${catkin_LIBRARIES})
+  add_dependencies(tests go2_frontier_test_scorer go2_frontier_scorers go2_frontier_nodelet)
+
+  catkin_add_gtest(test_frontier_core
+    test/test_grid_planner.cpp
+    test/test_frontier_extractor.cpp
+    test/test_features.cpp
+    test/test_scorers.cpp
+    test/test_goal_selector.cpp
+    test/test_planner_core.cpp
+    test/gtest_main.cpp
+    src/synthetic_building.cpp)
+  target_include_directories(test_frontier_core PRIVATE src test)
+  target_link_libraries(test_frontier_core go2_frontier_core)
+
+  catkin_add_gtest(test_scorer_plugins test/test_scorer_plugins.cpp test/gtest_main.cpp)
+  target_include_directories(test_scorer_plugins PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_scorer_plugins go2_frontier_core ${catkin_LIBRARIES})
+  add_dependencies(test_scorer_plugins go2_frontier_scorers go2_frontier_test_scorer)
+
+  add_rostest(test/frontier_planner.test DEPENDENCIES go2_frontier_nodelet frontier_planner_node
+              go2_frontier_scorers)
+endif()

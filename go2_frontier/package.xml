@@ -10,7 +10,9 @@
   <depend>roscpp</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
+  <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
@@ -18,4 +20,12 @@
   <depend>eigen</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+
+  <export>
+    <!-- scorers of this package; third parties add their own file from their package.xml -->
+    <go2_frontier plugin="${prefix}/plugins.xml"/>
+    <!-- the test-only scorer that shows the third-party route (test/) -->
+    <go2_frontier plugin="${prefix}/test/test_scorers.xml"/>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -1,0 +1,81 @@
+// One planning cycle of the frontier planner, ROS-free: inflate, Dijkstra from
+// the robot, extract frontiers, assign goals, compute and normalise features,
+// score with the active scorer, choose the goal, A* plan to it.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "go2_frontier/feature_computer.h"
+#include "go2_frontier/feature_normalizer.h"
+#include "go2_frontier/frontier_extractor.h"
+#include "go2_frontier/frontier_scorer.h"
+#include "go2_frontier/goal_selector.h"
+#include "go2_frontier/grid_planner.h"
+
+namespace go2_frontier {
+
+struct FrontierPlannerParams {
+  GridPlannerParams planner;
+  FrontierExtractorParams extractor;
+  FeatureComputerParams features;
+  NormalizerParams normalizer;
+  GoalSelectorParams selector;
+};
+
+struct FrontierCandidate {
+  FrontierCluster cluster;
+  FrontierFeatures features;
+  double score = 0.0;
+  bool blacklisted = false;
+};
+
+struct CycleInput {
+  const OccupancyGrid* map = nullptr;       // projected map (required)
+  const OccupancyGrid* coverage = nullptr;  // optional
+  const OccupancyGrid* terrain = nullptr;   // optional
+  std::vector<VictimCuePoint> cues;
+  Eigen::Vector2d robot_m = Eigen::Vector2d::Zero();
+  double now_s = 0.0;
+};
+
+struct CycleResult {
+  enum class Status { kGoalSelected, kNoFrontier, kRobotBlocked };
+  Status status = Status::kNoFrontier;
+  std::vector<FrontierCandidate> candidates;  // candidate id = index
+  int selected = -1;
+  bool goal_changed = false;
+  bool goal_timed_out = false;
+  std::vector<Eigen::Vector2d> plan_m;  // robot .. goal, cell centres
+  double plan_length_m = 0.0;
+  int clusters_found = 0;
+  int unreachable_dropped = 0;
+  int non_finite_features = 0;
+};
+
+class FrontierPlannerCore {
+ public:
+  // Throws std::invalid_argument on a bad parameter or a null scorer.
+  FrontierPlannerCore(const FrontierPlannerParams& params,
+                      std::shared_ptr<const FrontierScorer> scorer);
+
+  CycleResult runCycle(const CycleInput& input);
+  // A* from the robot to any point on the last map (return to start).
+  bool planTo(const Eigen::Vector2d& robot_m, const Eigen::Vector2d& goal_m,
+              std::vector<Eigen::Vector2d>& plan_m, double& length_m);
+
+  GoalSelector& selector() { return selector_; }
+  const GridPlanner& planner() const { return planner_; }
+
+ private:
+  FrontierPlannerParams params_;
+  std::shared_ptr<const FrontierScorer> scorer_;
+  GridPlanner planner_;
+  FrontierExtractor extractor_;
+  FeatureComputer features_;
+  FeatureNormalizer normalizer_;
+  GoalSelector selector_;
+};
+
+}  // namespace go2_frontier

@@ -1,0 +1,142 @@
+// bench_frontier: one full planning cycle (inflation + distance field, Dijkstra,
+// extraction, goals, features, normalisation, scoring, goal choice, A*) on an
+// S2-sized synthetic building (40 x 30 m at 0.1 m, deterministic), plus a
+// per-stage breakdown and, as the in-process baseline, D computed by one A* per
+// candidate instead of one Dijkstra. Writes $GO2_BENCH_DIR/frontier.json.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "go2_frontier/frontier_planner_core.h"
+#include "go2_frontier/situation_aware_scorer.h"
+#include "synthetic_building.h"
+
+using Clock = std::chrono::steady_clock;
+using go2_frontier::FrontierPlannerCore;
+
+namespace {
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+struct Stats {
+  double mean = 0, median = 0, p95 = 0;
+};
+
+Stats stats(std::vector<double> v) {
+  Stats s;
+  std::sort(v.begin(), v.end());
+  for (double x : v) {
+    s.mean += x / v.size();
+  }
+  s.median = v[v.size() / 2];
+  s.p95 = v[std::min(v.size() - 1, static_cast<size_t>(0.95 * v.size()))];
+  return s;
+}
+
+}  // namespace
+
+int main() {
+  const int kRuns = 50;
+  const go2_frontier::SyntheticScene scene =
+      go2_frontier::makeSyntheticBuilding(40.0, 30.0, 0.1, 42u, 0.5);
+  go2_frontier::FrontierPlannerParams params;  // the node's defaults
+  auto scorer = std::make_shared<go2_frontier::SituationAwareScorer>();
+  scorer->initialize("SituationAwareScorer", go2_frontier::ScorerParams("SituationAwareScorer"));
+  FrontierPlannerCore core(params, scorer);
+  go2_frontier::CycleInput in;
+  in.map = &scene.map;
+  in.coverage = &scene.coverage;
+  in.terrain = &scene.terrain;
+  in.cues = scene.cues;
+  in.robot_m = scene.robot_m;
+
+  std::vector<double> cycle;
+  go2_frontier::CycleResult last;
+  for (int i = 0; i < kRuns + 3; ++i) {
+    in.now_s = i;
+    const auto t0 = Clock::now();
+    last = core.runCycle(in);
+    const double ms = msSince(t0);
+    if (i >= 3) {
+      cycle.push_back(ms);
+    }
+  }
+  if (last.status != go2_frontier::CycleResult::Status::kGoalSelected) {
+    std::fprintf(stderr, "bench_frontier: the synthetic scene produced no goal\n");
+    return 1;
+  }
+
+  // Stage breakdown with the same components.
+  go2_frontier::GridPlanner planner(params.planner);
+  go2_frontier::FrontierExtractor extractor(params.extractor);
+  go2_frontier::FeatureComputer features(params.features);
+  std::vector<double> t_inflate, t_dijkstra, t_extract, t_goals, t_features, t_astar_each;
+  for (int i = 0; i < kRuns; ++i) {
+    auto t0 = Clock::now();
+    planner.setMap(scene.map);
+    t_inflate.push_back(msSince(t0));
+    t0 = Clock::now();
+    planner.computeDistancesFrom(scene.robot_m);
+    t_dijkstra.push_back(msSince(t0));
+    t0 = Clock::now();
+    auto clusters = extractor.extract(scene.map);
+    t_extract.push_back(msSince(t0));
+    t0 = Clock::now();
+    extractor.assignGoals(planner, scene.robot_m, clusters);
+    t_goals.push_back(msSince(t0));
+    t0 = Clock::now();
+    for (const auto& c : clusters) {
+      const auto path = planner.treePath(c.goal_cell);
+      features.compute(scene.map, &scene.coverage, &scene.terrain, planner.distanceField(),
+                       scene.cues, c, path, planner.distance_m(c.goal_cell));
+    }
+    t_features.push_back(msSince(t0));
+    if (i < 10) {  // baseline: D by one A* per candidate
+      t0 = Clock::now();
+      for (const auto& c : clusters) {
+        double len = 0.0;
+        planner.planAStar(planner.startCell(), c.goal_cell, &len);
+      }
+      t_astar_each.push_back(msSince(t0));
+    }
+  }
+
+  const Stats c = stats(cycle);
+  std::map<std::string, double> out;
+  out["cycle_ms"] = c.mean;
+  out["cycle_ms_median"] = c.median;
+  out["cycle_ms_p95"] = c.p95;
+  out["candidates"] = static_cast<double>(last.candidates.size());
+  out["map_cells"] = static_cast<double>(scene.map.size());
+  out["stage_inflate_edt_ms"] = stats(t_inflate).mean;
+  out["stage_dijkstra_ms"] = stats(t_dijkstra).mean;
+  out["stage_extract_ms"] = stats(t_extract).mean;
+  out["stage_goals_ms"] = stats(t_goals).mean;
+  out["stage_features_ms"] = stats(t_features).mean;
+  out["baseline_d_astar_per_candidate_ms"] = stats(t_astar_each).mean;
+  out["d_speedup_dijkstra_vs_astar_each"] =
+      stats(t_astar_each).mean / std::max(1e-9, stats(t_dijkstra).mean);
+
+  const char* env = std::getenv("GO2_BENCH_DIR");
+  const std::filesystem::path dir = env && *env ? env : "build/bench";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "frontier.json";
+  std::ofstream json(file);
+  json << "{\n";
+  for (const auto& kv : out) {
+    json << "  \"" << kv.first << "\": " << kv.second << ",\n";
+    std::printf("%-36s %10.3f\n", kv.first.c_str(), kv.second);
+  }
+  json << "  \"targets\": {\"cycle_ms\": \"<= 10\"}\n}\n";
+  std::printf("wrote %s\n", file.c_str());
+  return json ? 0 : 1;
+}

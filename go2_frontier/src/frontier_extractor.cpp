@@ -1,0 +1,288 @@
+#include "go2_frontier/frontier_extractor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace go2_frontier {
+
+namespace {
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
+void requireNonNegative(const char* name, double v) {
+  if (!std::isfinite(v) || v < 0.0) {
+    throw std::invalid_argument(std::string(name) + " must be finite and >= 0, got " +
+                                std::to_string(v));
+  }
+}
+}  // namespace
+
+FrontierExtractor::FrontierExtractor(const FrontierExtractorParams& params) : params_(params) {
+  requireNonNegative("min_frontier_size", params.min_frontier_size_m);
+  requireNonNegative("goal_search_radius_m", params.goal_search_radius_m);
+  requireNonNegative("min_goal_distance_m", params.min_goal_distance_m);
+  if (!std::isfinite(params.max_frontier_length_m) || params.max_frontier_length_m <= 0.0) {
+    throw std::invalid_argument("max_frontier_length_m must be finite and > 0, got " +
+                                std::to_string(params.max_frontier_length_m));
+  }
+  if (params.occupied_threshold < 1 || params.occupied_threshold > 100) {
+    throw std::invalid_argument("occupied_threshold must be in [1, 100], got " +
+                                std::to_string(params.occupied_threshold));
+  }
+}
+
+bool FrontierExtractor::isFree(const OccupancyGrid& map, int idx) const {
+  const int8_t v = map[idx];
+  return v >= 0 && v < params_.occupied_threshold;
+}
+
+bool FrontierExtractor::isFrontierCell(const OccupancyGrid& map, int x, int y) const {
+  if (!map.inBounds(x, y) || !isFree(map, map.index(x, y))) {
+    return false;
+  }
+  for (int k = 0; k < 4; ++k) {
+    const int nx = x + kDx[k];
+    const int ny = y + kDy[k];
+    if (!map.inBounds(nx, ny)) {
+      if (params_.outside_is_unknown) {
+        return true;
+      }
+      continue;
+    }
+    if (map.at(nx, ny) < 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<FrontierCluster> FrontierExtractor::extract(const OccupancyGrid& map) {
+  const int n = map.size();
+  if (static_cast<int>(label_.size()) != n) {
+    label_.assign(n, 0);
+    geo_.assign(n, 0);
+    band_.assign(n, 0);
+    search_.assign(n, 0);
+    stamp_ = 0;
+  }
+  // Stamps: label_ == frontier_stamp marks a frontier cell, == cluster_stamp a clustered one.
+  const int frontier_stamp = ++stamp_;
+  const int w = map.width();
+  const int h = map.height();
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (isFrontierCell(map, x, y)) {
+        label_[y * w + x] = frontier_stamp;
+      }
+    }
+  }
+  const int clustered_stamp = ++stamp_;
+  std::vector<FrontierCluster> clusters;
+  std::vector<int> cells;
+  std::deque<int> queue;
+  for (int idx = 0; idx < n; ++idx) {
+    if (label_[idx] != frontier_stamp) {
+      continue;
+    }
+    cells.clear();
+    label_[idx] = clustered_stamp;
+    queue.push_back(idx);
+    while (!queue.empty()) {
+      const int c = queue.front();
+      queue.pop_front();
+      cells.push_back(c);
+      const int x = c % w;
+      const int y = c / w;
+      for (int k = 0; k < 8; ++k) {
+        const int nx = x + kDx[k];
+        const int ny = y + kDy[k];
+        if (!map.inBounds(nx, ny)) {
+          continue;
+        }
+        const int ni = ny * w + nx;
+        if (label_[ni] == frontier_stamp) {
+          label_[ni] = clustered_stamp;
+          queue.push_back(ni);
+        }
+      }
+    }
+    if (cells.size() * map.resolution_m() + 1e-9 < params_.min_frontier_size_m) {
+      continue;
+    }
+    std::sort(cells.begin(), cells.end());
+    splitCluster(map, cells, clusters);
+  }
+  return clusters;
+}
+
+void FrontierExtractor::splitCluster(const OccupancyGrid& map, const std::vector<int>& cells,
+                                     std::vector<FrontierCluster>& out) {
+  auto emit = [&map, &out](std::vector<int> piece) {
+    FrontierCluster cluster;
+    cluster.centroid_m.setZero();
+    for (int c : piece) {
+      cluster.centroid_m += map.cellCenter(c);
+    }
+    cluster.centroid_m /= static_cast<double>(piece.size());
+    cluster.cells = std::move(piece);
+    out.push_back(std::move(cluster));
+  };
+  const double length_m = cells.size() * map.resolution_m();
+  if (length_m <= params_.max_frontier_length_m) {
+    emit(cells);
+    return;
+  }
+  const int w = map.width();
+  const int member = ++stamp_;  // band_ == member marks the cells of this cluster
+  for (int c : cells) {
+    band_[c] = member;
+  }
+  // Geodesic BFS inside the cluster; returns the farthest cell.
+  auto bfs = [&](int source) {
+    const int visited = ++stamp_;
+    std::deque<int> queue{source};
+    search_[source] = visited;
+    geo_[source] = 0;
+    int farthest = source;
+    while (!queue.empty()) {
+      const int c = queue.front();
+      queue.pop_front();
+      if (geo_[c] > geo_[farthest]) {
+        farthest = c;
+      }
+      for (int k = 0; k < 8; ++k) {
+        const int nx = c % w + kDx[k];
+        const int ny = c / w + kDy[k];
+        if (!map.inBounds(nx, ny)) {
+          continue;
+        }
+        const int ni = ny * w + nx;
+        if (band_[ni] == member && search_[ni] != visited) {
+          search_[ni] = visited;
+          geo_[ni] = geo_[c] + 1;
+          queue.push_back(ni);
+        }
+      }
+    }
+    return farthest;
+  };
+  const int end = bfs(cells.front());
+  const int other_end = bfs(end);  // geo_ now holds the distance from one end
+  const int max_geo = geo_[other_end];
+  const int pieces = static_cast<int>(std::ceil(length_m / params_.max_frontier_length_m));
+  // Band of each cell (offset so that band values never collide with stamps).
+  std::vector<int> band_of(cells.size());
+  for (size_t i = 0; i < cells.size(); ++i) {
+    band_of[i] = std::min(pieces - 1, geo_[cells[i]] * pieces / (max_geo + 1));
+  }
+  // Connected components of each band are the pieces.
+  const int base = ++stamp_;
+  stamp_ += pieces;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    band_[cells[i]] = base + band_of[i];
+  }
+  const int done = ++stamp_;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const int seed = cells[i];
+    if (search_[seed] == done) {
+      continue;
+    }
+    const int b = band_[seed];
+    std::vector<int> piece;
+    std::deque<int> queue{seed};
+    search_[seed] = done;
+    while (!queue.empty()) {
+      const int c = queue.front();
+      queue.pop_front();
+      piece.push_back(c);
+      for (int k = 0; k < 8; ++k) {
+        const int nx = c % w + kDx[k];
+        const int ny = c / w + kDy[k];
+        if (!map.inBounds(nx, ny)) {
+          continue;
+        }
+        const int ni = ny * w + nx;
+        if (band_[ni] == b && search_[ni] != done) {
+          search_[ni] = done;
+          queue.push_back(ni);
+        }
+      }
+    }
+    std::sort(piece.begin(), piece.end());
+    emit(std::move(piece));
+  }
+}
+
+int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vector2d& robot_m,
+                                   std::vector<FrontierCluster>& clusters) {
+  const OccupancyGrid& map = planner.map();
+  if (static_cast<int>(search_.size()) != map.size()) {
+    label_.assign(map.size(), 0);
+    geo_.assign(map.size(), 0);
+    band_.assign(map.size(), 0);
+    search_.assign(map.size(), 0);
+    stamp_ = 0;
+  }
+  const int w = map.width();
+  const int max_steps =
+      static_cast<int>(std::floor(params_.goal_search_radius_m / map.resolution_m()));
+  const double min_d2 = params_.min_goal_distance_m * params_.min_goal_distance_m;
+  int removed = 0;
+  std::vector<FrontierCluster> kept;
+  kept.reserve(clusters.size());
+  std::deque<int> queue;
+  for (FrontierCluster& cluster : clusters) {
+    const int visited = ++stamp_;
+    queue.clear();
+    for (int c : cluster.cells) {
+      search_[c] = visited;
+      geo_[c] = 0;
+      queue.push_back(c);
+    }
+    int best = -1;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    while (!queue.empty()) {
+      const int c = queue.front();
+      queue.pop_front();
+      const Eigen::Vector2d p = map.cellCenter(c);
+      if (std::isfinite(planner.distance_m(c)) && (p - robot_m).squaredNorm() >= min_d2) {
+        const double d2 = (p - cluster.centroid_m).squaredNorm();
+        if (d2 < best_d2 || (d2 == best_d2 && c < best)) {
+          best_d2 = d2;
+          best = c;
+        }
+      }
+      if (geo_[c] >= max_steps) {
+        continue;
+      }
+      for (int k = 0; k < 8; ++k) {
+        const int nx = c % w + kDx[k];
+        const int ny = c / w + kDy[k];
+        if (!map.inBounds(nx, ny)) {
+          continue;
+        }
+        const int ni = ny * w + nx;
+        if (search_[ni] != visited && isFree(map, ni)) {
+          search_[ni] = visited;
+          geo_[ni] = geo_[c] + 1;
+          queue.push_back(ni);
+        }
+      }
+    }
+    if (best < 0) {
+      ++removed;
+      continue;
+    }
+    cluster.goal_cell = best;
+    cluster.goal_m = map.cellCenter(best);
+    kept.push_back(std::move(cluster));
+  }
+  clusters = std::move(kept);
+  return removed;
+}
+
+}  // namespace go2_frontier

@@ -1,0 +1,119 @@
+#include "go2_frontier/frontier_planner_core.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace go2_frontier {
+
+namespace {
+FeatureComputerParams withPlanner(FeatureComputerParams f, const GridPlannerParams& p) {
+  f.robot_radius_m = p.robot_radius_m;
+  f.occupied_threshold = p.occupied_threshold;
+  return f;
+}
+FrontierExtractorParams withPlanner(FrontierExtractorParams e, const GridPlannerParams& p) {
+  e.occupied_threshold = p.occupied_threshold;
+  return e;
+}
+}  // namespace
+
+FrontierPlannerCore::FrontierPlannerCore(const FrontierPlannerParams& params,
+                                         std::shared_ptr<const FrontierScorer> scorer)
+    : params_(params),
+      scorer_(std::move(scorer)),
+      planner_(params.planner),
+      extractor_(withPlanner(params.extractor, params.planner)),
+      features_(withPlanner(params.features, params.planner)),
+      normalizer_(params.normalizer),
+      selector_(params.selector) {
+  if (!scorer_) {
+    throw std::invalid_argument("FrontierPlannerCore: scorer is null");
+  }
+}
+
+CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
+  CycleResult result;
+  if (!in.map || in.map->empty()) {
+    throw std::invalid_argument("FrontierPlannerCore::runCycle: no projected map");
+  }
+  const OccupancyGrid& map = *in.map;
+  planner_.setMap(map);
+  if (!planner_.computeDistancesFrom(in.robot_m)) {
+    result.status = CycleResult::Status::kRobotBlocked;
+    return result;
+  }
+  std::vector<FrontierCluster> clusters = extractor_.extract(map);
+  result.clusters_found = static_cast<int>(clusters.size());
+  result.unreachable_dropped = extractor_.assignGoals(planner_, in.robot_m, clusters);
+
+  std::vector<FrontierFeatures> features;
+  features.reserve(clusters.size());
+  for (const FrontierCluster& c : clusters) {
+    const std::vector<int> path = planner_.treePath(c.goal_cell);
+    features.push_back(features_.compute(map, in.coverage, in.terrain, planner_.distanceField(),
+                                         in.cues, c, path, planner_.distance_m(c.goal_cell)));
+  }
+  result.non_finite_features = normalizer_.normalize(features);
+
+  ScoringContext context;
+  context.candidate_count = clusters.size();
+  context.resolution_m = map.resolution_m();
+  context.robot_m = in.robot_m;
+  std::vector<GoalCandidate> goals(clusters.size());
+  result.candidates.resize(clusters.size());
+  for (size_t i = 0; i < clusters.size(); ++i) {
+    FrontierCandidate& cand = result.candidates[i];
+    cand.cluster = std::move(clusters[i]);
+    cand.features = features[i];
+    cand.score = scorer_->score(cand.features, context);
+    if (!std::isfinite(cand.score)) {
+      ++result.non_finite_features;
+      cand.score = -std::numeric_limits<double>::infinity();
+    }
+    goals[i].goal_m = cand.cluster.goal_m;
+    goals[i].score = cand.score;
+  }
+  const GoalSelection sel = selector_.select(goals, in.robot_m, in.now_s);
+  for (size_t i = 0; i < goals.size(); ++i) {
+    result.candidates[i].blacklisted = goals[i].blacklisted;
+  }
+  result.goal_changed = sel.changed;
+  result.goal_timed_out = sel.timed_out;
+  if (sel.index < 0) {
+    result.status = CycleResult::Status::kNoFrontier;
+    return result;
+  }
+  result.selected = sel.index;
+  result.status = CycleResult::Status::kGoalSelected;
+  const std::vector<int> cells = planner_.planAStar(
+      planner_.startCell(), result.candidates[static_cast<size_t>(sel.index)].cluster.goal_cell,
+      &result.plan_length_m);
+  result.plan_m.reserve(cells.size());
+  for (int c : cells) {
+    result.plan_m.push_back(map.cellCenter(c));
+  }
+  return result;
+}
+
+bool FrontierPlannerCore::planTo(const Eigen::Vector2d& robot_m, const Eigen::Vector2d& goal_m,
+                                 std::vector<Eigen::Vector2d>& plan_m, double& length_m) {
+  plan_m.clear();
+  length_m = 0.0;
+  if (!planner_.hasMap() || !planner_.computeDistancesFrom(robot_m)) {
+    return false;
+  }
+  int gx = 0;
+  int gy = 0;
+  if (!planner_.map().worldToCell(goal_m, gx, gy)) {
+    return false;
+  }
+  const std::vector<int> cells =
+      planner_.planAStar(planner_.startCell(), planner_.map().index(gx, gy), &length_m);
+  for (int c : cells) {
+    plan_m.push_back(planner_.map().cellCenter(c));
+  }
+  return !cells.empty();
+}
+
+}  // namespace go2_frontier

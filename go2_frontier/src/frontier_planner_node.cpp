@@ -1,0 +1,16 @@
+// frontier_planner_node: the same FrontierPlannerRos as the nodelet, in its own process.
+#include <ros/ros.h>
+
+#include "frontier_planner_ros.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "frontier_planner");
+  try {
+    go2_frontier::FrontierPlannerRos planner(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("frontier_planner: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,225 @@
+#include "go2_frontier/grid_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace go2_frontier {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kSqrt2 = 1.4142135623730951;
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
+using QueueItem = std::pair<double, int>;
+using MinQueue = std::priority_queue<QueueItem, std::vector<QueueItem>, std::greater<QueueItem>>;
+}  // namespace
+
+GridPlanner::GridPlanner(const GridPlannerParams& params) : params_(params) {
+  if (!std::isfinite(params.robot_radius_m) || params.robot_radius_m < 0.0) {
+    throw std::invalid_argument("robot_radius_m must be finite and >= 0, got " +
+                                std::to_string(params.robot_radius_m));
+  }
+  if (params.occupied_threshold < 1 || params.occupied_threshold > 100) {
+    throw std::invalid_argument("occupied_threshold must be in [1, 100], got " +
+                                std::to_string(params.occupied_threshold));
+  }
+  if (!std::isfinite(params.start_search_radius_m) || params.start_search_radius_m < 0.0) {
+    throw std::invalid_argument("start_search_radius_m must be finite and >= 0, got " +
+                                std::to_string(params.start_search_radius_m));
+  }
+}
+
+void GridPlanner::setMap(const OccupancyGrid& map) {
+  map_ = &map;
+  distance_field_.compute(map, params_.occupied_threshold);
+  traversable_.assign(map.size(), 0);
+  const float radius = static_cast<float>(params_.robot_radius_m);
+  for (int i = 0; i < map.size(); ++i) {
+    const int8_t v = map[i];
+    const bool free = v >= 0 && v < params_.occupied_threshold;
+    const bool unknown_ok = params_.allow_unknown && v < 0;
+    // Strictly greater: a cell at exactly robot_radius from an obstacle would touch it.
+    traversable_[i] = (free || unknown_ok) && distance_field_.distance_m(i) > radius;
+  }
+  dist_cells_.assign(map.size(), kInf);
+  parent_.assign(map.size(), -1);
+  start_cell_ = -1;
+}
+
+int GridPlanner::nearestTraversable(const Eigen::Vector2d& p_m) const {
+  int x0 = 0;
+  int y0 = 0;
+  if (!map_->worldToCell(p_m, x0, y0)) {
+    return -1;
+  }
+  if (traversable(map_->index(x0, y0))) {
+    return map_->index(x0, y0);
+  }
+  const int r = static_cast<int>(std::ceil(params_.start_search_radius_m / map_->resolution_m()));
+  int best = -1;
+  double best_d2 = kInf;
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const int x = x0 + dx;
+      const int y = y0 + dy;
+      if (!map_->inBounds(x, y) || !traversable(map_->index(x, y))) {
+        continue;
+      }
+      const double d2 = (map_->cellCenter(x, y) - p_m).squaredNorm();
+      if (d2 < best_d2 && d2 <= params_.start_search_radius_m * params_.start_search_radius_m) {
+        best_d2 = d2;
+        best = map_->index(x, y);
+      }
+    }
+  }
+  return best;
+}
+
+bool GridPlanner::computeDistancesFrom(const Eigen::Vector2d& robot_m) {
+  std::fill(dist_cells_.begin(), dist_cells_.end(), kInf);
+  std::fill(parent_.begin(), parent_.end(), -1);
+  start_cell_ = map_ ? nearestTraversable(robot_m) : -1;
+  if (start_cell_ < 0) {
+    return false;
+  }
+  start_offset_m_ = (map_->cellCenter(start_cell_) - robot_m).norm();
+  const int w = map_->width();
+  MinQueue open;
+  dist_cells_[start_cell_] = 0.0;
+  open.emplace(0.0, start_cell_);
+  while (!open.empty()) {
+    const auto [d, idx] = open.top();
+    open.pop();
+    if (d > dist_cells_[idx]) {
+      continue;
+    }
+    const int x = idx % w;
+    const int y = idx / w;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k];
+      const int ny = y + kDy[k];
+      if (!map_->inBounds(nx, ny)) {
+        continue;
+      }
+      const int nidx = ny * w + nx;
+      if (!traversable_[nidx]) {
+        continue;
+      }
+      if (k >= 4 && (!traversable_[y * w + nx] || !traversable_[ny * w + x])) {
+        continue;  // no corner cutting
+      }
+      const double nd = d + (k >= 4 ? kSqrt2 : 1.0);
+      if (nd < dist_cells_[nidx]) {
+        dist_cells_[nidx] = nd;
+        parent_[nidx] = idx;
+        open.emplace(nd, nidx);
+      }
+    }
+  }
+  return true;
+}
+
+double GridPlanner::distance_m(int idx) const {
+  if (idx < 0 || idx >= static_cast<int>(dist_cells_.size()) || !std::isfinite(dist_cells_[idx])) {
+    return kInf;
+  }
+  return dist_cells_[idx] * map_->resolution_m() + start_offset_m_;
+}
+
+std::vector<int> GridPlanner::treePath(int idx) const {
+  std::vector<int> path;
+  if (!std::isfinite(distance_m(idx))) {
+    return path;
+  }
+  for (int c = idx; c >= 0; c = parent_[c]) {
+    path.push_back(c);
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+std::vector<int> GridPlanner::planAStar(int start_idx, int goal_idx, double* length_m) const {
+  std::vector<int> path;
+  if (length_m) {
+    *length_m = kInf;
+  }
+  if (!map_ || start_idx < 0 || goal_idx < 0 || start_idx >= map_->size() ||
+      goal_idx >= map_->size() || !traversable(start_idx) || !traversable(goal_idx)) {
+    return path;
+  }
+  const int w = map_->width();
+  const int gx = goal_idx % w;
+  const int gy = goal_idx / w;
+  auto heuristic = [gx, gy, w](int idx) {  // octile distance in cells
+    const double dx = std::abs(idx % w - gx);
+    const double dy = std::abs(idx / w - gy);
+    return std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy);
+  };
+  std::vector<double> g(map_->size(), kInf);
+  std::vector<int> parent(map_->size(), -1);
+  std::vector<uint8_t> closed(map_->size(), 0);
+  MinQueue open;
+  g[start_idx] = 0.0;
+  open.emplace(heuristic(start_idx), start_idx);
+  while (!open.empty()) {
+    const int idx = open.top().second;
+    open.pop();
+    if (closed[idx]) {
+      continue;
+    }
+    closed[idx] = 1;
+    if (idx == goal_idx) {
+      break;
+    }
+    const int x = idx % w;
+    const int y = idx / w;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k];
+      const int ny = y + kDy[k];
+      if (!map_->inBounds(nx, ny)) {
+        continue;
+      }
+      const int nidx = ny * w + nx;
+      if (!traversable_[nidx] || closed[nidx]) {
+        continue;
+      }
+      if (k >= 4 && (!traversable_[y * w + nx] || !traversable_[ny * w + x])) {
+        continue;
+      }
+      const double ng = g[idx] + (k >= 4 ? kSqrt2 : 1.0);
+      if (ng < g[nidx]) {
+        g[nidx] = ng;
+        parent[nidx] = idx;
+        open.emplace(ng + heuristic(nidx), nidx);
+      }
+    }
+  }
+  if (!std::isfinite(g[goal_idx])) {
+    return path;
+  }
+  for (int c = goal_idx; c >= 0; c = parent[c]) {
+    path.push_back(c);
+  }
+  std::reverse(path.begin(), path.end());
+  if (length_m) {
+    *length_m = g[goal_idx] * map_->resolution_m();
+  }
+  return path;
+}
+
+double GridPlanner::pathLength_m(const std::vector<int>& cells) const {
+  double len = 0.0;
+  for (size_t i = 1; i < cells.size(); ++i) {
+    len += (map_->cellCenter(cells[i]) - map_->cellCenter(cells[i - 1])).norm();
+  }
+  return len;
+}
+
+}  // namespace go2_frontier

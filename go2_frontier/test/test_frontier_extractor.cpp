@@ -1,0 +1,161 @@
+// FrontierExtractor: frontier cells, clustering, size filter, splitting, goals.
+#include <go2_frontier/frontier_extractor.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "test_scenes.h"
+
+using go2_frontier::FrontierCluster;
+using go2_frontier::FrontierExtractor;
+using go2_frontier::FrontierExtractorParams;
+using go2_frontier::GridPlanner;
+using go2_frontier::GridPlannerParams;
+using go2_frontier::OccupancyGrid;
+
+namespace {
+OccupancyGrid halfKnown() {  // free for x < 2 m, unknown beyond; 4 x 2 m, no outside frontier
+  OccupancyGrid map(40, 20, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
+  map.fillBox({0.0, 0.0}, {2.0, 2.0}, 0);
+  return map;
+}
+FrontierExtractorParams insideOnly() {
+  FrontierExtractorParams p;
+  p.outside_is_unknown = false;
+  p.max_frontier_length_m = 10.0;
+  return p;
+}
+}  // namespace
+
+TEST(FrontierExtractor, FreeCellsWithUnknown4NeighbourFormOneCluster) {
+  const OccupancyGrid map = halfKnown();
+  FrontierExtractor ex(insideOnly());
+  const auto clusters = ex.extract(map);
+  ASSERT_EQ(clusters.size(), 1u);
+  EXPECT_EQ(clusters[0].cells.size(), 20u);  // column x = 19, every row
+  for (int c : clusters[0].cells) {
+    EXPECT_EQ(map.cellX(c), 19);
+    EXPECT_TRUE(ex.isFrontierCell(map, map.cellX(c), map.cellY(c)));
+  }
+  EXPECT_NEAR(clusters[0].centroid_m.x(), 1.95, 1e-9);
+  EXPECT_NEAR(clusters[0].centroid_m.y(), 1.0, 1e-9);
+}
+
+TEST(FrontierExtractor, DiagonalOnlyNeighboursAreOneCluster8Connected) {
+  OccupancyGrid map(20, 20, 0.1, Eigen::Vector2d::Zero(), 100);
+  for (int i = 2; i < 12; ++i) {  // diagonal of free cells, each with unknown above
+    map.at(i, i) = 0;
+    map.at(i, i + 1) = OccupancyGrid::kUnknown;
+  }
+  FrontierExtractorParams p = insideOnly();
+  p.min_frontier_size_m = 0.0;
+  FrontierExtractor ex(p);
+  const auto clusters = ex.extract(map);
+  ASSERT_EQ(clusters.size(), 1u);
+  EXPECT_EQ(clusters[0].cells.size(), 10u);
+}
+
+TEST(FrontierExtractor, MinFrontierSizeInMetresDropsSmallClusters) {
+  OccupancyGrid map(40, 40, 0.1, Eigen::Vector2d::Zero(), 0);
+  map.at(20, 20) = OccupancyGrid::kUnknown;  // one unknown cell: 4 frontier cells = 0.4 m
+  FrontierExtractorParams p = insideOnly();
+  p.min_frontier_size_m = 0.5;
+  EXPECT_TRUE(FrontierExtractor(p).extract(map).empty());
+  p.min_frontier_size_m = 0.4;
+  const auto clusters = FrontierExtractor(p).extract(map);
+  ASSERT_EQ(clusters.size(), 1u);
+  EXPECT_EQ(clusters[0].cells.size(), 4u);
+}
+
+TEST(FrontierExtractor, OutsideOfTheGridCountsAsUnknown) {
+  OccupancyGrid map(30, 30, 0.1, Eigen::Vector2d::Zero(), 0);
+  FrontierExtractorParams p;
+  p.max_frontier_length_m = 100.0;
+  const auto clusters = FrontierExtractor(p).extract(map);
+  ASSERT_EQ(clusters.size(), 1u);  // the border ring
+  EXPECT_EQ(clusters[0].cells.size(), 4u * 29u);
+  EXPECT_TRUE(FrontierExtractor(insideOnly()).extract(map).empty());
+}
+
+TEST(FrontierExtractor, LongClustersAreSplitIntoNearEqualDisjointPieces) {
+  OccupancyGrid map(100, 20, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
+  map.fillBox({0.0, 0.0}, {10.0, 1.0}, 0);  // frontier along y = 1 m, 10 m long
+  FrontierExtractorParams p;
+  p.outside_is_unknown = false;
+  p.max_frontier_length_m = 3.0;
+  const auto clusters = FrontierExtractor(p).extract(map);
+  ASSERT_EQ(clusters.size(), 4u);  // ceil(10 / 3)
+  std::set<int> all;
+  for (const FrontierCluster& c : clusters) {
+    EXPECT_LE(c.cells.size() * 0.1, 3.0 + 1e-9);
+    EXPECT_GE(c.cells.size() * 0.1, 2.0);
+    for (int cell : c.cells) {
+      EXPECT_TRUE(all.insert(cell).second) << "cell in two pieces";
+    }
+  }
+  EXPECT_EQ(all.size(), 100u);
+}
+
+TEST(FrontierExtractor, GoalsAreReachableClearAndNotAtTheRobot) {
+  const OccupancyGrid map = go2_frontier_test::behindWallMap();
+  GridPlannerParams gp;
+  gp.robot_radius_m = 0.2;
+  GridPlanner planner(gp);
+  planner.setMap(map);
+  const Eigen::Vector2d robot(2.0, 5.0);
+  ASSERT_TRUE(planner.computeDistancesFrom(robot));
+  FrontierExtractor ex(FrontierExtractorParams{});
+  auto clusters = ex.extract(map);
+  ASSERT_FALSE(clusters.empty());
+  const int removed = ex.assignGoals(planner, robot, clusters);
+  EXPECT_EQ(removed, 0);
+  for (const FrontierCluster& c : clusters) {
+    ASSERT_GE(c.goal_cell, 0);
+    EXPECT_GE(map[c.goal_cell], 0);
+    EXPECT_LT(map[c.goal_cell], 50) << "goal in an obstacle";
+    EXPECT_TRUE(planner.traversable(c.goal_cell));
+    EXPECT_TRUE(std::isfinite(planner.distance_m(c.goal_cell)));
+    EXPECT_GT(planner.distanceField().distance_m(c.goal_cell), 0.2f);
+    EXPECT_GE((c.goal_m - robot).norm(), 0.5);
+  }
+}
+
+TEST(FrontierExtractor, FrontierAtTheRobotOrUnreachableIsDropped) {
+  // Free room around the robot; an unknown cell right next to the robot, and a
+  // separate walled pocket with a frontier the robot cannot reach.
+  OccupancyGrid map(60, 60, 0.1, Eigen::Vector2d::Zero(), 100);
+  map.fillBox({0.5, 0.5}, {2.5, 2.5}, 0);
+  map.fillBox({1.41, 1.41}, {1.79, 1.79}, OccupancyGrid::kUnknown);  // hole at the robot
+  map.fillBox({4.0, 4.0}, {5.0, 5.0}, 0);
+  map.fillBox({4.41, 4.41}, {4.59, 4.59}, OccupancyGrid::kUnknown);
+  GridPlannerParams gp;
+  gp.robot_radius_m = 0.1;
+  GridPlanner planner(gp);
+  planner.setMap(map);
+  const Eigen::Vector2d robot(1.3, 1.3);
+  ASSERT_TRUE(planner.computeDistancesFrom(robot));
+  FrontierExtractorParams p;
+  p.min_frontier_size_m = 0.0;
+  p.min_goal_distance_m = 1.0;
+  p.goal_search_radius_m = 0.0;  // goals only on the cluster itself
+  FrontierExtractor ex(p);
+  auto clusters = ex.extract(map);
+  ASSERT_EQ(clusters.size(), 2u);
+  EXPECT_EQ(ex.assignGoals(planner, robot, clusters), 2);
+  EXPECT_TRUE(clusters.empty());
+}
+
+TEST(FrontierExtractor, RejectsBadParameters) {
+  FrontierExtractorParams p;
+  p.min_frontier_size_m = -1.0;
+  try {
+    FrontierExtractor ex(p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("min_frontier_size"), std::string::npos);
+  }
+  p = FrontierExtractorParams{};
+  p.max_frontier_length_m = 0.0;
+  EXPECT_THROW(FrontierExtractor{p}, std::invalid_argument);
+}

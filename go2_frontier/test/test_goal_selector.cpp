@@ -1,0 +1,121 @@
+// GoalSelector: hysteresis, blacklist (aborted yes, preempted no), progress timeout.
+#include <go2_frontier/goal_selector.h>
+#include <gtest/gtest.h>
+
+using go2_frontier::GoalCandidate;
+using go2_frontier::GoalSelector;
+using go2_frontier::GoalSelectorParams;
+
+namespace {
+std::vector<GoalCandidate> two(double score_a, double score_b) {
+  std::vector<GoalCandidate> c(2);
+  c[0].goal_m = {0.0, 5.0};
+  c[0].score = score_a;
+  c[1].goal_m = {5.0, 0.0};
+  c[1].score = score_b;
+  return c;
+}
+const Eigen::Vector2d kRobot(0.0, 0.0);
+}  // namespace
+
+TEST(GoalSelector, PicksTheArgmaxTiesToTheLowestIndex) {
+  GoalSelector s;
+  auto c = two(1.0, 2.0);
+  EXPECT_EQ(s.select(c, kRobot, 0.0).index, 1);
+  GoalSelector t;
+  auto d = two(1.0, 1.0);
+  EXPECT_EQ(t.select(d, kRobot, 0.0).index, 0);
+}
+
+TEST(GoalSelector, HysteresisKeepsTheGoalUnlessClearlyBetter) {
+  GoalSelectorParams p;
+  p.hysteresis_abs = 0.05;
+  p.hysteresis_rel = 0.1;
+  GoalSelector s(p);
+  auto c = two(1.0, 0.5);
+  auto sel = s.select(c, kRobot, 0.0);
+  ASSERT_EQ(sel.index, 0);
+  EXPECT_TRUE(sel.changed);
+  c = two(1.0, 1.08);  // better, but within max(0.05, 0.1 * 1.0)
+  sel = s.select(c, kRobot, 1.0);
+  EXPECT_EQ(sel.index, 0);
+  EXPECT_FALSE(sel.changed);
+  c = two(1.0, 1.2);  // clearly better
+  sel = s.select(c, kRobot, 2.0);
+  EXPECT_EQ(sel.index, 1);
+  EXPECT_TRUE(sel.changed);
+}
+
+TEST(GoalSelector, FollowsADriftingGoalAndSwitchesWhenItsFrontierIsGone) {
+  GoalSelector s;
+  auto c = two(1.0, 0.5);
+  ASSERT_EQ(s.select(c, kRobot, 0.0).index, 0);
+  c[0].goal_m = {0.3, 5.2};  // same frontier, goal moved a little
+  c[1].score = 1.05;
+  auto sel = s.select(c, kRobot, 1.0);
+  EXPECT_EQ(sel.index, 0);
+  EXPECT_NEAR(s.goal_m().x(), 0.3, 1e-12);
+  std::vector<GoalCandidate> only_b(1, c[1]);  // the current frontier was explored
+  sel = s.select(only_b, kRobot, 2.0);
+  EXPECT_EQ(sel.index, 0);
+  EXPECT_TRUE(sel.changed);
+  EXPECT_NEAR(s.goal_m().x(), 5.0, 1e-12);
+}
+
+TEST(GoalSelector, AbortedGoalsAreBlacklistedPreemptedAreNot) {
+  GoalSelector s;
+  auto c = two(2.0, 1.0);
+  ASSERT_EQ(s.select(c, kRobot, 0.0).index, 0);
+  s.reportPreempted();
+  auto sel = s.select(c, kRobot, 1.0);
+  EXPECT_EQ(sel.index, 0);
+  EXPECT_FALSE(c[0].blacklisted);
+  s.reportAborted();
+  sel = s.select(c, kRobot, 2.0);
+  EXPECT_EQ(sel.index, 1);
+  EXPECT_TRUE(c[0].blacklisted);
+  EXPECT_FALSE(c[1].blacklisted);
+  // A candidate near (within blacklist_radius_m) the aborted goal is blacklisted too.
+  c[0].goal_m += Eigen::Vector2d(0.3, 0.0);
+  s.select(c, kRobot, 3.0);
+  EXPECT_TRUE(c[0].blacklisted);
+  s.reportAborted();
+  sel = s.select(c, kRobot, 4.0);
+  EXPECT_EQ(sel.index, -1);  // nothing left
+  EXPECT_TRUE(c[0].blacklisted && c[1].blacklisted);
+}
+
+TEST(GoalSelector, ReachedGoalIsForgottenWithoutHysteresis) {
+  GoalSelector s;
+  auto c = two(1.0, 0.5);
+  ASSERT_EQ(s.select(c, kRobot, 0.0).index, 0);
+  s.reportReached();
+  EXPECT_FALSE(s.hasGoal());
+  c = two(1.0, 1.01);  // within the margin, but there is no current goal any more
+  EXPECT_EQ(s.select(c, kRobot, 1.0).index, 1);
+}
+
+TEST(GoalSelector, ProgressTimeoutBlacklistsAStuckGoal) {
+  GoalSelectorParams p;
+  p.progress_timeout_s = 10.0;
+  p.progress_min_m = 0.2;
+  GoalSelector s(p);
+  auto c = two(2.0, 1.0);
+  ASSERT_EQ(s.select(c, kRobot, 0.0).index, 0);  // goal 5 m away
+  // Moving towards it resets the timer.
+  auto sel = s.select(c, {0.0, 1.0}, 8.0);
+  EXPECT_EQ(sel.index, 0);
+  sel = s.select(c, {0.0, 1.05}, 17.0);  // 9 s since the last progress
+  EXPECT_EQ(sel.index, 0);
+  EXPECT_FALSE(sel.timed_out);
+  sel = s.select(c, {0.0, 1.05}, 18.5);  // 10.5 s without progress
+  EXPECT_TRUE(sel.timed_out);
+  EXPECT_EQ(sel.index, 1);
+  EXPECT_TRUE(c[0].blacklisted);
+}
+
+TEST(GoalSelector, RejectsBadParameters) {
+  GoalSelectorParams p;
+  p.hysteresis_abs = -1.0;
+  EXPECT_THROW(GoalSelector{p}, std::invalid_argument);
+}
