@@ -158,6 +158,27 @@ int main() {
   out["camera_ms_per_frame"] = 1e3 * t_cam / poses.size();
   out["camera_mrays_per_s"] =
       static_cast<double>(poses.size()) * frame.width * frame.height / t_cam / 1e6;
+  for (const auto& [mode, label] : modes) {
+    RayCasterOptions opt;
+    opt.embree_tile_mode = mode;
+    EmbreeRayCaster embree(world, opt);
+    const double t = bestOf(3, [&] { render_all(embree, poses.size()); });
+    out[std::string("camera_ms_per_frame_embree_") + label] = 1e3 * t / poses.size();
+  }
+  {
+    CameraConfig cfg2;
+    cfg2.render_threads = 2;
+    CameraModel camera2(cfg2, world);
+    const double t2 = bestOf(3, [&] {
+      for (const auto& pose : poses) {
+        Eigen::Isometry3d T = pose;
+        T.translation().z() = 0.35;
+        T.linear() = T.linear() * CameraModel::linkToOptical();
+        camera2.render(*caster, T, frame);
+      }
+    });
+    out["camera_ms_per_frame_2threads"] = 1e3 * t2 / poses.size();
+  }
   const double t_cam_bullet = bestOf(1, [&] { render_all(*bullet, 4); });
   out["camera_ms_per_frame_bullet"] = 1e3 * t_cam_bullet / 4;
 

@@ -102,7 +102,7 @@ std::string BulletRayCaster::name() const {
 }
 
 void BulletRayCaster::cast(const std::vector<Ray>& rays, float min_range_m, float max_range_m,
-                           std::vector<RayHit>& hits) const {
+                           std::vector<RayHit>& hits, RayPattern /*pattern*/) const {
   hits.resize(rays.size());
   for (std::size_t i = 0; i < rays.size(); ++i) {
     const Ray& r = rays[i];

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace go2_sim_bullet {
 
@@ -20,6 +21,7 @@ void CameraConfig::validate(const std::string& ns) const {
   requireInRange(ns + "background/r", background.r, 0, 1);
   requireInRange(ns + "background/g", background.g, 0, 1);
   requireInRange(ns + "background/b", background.b, 0, 1);
+  requireInRange(ns + "render_threads", render_threads, 1, 2);
 }
 
 Eigen::Matrix3d CameraModel::linkToOptical() {
@@ -60,18 +62,39 @@ CameraModel::CameraModel(const CameraConfig& config, const World& world) : confi
   // Cast far enough for the colour range and for the depth range in the corners.
   cast_range_m_ = std::max(static_cast<float>(config_.color_max_range_m),
                            static_cast<float>(config_.max_depth_m) / min_z);
-  rays_.resize(directions_.size());
+  // Split on a tile boundary (64 rays) so each thread keeps whole coherent tiles.
+  const std::size_t n = directions_.size(),
+                    threads = static_cast<std::size_t>(config_.render_threads);
+  const std::size_t tiles = (n + 63) / 64;
+  for (std::size_t t = 0; t <= threads; ++t) {
+    chunk_begin_.push_back(std::min(n, 64 * ((tiles * t) / threads)));
+  }
+  rays_.resize(threads);
+  hits_.resize(threads);
+  for (std::size_t t = 0; t < threads; ++t)
+    rays_[t].resize(chunk_begin_[t + 1] - chunk_begin_[t]);
 }
 
 void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map_optical,
                          CameraFrame& out) const {
   const Eigen::Matrix3f rot = T_map_optical.rotation().cast<float>();
   const Eigen::Vector3f origin = T_map_optical.translation().cast<float>();
-  for (std::size_t i = 0; i < directions_.size(); ++i) {
-    rays_[i].origin_m = origin;
-    rays_[i].direction = rot * directions_[i];
+  auto cast_chunk = [&](std::size_t t) {
+    std::vector<Ray>& rays = rays_[t];
+    for (std::size_t k = 0; k < rays.size(); ++k) {
+      rays[k].origin_m = origin;
+      rays[k].direction = rot * directions_[chunk_begin_[t] + k];
+    }
+    caster.cast(rays, 0.f, cast_range_m_, hits_[t], RayPattern::Tiles);
+  };
+  if (rays_.size() == 1 || !caster.threadSafe()) {
+    for (std::size_t t = 0; t < rays_.size(); ++t)
+      cast_chunk(t);
+  } else {
+    std::thread second(cast_chunk, 1);
+    cast_chunk(0);
+    second.join();
   }
-  caster.cast(rays_, 0.f, cast_range_m_, hits_);
 
   const std::size_t n = static_cast<std::size_t>(config_.width) * config_.height;
   out.width = config_.width;
@@ -87,8 +110,11 @@ void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map
   auto to_byte = [](float c) {
     return static_cast<std::uint8_t>(std::lround(255.f * std::clamp(c, 0.f, 1.f)));
   };
-  for (std::size_t i = 0; i < directions_.size(); ++i) {
-    const RayHit& h = hits_[i];
+  for (std::size_t i = 0, t = 0; i < directions_.size(); ++i) {
+    while (i >= chunk_begin_[t + 1])
+      ++t;
+    const RayHit& h = hits_[t][i - chunk_begin_[t]];
+    const Ray& ray = rays_[t][i - chunk_begin_[t]];
     const std::uint32_t p = pixel_[i];
     Rgb c = config_.background;
     float depth = inf;
@@ -104,7 +130,7 @@ void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map
         object = h.object_index;
         const Rgb& albedo = h.object_index >= 0 ? colours_[static_cast<std::size_t>(h.object_index)]
                                                 : ground_colour_;
-        const float shade = ambient + (1.f - ambient) * std::abs(h.normal.dot(rays_[i].direction));
+        const float shade = ambient + (1.f - ambient) * std::abs(h.normal.dot(ray.direction));
         c = Rgb{albedo.r * shade, albedo.g * shade, albedo.b * shade};
       }
     }

@@ -36,6 +36,7 @@ struct EmbreeRayCaster::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   EmbreeRayMode mode = EmbreeRayMode::Packet8;
+  EmbreeRayMode tile_mode = EmbreeRayMode::Stream;
   std::vector<int> triangle_object;
   std::vector<WorldObject> objects;  // for exact cylinder normals
 
@@ -190,6 +191,7 @@ EmbreeRayCaster::EmbreeRayCaster(const World& world, const RayCasterOptions& opt
                                 std::to_string(options.embree_threads) + ": must be in [1, 64]");
   }
   impl_->mode = options.embree_mode;
+  impl_->tile_mode = options.embree_tile_mode;
   impl_->objects = world.objects;
 
   const WorldMesh mesh = buildWorldMesh(world, options.cylinder_segments);
@@ -233,24 +235,27 @@ std::size_t EmbreeRayCaster::triangleCount() const {
 }
 
 std::string EmbreeRayCaster::name() const {
-  switch (impl_->mode) {
-    case EmbreeRayMode::Single:
-      return "embree/single";
-    case EmbreeRayMode::Packet8:
-      return "embree/packet8";
-    case EmbreeRayMode::Packet16:
-      return "embree/packet16";
-    case EmbreeRayMode::Stream:
-      return "embree/stream";
-  }
-  return "embree";
+  auto label = [](EmbreeRayMode m) -> std::string {
+    switch (m) {
+      case EmbreeRayMode::Single:
+        return "single";
+      case EmbreeRayMode::Packet8:
+        return "packet8";
+      case EmbreeRayMode::Packet16:
+        return "packet16";
+      case EmbreeRayMode::Stream:
+        return "stream";
+    }
+    return "?";
+  };
+  return "embree/" + label(impl_->mode) + "+tiles:" + label(impl_->tile_mode);
 }
 
 void EmbreeRayCaster::cast(const std::vector<Ray>& rays, float min_range_m, float max_range_m,
-                           std::vector<RayHit>& hits) const {
+                           std::vector<RayHit>& hits, RayPattern pattern) const {
   hits.resize(rays.size());
   FlushToZeroScope ftz;
-  switch (impl_->mode) {
+  switch (pattern == RayPattern::Tiles ? impl_->tile_mode : impl_->mode) {
     case EmbreeRayMode::Single:
       impl_->castSingle(rays, min_range_m, max_range_m, hits);
       break;

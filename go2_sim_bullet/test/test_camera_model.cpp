@@ -145,6 +145,26 @@ TEST_P(CameraModelTest, RenderIsDeterministic) {
   }
 }
 
+TEST_P(CameraModelTest, TwoRenderThreadsGiveTheSameImage) {
+  const World w = frontWall();
+  RayCasterOptions opt;
+  opt.backend = GetParam();
+  auto caster = makeRayCaster(w, opt);
+  CameraConfig cfg;
+  cfg.width = 100;  // not a multiple of the 8 x 8 tiles
+  cfg.height = 75;
+  CameraModel one(cfg, w);
+  cfg.render_threads = 2;
+  CameraModel two(cfg, w);
+  CameraFrame a, b;
+  one.render(*caster, opticalPose(0.2), a);
+  two.render(*caster, opticalPose(0.2), b);
+  EXPECT_EQ(a.rgb, b.rgb);
+  EXPECT_EQ(a.object, b.object);
+  EXPECT_EQ(a.depth_m, b.depth_m);
+  EXPECT_EQ(a.object[37 * 100 + 50], 0);  // the wall, centre of the image
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, CameraModelTest,
                          ::testing::Values(RayBackend::Embree, RayBackend::Bullet),
                          [](const ::testing::TestParamInfo<RayBackend>& info) {

@@ -21,8 +21,10 @@ class BulletRayCaster : public RayCaster {
   BulletRayCaster& operator=(const BulletRayCaster&) = delete;
 
   void cast(const std::vector<Ray>& rays, float min_range_m, float max_range_m,
-            std::vector<RayHit>& hits) const override;
+            std::vector<RayHit>& hits, RayPattern pattern = RayPattern::Scan) const override;
   std::string name() const override;
+  // btCollisionWorld::rayTest shares broadphase scratch state: one caller at a time.
+  bool threadSafe() const override { return false; }
 
  private:
   struct Impl;

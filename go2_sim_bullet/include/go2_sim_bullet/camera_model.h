@@ -24,6 +24,7 @@ struct CameraConfig {
   double color_max_range_m = 20.0;  // colour rays stop here (background beyond)
   double ambient = 0.3;             // shade = ambient + (1 - ambient) * |cos(incidence)|
   Rgb background{0.f, 0.f, 0.f};    // colour where nothing is hit
+  int render_threads = 1;           // 2: the second half of the tiles on a second thread
 
   // Throws std::invalid_argument naming the first bad parameter ("camera/width").
   void validate(const std::string& ns = "camera/") const;
@@ -49,7 +50,8 @@ class CameraModel {
   // Copies the colours of `world`'s objects; the caster must be built on the same world.
   CameraModel(const CameraConfig& config, const World& world);
 
-  // Renders from the pose of the optical frame in the map.
+  // Renders from the pose of the optical frame in the map. Not re-entrant (one
+  // render at a time per CameraModel); uses render_threads threads.
   void render(const RayCaster& caster, const Eigen::Isometry3d& T_map_optical,
               CameraFrame& out) const;
 
@@ -68,8 +70,10 @@ class CameraModel {
   std::vector<Eigen::Vector3f> directions_;  // optical frame, unit
   std::vector<std::uint32_t> pixel_;
   float cast_range_m_ = 0.f;
-  mutable std::vector<Ray> rays_;
-  mutable std::vector<RayHit> hits_;
+  // Per render thread: a contiguous run of whole tiles.
+  std::vector<std::size_t> chunk_begin_;  // render_threads + 1 entries
+  mutable std::vector<std::vector<Ray>> rays_;
+  mutable std::vector<std::vector<RayHit>> hits_;
 };
 
 }  // namespace go2_sim_bullet

@@ -18,8 +18,9 @@ class EmbreeRayCaster : public RayCaster {
   EmbreeRayCaster& operator=(const EmbreeRayCaster&) = delete;
 
   void cast(const std::vector<Ray>& rays, float min_range_m, float max_range_m,
-            std::vector<RayHit>& hits) const override;
+            std::vector<RayHit>& hits, RayPattern pattern = RayPattern::Scan) const override;
   std::string name() const override;
+  bool threadSafe() const override { return true; }  // rtcIntersect* on a committed scene
 
   std::size_t triangleCount() const;
 

@@ -33,14 +33,21 @@ struct RayHit {
   int object_index = kMissIndex;
 };
 
+// How a batch of rays is ordered, so a backend can pick its fastest traversal:
+// Scan = lidar fans in column order; Tiles = camera pixels in 8 x 8 tiles.
+enum class RayPattern { Scan, Tiles };
+
 class RayCaster {
  public:
   virtual ~RayCaster() = default;
 
   // Casts every ray; hits[i] is the closest surface of rays[i] with range in
   // [min_range_m, max_range_m]. Deterministic: the same rays give the same hits.
+  // If threadSafe(), several threads may cast into their own `hits` concurrently.
   virtual void cast(const std::vector<Ray>& rays, float min_range_m, float max_range_m,
-                    std::vector<RayHit>& hits) const = 0;
+                    std::vector<RayHit>& hits, RayPattern pattern = RayPattern::Scan) const = 0;
+
+  virtual bool threadSafe() const = 0;
 
   // Human-readable backend name, e.g. "embree/packet8" or "bullet".
   virtual std::string name() const = 0;
@@ -54,7 +61,8 @@ enum class EmbreeRayMode { Single, Packet8, Packet16, Stream };
 
 struct RayCasterOptions {
   RayBackend backend = RayBackend::Embree;
-  EmbreeRayMode embree_mode = EmbreeRayMode::Packet8;
+  EmbreeRayMode embree_mode = EmbreeRayMode::Packet8;      // for RayPattern::Scan
+  EmbreeRayMode embree_tile_mode = EmbreeRayMode::Stream;  // for RayPattern::Tiles
   int cylinder_segments = 32;  // tessellation of cylinders in triangle meshes
   // Bullet: true = one static btBvhTriangleMeshShape of the same mesh as Embree
   // (exact triangle ray tests); false = one btBoxShape / btCylinderShapeZ per object
