@@ -30,3 +30,13 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sensor_models test/sensor_models_test.cpp)
   target_link_libraries(test_sensor_models go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
 endif()
+
+# sensor_msgs conversions for the SimNodelet (the only ROS-dependent sensor code).
+add_library(go2_sim_sensors_ros src/sensor_msgs_conversions.cpp)
+target_include_directories(go2_sim_sensors_ros PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(go2_sim_sensors_ros go2_sim_sensors ${catkin_LIBRARIES})
+add_dependencies(go2_sim_sensors_ros ${catkin_EXPORTED_TARGETS})
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_sensor_msgs_conversions test/sensor_msgs_conversions_test.cpp)
+  target_link_libraries(test_sensor_msgs_conversions go2_sim_sensors_ros ${GTEST_MAIN_LIBRARIES})
+endif()
