@@ -1,6 +1,8 @@
 // frontier_planner_node: the same FrontierPlannerRos as the nodelet, in its own process.
 #include <ros/ros.h>
 
+#include <iostream>
+
 #include "frontier_planner_ros.h"
 
 int main(int argc, char** argv) {
@@ -9,7 +11,8 @@ int main(int argc, char** argv) {
     go2_frontier::FrontierPlannerRos planner(ros::NodeHandle(), ros::NodeHandle("~"));
     ros::spin();
   } catch (const std::exception& e) {
-    ROS_FATAL("frontier_planner: %s", e.what());
+    ROS_FATAL("%s", e.what());
+    std::cerr << e.what() << std::endl;  // also without rosconsole
     return 1;
   }
   return 0;

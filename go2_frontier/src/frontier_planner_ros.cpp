@@ -294,11 +294,13 @@ void FrontierPlannerRos::onCues(const go2_msgs::VictimCueArray::ConstPtr& msg) {
 }
 
 void FrontierPlannerRos::onStatus(const go2_msgs::ControllerStatus::ConstPtr& msg) {
-  if (plan_seq_ == 0 || msg->plan_seq != plan_seq_ || handled_status_seq_ == msg->plan_seq) {
+  if (!has_plan_ || msg->plan_seq != plan_seq_ ||
+      (handled_status_ && handled_status_seq_ == msg->plan_seq)) {
     return;  // not about our latest plan, or already handled
   }
   switch (msg->state) {
     case go2_msgs::ControllerStatus::REACHED:
+      handled_status_ = true;
       handled_status_seq_ = msg->plan_seq;
       if (!finished_) {
         core_->selector().reportReached();
@@ -307,6 +309,7 @@ void FrontierPlannerRos::onStatus(const go2_msgs::ControllerStatus::ConstPtr& ms
       planCycle("goal reached");
       break;
     case go2_msgs::ControllerStatus::ABORTED:
+      handled_status_ = true;
       handled_status_seq_ = msg->plan_seq;
       ROS_WARN_NAMED("frontier_planner", "frontier_planner: goal aborted (%s), blacklisting it",
                      msg->message.c_str());
@@ -427,7 +430,9 @@ void FrontierPlannerRos::planCycle(const char* reason) {
 void FrontierPlannerRos::publishPlan(const std::vector<Eigen::Vector2d>& plan_m,
                                      const Eigen::Vector2d& look_at_m) {
   auto path = boost::make_shared<nav_msgs::Path>();
-  path->header.seq = ++plan_seq_;
+  plan_seq_ = plan_count_++;
+  has_plan_ = true;
+  path->header.seq = plan_seq_;
   path->header.stamp = ros::Time::now();
   path->header.frame_id = global_frame_;
   path->poses.resize(plan_m.size());

@@ -75,7 +75,13 @@ class FrontierPlannerRos {
   bool have_map_ = false, have_coverage_ = false, have_terrain_ = false;
   std::vector<VictimCuePoint> cues_;
 
-  uint32_t plan_seq_ = 0;            // header.seq of the last published plan
+  // header.seq of the plans: 0, 1, 2, ... -- the same numbers roscpp's publisher
+  // writes into the serialized header, so intra- and inter-process subscribers
+  // (and their ControllerStatus.plan_seq) agree.
+  uint32_t plan_count_ = 0;
+  bool has_plan_ = false;
+  uint32_t plan_seq_ = 0;  // of the last published plan
+  bool handled_status_ = false;
   uint32_t handled_status_seq_ = 0;  // plan_seq of the last terminal status handled
   bool force_plan_ = true;
   bool has_published_goal_ = false;
