@@ -10,11 +10,13 @@ add_library(go2_sim_sensors
   src/imu_model.cpp
   src/sensor_odometry_drift.cpp
   src/sensor_fault_injector.cpp
-  src/sensor_bench_world.cpp)
+  src/sensor_bench_world.cpp
+  src/lockstep_barrier.cpp)
 target_include_directories(go2_sim_sensors PUBLIC include ${EIGEN3_INCLUDE_DIR}
   PRIVATE ${BULLET_INCLUDE_DIRS})
 target_compile_options(go2_sim_sensors PRIVATE ${BULLET_CFLAGS_OTHER})
-target_link_libraries(go2_sim_sensors PRIVATE embree ${BULLET_LIBRARIES})
+find_package(Threads REQUIRED)
+target_link_libraries(go2_sim_sensors PUBLIC Threads::Threads PRIVATE embree ${BULLET_LIBRARIES})
 
 # Benchmark: devel/lib/go2_sim_bullet/bench_sim_sensors -> $GO2_BENCH_DIR/sim_sensors.json
 add_executable(bench_sim_sensors src/bench_sim_sensors.cpp)
@@ -29,6 +31,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_camera_model go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
   catkin_add_gtest(test_sensor_models test/sensor_models_test.cpp)
   target_link_libraries(test_sensor_models go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
+  catkin_add_gtest(test_lockstep_barrier test/lockstep_barrier_test.cpp)
+  target_link_libraries(test_lockstep_barrier go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
 endif()
 
 # sensor_msgs conversions for the SimNodelet (the only ROS-dependent sensor code).

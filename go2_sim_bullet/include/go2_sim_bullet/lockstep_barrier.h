@@ -1,0 +1,88 @@
+// Lockstep between the simulator and the consumers it must wait for (the
+// controller's command, the mapper, the planner when its cycle is due): step k
+// is simulated only after every consumer required at step k has acknowledged k.
+// A consumer that does not answer within a wall-clock timeout produces a
+// LockstepTimeout naming it, never a hang. ROS-free and thread-safe: consumers
+// acknowledge from any thread (e.g. ROS callbacks); the simulation thread waits.
+//
+// Proposed use in the SimNodelet (lockstep:=true):
+//   registerConsumer("controller");               // cmd_vel for every control period
+//   registerConsumer("mapper", scan_period_steps); // acks each lidar scan it inserted
+//   registerConsumer("planner", plan_period_steps, first_plan_step);
+//   loop: publish the outputs of step k-1; waitFor(k); apply command; step.
+// Acks arrive as messages stamped with the sim time of the data they consumed;
+// the nodelet maps them to steps and calls acknowledge().
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace go2_sim_bullet {
+
+class LockstepTimeout : public std::runtime_error {
+ public:
+  LockstepTimeout(const std::string& what, std::vector<std::string> consumers)
+      : std::runtime_error(what), consumers_(std::move(consumers)) {}
+  // Names of the consumers that had not acknowledged.
+  const std::vector<std::string>& consumers() const { return consumers_; }
+
+ private:
+  std::vector<std::string> consumers_;
+};
+
+class LockstepBarrier {
+ public:
+  // `timeout_s`: wall-clock seconds waitFor() waits before throwing (> 0).
+  explicit LockstepBarrier(double timeout_s);
+
+  // A consumer required at steps first_step, first_step + period_steps, ...
+  // Throws std::invalid_argument on an empty or duplicate name or period 0.
+  void registerConsumer(const std::string& name, std::uint64_t period_steps = 1,
+                        std::uint64_t first_step = 0);
+  void unregisterConsumer(const std::string& name);
+
+  // `name` has finished everything up to and including `step` (monotonic: an
+  // older step than already acknowledged is ignored). Throws on unknown names.
+  void acknowledge(const std::string& name, std::uint64_t step);
+
+  // Blocks until every consumer required at `step` has acknowledged it. Returns
+  // false if shutdown() was called; throws LockstepTimeout after the timeout,
+  // naming every missing consumer, the step and its last acknowledged step.
+  bool waitFor(std::uint64_t step);
+
+  // Consumers required at `step` that have not acknowledged it yet (sorted).
+  std::vector<std::string> pending(std::uint64_t step) const;
+  bool requiredAt(const std::string& name, std::uint64_t step) const;
+
+  // Wakes every waiter; waitFor() returns false from then on.
+  void shutdown();
+
+ private:
+  struct Consumer {
+    std::uint64_t period_steps = 1;
+    std::uint64_t first_step = 0;
+    bool acked_any = false;
+    std::uint64_t last_ack = 0;
+  };
+  static bool required(const Consumer& c, std::uint64_t step) {
+    return step >= c.first_step && (step - c.first_step) % c.period_steps == 0;
+  }
+  static bool satisfied(const Consumer& c, std::uint64_t step) {
+    return !required(c, step) || (c.acked_any && c.last_ack >= step);
+  }
+  std::vector<std::string> pendingLocked(std::uint64_t step) const;
+
+  std::chrono::duration<double> timeout_;
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::map<std::string, Consumer> consumers_;
+  bool shutdown_ = false;
+};
+
+}  // namespace go2_sim_bullet
