@@ -1,15 +1,17 @@
-// Sensor benchmark on the S2-like world (makeS2LikeWorld; swap in the loader's
-// S2 world when it exists): lidar rays/s for Bullet rayTest (baseline: primitives
-// and triangle mesh) and every
-// Embree mode on the same scans, one core; camera ms per frame; writes
-// $GO2_BENCH_DIR/sim_sensors.json (default build/bench).
+// Sensor benchmark: lidar rays/s for Bullet rayTest (baselines: the physics'
+// primitives and the triangle mesh) and every Embree mode on the same scans,
+// one core; camera ms per frame. Main world: the real S2 scenario through the
+// scenario loader (go2_rescue/scenarios/s2.yaml); the generated S2-like world
+// (larger: 40 x 30 m, 338 objects) is measured too, keys prefixed "s2like_".
+// Writes $GO2_BENCH_DIR/sim_sensors.json (default build/bench).
 #include <go2_sim_bullet/camera_model.h>
 #include <go2_sim_bullet/embree_ray_caster.h>
 #include <go2_sim_bullet/lidar_model.h>
 #include <go2_sim_bullet/ray_caster.h>
+#include <go2_sim_bullet/scenario_loader.h>
 #include <go2_sim_bullet/sensor_bench_world.h>
-
 #include <sys/stat.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -23,6 +25,8 @@
 using namespace go2_sim_bullet;
 
 namespace {
+
+constexpr double kLidarHeightM = 0.45, kCameraHeightM = 0.35;
 
 double nowS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -40,8 +44,18 @@ double bestOf(int repeats, const std::function<void()>& fn) {
   return best;
 }
 
-std::vector<std::vector<Ray>> lidarRays(const LidarModel& lidar,
-                                        const std::vector<Eigen::Isometry3d>& poses) {
+const std::pair<EmbreeRayMode, const char*> kModes[] = {{EmbreeRayMode::Single, "single"},
+                                                        {EmbreeRayMode::Packet8, "packet8"},
+                                                        {EmbreeRayMode::Packet16, "packet16"},
+                                                        {EmbreeRayMode::Stream, "stream"}};
+
+// Measures `world`; keys are prefixed with `prefix`. `full` adds the per-mode
+// and threading variants.
+void benchWorld(const World& world, const std::string& prefix, bool full,
+                std::map<std::string, double>& out) {
+  auto key = [&](const std::string& k) -> double& { return out[prefix + k]; };
+  LidarModel lidar{LidarConfig()};  // defaults: 16 x 360, 12 m
+  const auto poses = freeSensorPoses(world, 40, kLidarHeightM);
   std::vector<std::vector<Ray>> scans;
   for (const auto& T : poses) {
     std::vector<Ray> rays(lidar.beamsPerScan());
@@ -51,30 +65,16 @@ std::vector<std::vector<Ray>> lidarRays(const LidarModel& lidar,
     }
     scans.push_back(std::move(rays));
   }
-  return scans;
-}
-
-}  // namespace
-
-int main() {
-  const World world = makeS2LikeWorld();
-  const LidarConfig lidar_cfg;  // defaults: 16 x 360, 12 m
-  LidarModel lidar(lidar_cfg);
-  const auto poses = s2LikeSensorPoses(world, 40, 0.45);
-  const auto scans = lidarRays(lidar, poses);
   const double rays_total = static_cast<double>(scans.size() * lidar.beamsPerScan());
-  const float max_r = static_cast<float>(lidar_cfg.max_range_m);
-
-  std::map<std::string, double> out;
-  out["world_objects"] = static_cast<double>(world.objects.size());
-  out["lidar_beams_per_scan"] = static_cast<double>(lidar.beamsPerScan());
+  key("world_objects") = static_cast<double>(world.objects.size());
+  key("bench_poses") = static_cast<double>(poses.size());
 
   std::vector<std::vector<RayHit>> reference(scans.size());
   auto time_backend = [&](const RayCaster& caster, int repeats, bool keep) {
     std::vector<RayHit> hits;
     const double t = bestOf(repeats, [&] {
       for (std::size_t s = 0; s < scans.size(); ++s) {
-        caster.cast(scans[s], 0.f, max_r, hits);
+        caster.cast(scans[s], 0.f, 12.f, hits);
         if (keep)
           reference[s] = hits;
       }
@@ -82,57 +82,53 @@ int main() {
     return rays_total / t / 1e6;
   };
 
-  // Baselines: Bullet rayTest on the physics' primitives and on the triangle mesh.
   RayCasterOptions prim_opt;
   prim_opt.backend = RayBackend::Bullet;
   prim_opt.bullet_triangle_mesh = false;
   double t0 = nowS();
   auto bullet_prim = makeRayCaster(world, prim_opt);
-  out["bullet_build_ms"] = 1e3 * (nowS() - t0);
-  out["lidar_mrays_per_s_bullet"] = time_backend(*bullet_prim, 2, false);
+  key("bullet_build_ms") = 1e3 * (nowS() - t0);
+  key("lidar_mrays_per_s_bullet") = time_backend(*bullet_prim, 2, false);
   RayCasterOptions mesh_opt;
   mesh_opt.backend = RayBackend::Bullet;
-  t0 = nowS();
   auto bullet = makeRayCaster(world, mesh_opt);
-  out["bullet_mesh_build_ms"] = 1e3 * (nowS() - t0);
-  out["lidar_mrays_per_s_bullet_mesh"] = time_backend(*bullet, 2, true);
+  key("lidar_mrays_per_s_bullet_mesh") = time_backend(*bullet, 2, true);
   const double bullet_best =
-      std::max(out["lidar_mrays_per_s_bullet"], out["lidar_mrays_per_s_bullet_mesh"]);
+      std::max(key("lidar_mrays_per_s_bullet"), key("lidar_mrays_per_s_bullet_mesh"));
 
-  const std::pair<EmbreeRayMode, const char*> modes[] = {{EmbreeRayMode::Single, "single"},
-                                                         {EmbreeRayMode::Packet8, "packet8"},
-                                                         {EmbreeRayMode::Packet16, "packet16"},
-                                                         {EmbreeRayMode::Stream, "stream"}};
-  RayCasterOptions default_opt;  // the default backend and mode
-  double agree = 0, compared = 0;
-  for (const auto& [mode, label] : modes) {
+  const RayCasterOptions default_opt;
+  for (const auto& [mode, label] : kModes) {
+    if (!full && mode != default_opt.embree_mode)
+      continue;
     RayCasterOptions opt;
     opt.embree_mode = mode;
     t0 = nowS();
     EmbreeRayCaster embree(world, opt);
     const double build_ms = 1e3 * (nowS() - t0);
     const double mrays = time_backend(embree, 5, false);
-    out[std::string("lidar_mrays_per_s_embree_") + label] = mrays;
-    if (mode == default_opt.embree_mode) {
-      out["lidar_mrays_per_s_embree"] = mrays;
-      out["embree_build_ms"] = build_ms;
-      out["embree_triangles"] = static_cast<double>(embree.triangleCount());
-      // Agreement with the Bullet mesh on the same beams (same triangles).
-      std::vector<RayHit> hits;
-      for (std::size_t s = 0; s < scans.size(); ++s) {
-        embree.cast(scans[s], 0.f, max_r, hits);
-        for (std::size_t i = 0; i < hits.size(); ++i) {
-          const RayHit& a = hits[i];
-          const RayHit& b = reference[s][i];
-          compared += 1;
-          if (a.hit == b.hit && (!a.hit || std::abs(a.range_m - b.range_m) < 0.02f))
-            agree += 1;
-        }
+    if (full)
+      key(std::string("lidar_mrays_per_s_embree_") + label) = mrays;
+    if (mode != default_opt.embree_mode)
+      continue;
+    key("lidar_mrays_per_s_embree") = mrays;
+    key("embree_build_ms") = build_ms;
+    key("embree_triangles") = static_cast<double>(embree.triangleCount());
+    // Agreement with the Bullet mesh on the same beams (same triangles).
+    std::vector<RayHit> hits;
+    double agree = 0, compared = 0;
+    for (std::size_t s = 0; s < scans.size(); ++s) {
+      embree.cast(scans[s], 0.f, 12.f, hits);
+      for (std::size_t i = 0; i < hits.size(); ++i) {
+        const RayHit& a = hits[i];
+        const RayHit& b = reference[s][i];
+        compared += 1;
+        if (a.hit == b.hit && (!a.hit || std::abs(a.range_m - b.range_m) < 0.02f))
+          agree += 1;
       }
     }
+    key("backend_agreement_fraction") = agree / compared;
   }
-  out["backend_agreement_fraction"] = agree / compared;
-  out["embree_speedup_vs_bullet"] = out["lidar_mrays_per_s_embree"] / bullet_best;
+  key("embree_speedup_vs_bullet") = key("lidar_mrays_per_s_embree") / bullet_best;
 
   // Full lidar model (rays + noise + points) with the default backend.
   auto caster = makeRayCaster(world, default_opt);
@@ -141,46 +137,63 @@ int main() {
     for (const auto& T : poses)
       lidar.scan(*caster, T, scan);
   });
-  out["lidar_ms_per_scan"] = 1e3 * t_lidar / poses.size();
+  key("lidar_ms_per_scan") = 1e3 * t_lidar / poses.size();
 
-  // Camera: default 320 x 240, looking along each pose's heading from 0.35 m.
-  CameraModel camera(CameraConfig(), world);
-  CameraFrame frame;
-  auto render_all = [&](const RayCaster& c, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) {
+  // Camera: default 320 x 240, along each pose's heading.
+  auto render_all = [&](const CameraModel& camera, const RayCaster& c, std::size_t n) {
+    CameraFrame frame;
+    for (std::size_t i = 0; i < std::min(n, poses.size()); ++i) {
       Eigen::Isometry3d T = poses[i];
-      T.translation().z() = 0.35;
+      T.translation().z() = kCameraHeightM;
       T.linear() = T.linear() * CameraModel::linkToOptical();
       camera.render(c, T, frame);
     }
   };
-  const double t_cam = bestOf(3, [&] { render_all(*caster, poses.size()); });
-  out["camera_ms_per_frame"] = 1e3 * t_cam / poses.size();
-  out["camera_mrays_per_s"] =
-      static_cast<double>(poses.size()) * frame.width * frame.height / t_cam / 1e6;
-  for (const auto& [mode, label] : modes) {
+  const CameraConfig cam_cfg;
+  const CameraModel camera(cam_cfg, world);
+  const double t_cam = bestOf(3, [&] { render_all(camera, *caster, poses.size()); });
+  key("camera_ms_per_frame") = 1e3 * t_cam / poses.size();
+  key("camera_mrays_per_s") =
+      static_cast<double>(poses.size()) * cam_cfg.width * cam_cfg.height / t_cam / 1e6;
+  if (!full)
+    return;
+  for (const auto& [mode, label] : kModes) {
     RayCasterOptions opt;
     opt.embree_tile_mode = mode;
     EmbreeRayCaster embree(world, opt);
-    const double t = bestOf(3, [&] { render_all(embree, poses.size()); });
-    out[std::string("camera_ms_per_frame_embree_") + label] = 1e3 * t / poses.size();
+    const double t = bestOf(3, [&] { render_all(camera, embree, poses.size()); });
+    key(std::string("camera_ms_per_frame_embree_") + label) = 1e3 * t / poses.size();
   }
-  {
-    CameraConfig cfg2;
-    cfg2.render_threads = 2;
-    CameraModel camera2(cfg2, world);
-    const double t2 = bestOf(3, [&] {
-      for (const auto& pose : poses) {
-        Eigen::Isometry3d T = pose;
-        T.translation().z() = 0.35;
-        T.linear() = T.linear() * CameraModel::linkToOptical();
-        camera2.render(*caster, T, frame);
-      }
-    });
-    out["camera_ms_per_frame_2threads"] = 1e3 * t2 / poses.size();
+  CameraConfig cfg2;
+  cfg2.render_threads = 2;
+  const CameraModel camera2(cfg2, world);
+  const double t2 = bestOf(3, [&] { render_all(camera2, *caster, poses.size()); });
+  key("camera_ms_per_frame_2threads") = 1e3 * t2 / poses.size();
+  const double t_cam_bullet = bestOf(1, [&] { render_all(camera, *bullet, 4); });
+  key("camera_ms_per_frame_bullet_mesh") = 1e3 * t_cam_bullet / 4;
+  const double t_cam_prim = bestOf(1, [&] { render_all(camera, *bullet_prim, 4); });
+  key("camera_ms_per_frame_bullet") = 1e3 * t_cam_prim / 4;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string s2_path = argc > 1 ? argv[1] : GO2_S2_SCENARIO;
+  std::map<std::string, double> out;
+  World s2;
+  bool real_s2 = true;
+  try {
+    s2 = ScenarioLoader::loadFile(s2_path).world;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_sim_sensors: cannot load %s (%s); using the generated world\n",
+                 s2_path.c_str(), e.what());
+    s2 = makeS2LikeWorld();
+    real_s2 = false;
   }
-  const double t_cam_bullet = bestOf(1, [&] { render_all(*bullet, 4); });
-  out["camera_ms_per_frame_bullet"] = 1e3 * t_cam_bullet / 4;
+  out["world_is_real_s2"] = real_s2 ? 1.0 : 0.0;
+  benchWorld(s2, "", true, out);
+  if (real_s2)
+    benchWorld(makeS2LikeWorld(), "s2like_", false, out);
 
   const char* env = std::getenv("GO2_BENCH_DIR");
   const std::string dir = env && *env ? env : "build/bench";
@@ -190,11 +203,12 @@ int main() {
   f << "{\n";
   for (const auto& [k, v] : out) {
     f << "  \"" << k << "\": " << v << ",\n";
-    std::printf("%-36s %10.3f\n", k.c_str(), v);
+    std::printf("%-40s %10.3f\n", k.c_str(), v);
   }
-  f << "  \"default_backend\": \"" << caster->name() << "\",\n";
+  const std::string backend = makeRayCaster(World())->name();
+  f << "  \"default_backend\": \"" << backend << "\",\n";
   f << "  \"targets\": {\"lidar_mrays_per_s_embree\": \">= 5\", "
        "\"embree_speedup_vs_bullet\": \">= 5\"}\n}\n";
-  std::printf("default backend: %s\nwrote %s\n", caster->name().c_str(), path.c_str());
+  std::printf("default backend: %s\nwrote %s\n", backend.c_str(), path.c_str());
   return f.good() ? 0 : 1;
 }

@@ -116,40 +116,30 @@ World makeS2LikeWorld(std::uint32_t seed) {
   return w;
 }
 
-std::vector<Eigen::Isometry3d> s2LikeSensorPoses(const World& world, int count, double height_m) {
+std::vector<Eigen::Isometry3d> freeSensorPoses(const World& world, int count, double height_m,
+                                               double clearance_m, std::uint32_t seed) {
   std::vector<Eigen::Isometry3d> poses;
-  std::mt19937 rng(11);
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  auto clear = [&world](const Eigen::Vector3d& p) {
+  // Distance test against each object's footprint (oriented rectangle; the
+  // bounding square for cylinders).
+  auto clear = [&](const Eigen::Vector2d& p) {
     for (const WorldObject& o : world.objects) {
-      const double radius = 0.5 * o.size_m.head<2>().norm() + 0.3;
-      if ((o.centre_m.head<2>() - p.head<2>()).norm() < radius && o.kind != ObjectKind::Wall) {
+      const Eigen::Vector2d d = Eigen::Rotation2Dd(-o.yaw_rad) * (p - o.centre_m.head<2>());
+      const Eigen::Vector2d gap = d.cwiseAbs() - 0.5 * o.size_m.head<2>();
+      if (gap.x() < clearance_m && gap.y() < clearance_m)
         return false;
-      }
-      if (o.kind == ObjectKind::Wall) {  // walls: distance to the axis-aligned slab
-        const Eigen::Vector2d d =
-            (p.head<2>() - o.centre_m.head<2>()).cwiseAbs() - 0.5 * o.size_m.head<2>();
-        if (d.x() < 0.3 && d.y() < 0.3)
-          return false;
-      }
     }
     return true;
   };
-  for (int i = 0; static_cast<int>(poses.size()) < count && i < 100 * count; ++i) {
-    Eigen::Vector3d p;
-    if (i % 2 == 0) {  // corridor
-      p = Eigen::Vector3d(1.0 + 38.0 * u01(rng), 14.6 + 0.8 * u01(rng), height_m);
-    } else {  // a room, on the door axis
-      const int room = static_cast<int>(10 * u01(rng)) % 10;
-      const double x0 = (room % 5) * kRoomW;
-      p = Eigen::Vector3d(x0 + 4.0 + u01(rng) - 0.5,
-                          room < 5 ? 11.0 + 2.0 * u01(rng) : 17.0 + 2.0 * u01(rng), height_m);
-    }
+  for (int i = 0; static_cast<int>(poses.size()) < count && i < 1000 * count; ++i) {
+    const Eigen::Vector2d p(world.min_x_m + (world.max_x_m - world.min_x_m) * u01(rng),
+                            world.min_y_m + (world.max_y_m - world.min_y_m) * u01(rng));
     const double yaw = 2 * M_PI * u01(rng);
     if (!clear(p))
       continue;
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.translation() = p;
+    T.translation() = Eigen::Vector3d(p.x(), p.y(), height_m);
     T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).matrix();
     poses.push_back(T);
   }

@@ -270,7 +270,7 @@ double exactRange(const World& w, const Ray& r, double max_range, int& obj) {
 TEST(RayCasterS2, BackendsAgreeWithExactReference) {
   const World w = makeS2LikeWorld();
   LidarModel lidar{LidarConfig()};
-  const auto poses = s2LikeSensorPoses(w, 10, 0.45);
+  const auto poses = freeSensorPoses(w, 10, 0.45);
   ASSERT_EQ(poses.size(), 10u);
   struct Case {
     RayCasterOptions opt;

@@ -15,9 +15,11 @@ namespace go2_sim_bullet {
 
 World makeS2LikeWorld(std::uint32_t seed = 7);
 
-// `count` base poses (x forward, z up) along the corridor and through the
-// rooms of makeS2LikeWorld, at height `height_m`, at least 0.3 m clear of every
-// object's bounding circle (a sensor never starts inside geometry), deterministic.
-std::vector<Eigen::Isometry3d> s2LikeSensorPoses(const World& world, int count, double height_m);
+// `count` sensor poses (x forward, z up, random heading) at height `height_m`,
+// uniformly inside the world's extent and at least `clearance_m` from the
+// footprint of every object (a sensor never starts inside geometry);
+// deterministic for a seed. Fewer poses if the world is too full.
+std::vector<Eigen::Isometry3d> freeSensorPoses(const World& world, int count, double height_m,
+                                               double clearance_m = 0.3, std::uint32_t seed = 11);
 
 }  // namespace go2_sim_bullet
