@@ -87,6 +87,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scorer_plugins go2_frontier_core ${catkin_LIBRARIES})
   add_dependencies(test_scorer_plugins go2_frontier_scorers go2_frontier_test_scorer)
 
+  # The same test against the nodelet and against the node.
   add_rostest(test/frontier_planner.test DEPENDENCIES go2_frontier_nodelet frontier_planner_node
               go2_frontier_scorers)
+  add_rostest(test/frontier_planner_node.test DEPENDENCIES go2_frontier_nodelet
+              frontier_planner_node go2_frontier_scorers)
 endif()

@@ -45,39 +45,43 @@ void DistanceField::compute(const OccupancyGrid& map, int occupied_threshold) {
   const int w = map.width();
   const int h = map.height();
   const int n = std::max(w, h);
-  sq_.assign(map.size(), kFar);
+  sq_.resize(map.size());
   f_.resize(n);
   d_.resize(n);
   z_.resize(n + 1);
   v_.resize(n);
-  for (int i = 0; i < map.size(); ++i) {
-    if (map[i] >= occupied_threshold) {
-      sq_[i] = 0.0;
-    }
+  // Phase 1 (Meijster): vertical distance to the nearest obstacle in the column,
+  // two row-major sweeps (cache friendly). kFar where the column has none.
+  const double far_cells = static_cast<double>(w + h);
+  for (int x = 0; x < w; ++x) {
+    sq_[x] = map[x] >= occupied_threshold ? 0.0 : far_cells;
   }
-  for (int x = 0; x < w; ++x) {  // columns
-    for (int y = 0; y < h; ++y) {
-      f_[y] = sq_[y * w + x];
-    }
-    transform1d(h);
-    for (int y = 0; y < h; ++y) {
-      sq_[y * w + x] = d_[y];
-    }
-  }
-  for (int y = 0; y < h; ++y) {  // rows
+  for (int y = 1; y < h; ++y) {
+    const int row = y * w;
     for (int x = 0; x < w; ++x) {
-      f_[x] = sq_[y * w + x];
+      sq_[row + x] = map[row + x] >= occupied_threshold ? 0.0 : sq_[row - w + x] + 1.0;
+    }
+  }
+  for (int y = h - 2; y >= 0; --y) {
+    const int row = y * w;
+    for (int x = 0; x < w; ++x) {
+      sq_[row + x] = std::min(sq_[row + x], sq_[row + w + x] + 1.0);
+    }
+  }
+  // Phase 2: exact 1-D squared transform along each row of g^2.
+  dist_m_.resize(map.size());
+  const double res = map.resolution_m();
+  for (int y = 0; y < h; ++y) {
+    const int row = y * w;
+    for (int x = 0; x < w; ++x) {
+      const double g = sq_[row + x];
+      f_[x] = g >= far_cells ? kFar : g * g;
     }
     transform1d(w);
     for (int x = 0; x < w; ++x) {
-      sq_[y * w + x] = d_[x];
+      dist_m_[row + x] = d_[x] >= kFar * 0.5 ? std::numeric_limits<float>::infinity()
+                                             : static_cast<float>(std::sqrt(d_[x]) * res);
     }
-  }
-  dist_m_.resize(map.size());
-  const double res = map.resolution_m();
-  for (int i = 0; i < map.size(); ++i) {
-    dist_m_[i] = sq_[i] >= kFar * 0.5 ? std::numeric_limits<float>::infinity()
-                                      : static_cast<float>(std::sqrt(sq_[i]) * res);
   }
 }
 

@@ -48,6 +48,17 @@ void GridPlanner::setMap(const OccupancyGrid& map) {
     // Strictly greater: a cell at exactly robot_radius from an obstacle would touch it.
     traversable_[i] = (free || unknown_ok) && distance_field_.distance_m(i) > radius;
   }
+  // The outermost ring is never traversable, so the searches need no bounds checks.
+  const int w = map.width();
+  const int h = map.height();
+  for (int x = 0; x < w; ++x) {
+    traversable_[x] = 0;
+    traversable_[(h - 1) * w + x] = 0;
+  }
+  for (int y = 0; y < h; ++y) {
+    traversable_[y * w] = 0;
+    traversable_[y * w + w - 1] = 0;
+  }
   dist_cells_.assign(map.size(), kInf);
   parent_.assign(map.size(), -1);
   start_cell_ = -1;
@@ -91,37 +102,44 @@ bool GridPlanner::computeDistancesFrom(const Eigen::Vector2d& robot_m) {
   }
   start_offset_m_ = (map_->cellCenter(start_cell_) - robot_m).norm();
   const int w = map_->width();
-  MinQueue open;
+  // Traversable cells are never on the border, so idx + offset stays in the grid.
+  const int offset[8] = {1, -1, w, -w, w + 1, -w + 1, w - 1, -w - 1};
+  // Exact Dijkstra with a bucket queue (Dial): buckets one cell wide, which is
+  // the shortest step, so no cell can improve another of its own bucket and
+  // each bucket is final when reached; steps are < 2 cells, so 3 buckets cycle.
+  for (auto& b : buckets_) {
+    b.clear();
+  }
+  closed_.assign(map_->size(), 0);
   dist_cells_[start_cell_] = 0.0;
-  open.emplace(0.0, start_cell_);
-  while (!open.empty()) {
-    const auto [d, idx] = open.top();
-    open.pop();
-    if (d > dist_cells_[idx]) {
-      continue;
-    }
-    const int x = idx % w;
-    const int y = idx / w;
-    for (int k = 0; k < 8; ++k) {
-      const int nx = x + kDx[k];
-      const int ny = y + kDy[k];
-      if (!map_->inBounds(nx, ny)) {
+  buckets_[0].push_back(start_cell_);
+  for (int k = 0; !buckets_[0].empty() || !buckets_[1].empty() || !buckets_[2].empty(); ++k) {
+    std::vector<int>& bucket = buckets_[k % 3];
+    for (size_t i = 0; i < bucket.size(); ++i) {  // relaxations never target this bucket
+      const int idx = bucket[i];
+      if (closed_[idx]) {
         continue;
       }
-      const int nidx = ny * w + nx;
-      if (!traversable_[nidx]) {
-        continue;
-      }
-      if (k >= 4 && (!traversable_[y * w + nx] || !traversable_[ny * w + x])) {
-        continue;  // no corner cutting
-      }
-      const double nd = d + (k >= 4 ? kSqrt2 : 1.0);
-      if (nd < dist_cells_[nidx]) {
-        dist_cells_[nidx] = nd;
-        parent_[nidx] = idx;
-        open.emplace(nd, nidx);
+      closed_[idx] = 1;
+      const double d = dist_cells_[idx];
+      for (int n = 0; n < 8; ++n) {
+        const int nidx = idx + offset[n];
+        if (!traversable_[nidx] || closed_[nidx]) {
+          continue;
+        }
+        // no corner cutting: both orthogonal neighbours of a diagonal step are free
+        if (n >= 4 && (!traversable_[idx + kDx[n]] || !traversable_[idx + kDy[n] * w])) {
+          continue;
+        }
+        const double nd = d + (n >= 4 ? kSqrt2 : 1.0);
+        if (nd < dist_cells_[nidx]) {
+          dist_cells_[nidx] = nd;
+          parent_[nidx] = idx;
+          buckets_[static_cast<int>(nd) % 3].push_back(nidx);
+        }
       }
     }
+    bucket.clear();
   }
   return true;
 }

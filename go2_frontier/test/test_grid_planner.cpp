@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+
+#include "synthetic_building.h"
 
 using go2_frontier::DistanceField;
 using go2_frontier::GridPlanner;
@@ -118,4 +121,27 @@ TEST(GridPlanner, RejectsBadParameters) {
   }
   p.robot_radius_m = std::nan("");
   EXPECT_THROW(GridPlanner{p}, std::invalid_argument);
+}
+
+TEST(GridPlanner, BucketDijkstraIsExactAgainstAStarOnTheBuilding) {
+  const auto scene = go2_frontier::makeSyntheticBuilding(40.0, 30.0, 0.1, 3u, 0.6);
+  GridPlanner planner(GridPlannerParams{});
+  planner.setMap(scene.map);
+  const Eigen::Vector2d robot = scene.map.cellCenter(scene.map.index(
+      static_cast<int>(scene.robot_m.x() / 0.1), static_cast<int>(scene.robot_m.y() / 0.1)));
+  ASSERT_TRUE(planner.computeDistancesFrom(robot));
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> cell(0, scene.map.size() - 1);
+  int checked = 0;
+  for (int i = 0; i < 20000 && checked < 60; ++i) {
+    const int c = cell(rng);
+    if (!std::isfinite(planner.distance_m(c))) {
+      continue;
+    }
+    double length = 0.0;
+    ASSERT_FALSE(planner.planAStar(planner.startCell(), c, &length).empty());
+    EXPECT_NEAR(planner.distance_m(c), length, 1e-9);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 60);
 }

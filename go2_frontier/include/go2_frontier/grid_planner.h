@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "go2_frontier/distance_field.h"
@@ -56,6 +57,8 @@ class GridPlanner {
   std::vector<uint8_t> traversable_;
   std::vector<double> dist_cells_;  // Dijkstra distance in cells
   std::vector<int> parent_;
+  std::vector<int> buckets_[3];  // Dijkstra bucket queue
+  std::vector<uint8_t> closed_;
   int start_cell_ = -1;
   double start_offset_m_ = 0.0;
 };
