@@ -100,6 +100,16 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
 }
 
 void GoalSelector::reportReached() {
+  if (has_goal_) {
+    // Reached before and its frontier is still there: it cannot be resolved
+    // from here (e.g. unknown cells out of sensor view), so stop coming back.
+    if (std::any_of(reached_.begin(), reached_.end(), [this](const Eigen::Vector2d& r) {
+          return (r - goal_m_).norm() <= params_.blacklist_radius_m;
+        })) {
+      blacklist_.push_back(goal_m_);
+    }
+    reached_.push_back(goal_m_);
+  }
   has_goal_ = false;
 }
 

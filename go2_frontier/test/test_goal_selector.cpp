@@ -95,6 +95,18 @@ TEST(GoalSelector, ReachedGoalIsForgottenWithoutHysteresis) {
   EXPECT_EQ(s.select(c, kRobot, 1.0).index, 1);
 }
 
+TEST(GoalSelector, GoalReachedTwiceWithItsFrontierStillThereIsBlacklisted) {
+  GoalSelector s;
+  auto c = two(2.0, 1.0);
+  ASSERT_EQ(s.select(c, kRobot, 0.0).index, 0);
+  s.reportReached();
+  ASSERT_EQ(s.select(c, kRobot, 1.0).index, 0);  // the frontier is still there: go again
+  EXPECT_FALSE(c[0].blacklisted);
+  s.reportReached();
+  EXPECT_EQ(s.select(c, kRobot, 2.0).index, 1);
+  EXPECT_TRUE(c[0].blacklisted);
+}
+
 TEST(GoalSelector, ProgressTimeoutBlacklistsAStuckGoal) {
   GoalSelectorParams p;
   p.progress_timeout_s = 10.0;

@@ -1,7 +1,8 @@
 // Goal choice across cycles: argmax of the score over candidates that are not
 // blacklisted, with hysteresis (keep the current goal unless a candidate beats it
 // by max(hysteresis_abs, hysteresis_rel * |score|)), a blacklist of aborted goals
-// (preempted goals are not blacklisted) and a progress timeout. Time is an input.
+// (preempted goals are not blacklisted; a goal reached twice is), and a progress
+// timeout. Time is an input.
 #pragma once
 
 #include <Eigen/Core>
@@ -39,7 +40,7 @@ class GoalSelector {
   GoalSelection select(std::vector<GoalCandidate>& candidates, const Eigen::Vector2d& robot_m,
                        double now_s);
   // Controller feedback about the current goal.
-  void reportReached();    // goal done: forget it
+  void reportReached();    // goal done: forget it (blacklisted if reached there before)
   void reportAborted();    // blacklist it and forget it
   void reportPreempted();  // not a failure: nothing changes
 
@@ -55,6 +56,7 @@ class GoalSelector {
 
   GoalSelectorParams params_;
   std::vector<Eigen::Vector2d> blacklist_;
+  std::vector<Eigen::Vector2d> reached_;
   bool has_goal_ = false;
   Eigen::Vector2d goal_m_ = Eigen::Vector2d::Zero();
   double best_distance_m_ = 0.0;
