@@ -11,7 +11,9 @@ add_library(go2_sim_sensors
   src/sensor_odometry_drift.cpp
   src/sensor_fault_injector.cpp
   src/sensor_bench_world.cpp
-  src/lockstep_barrier.cpp)
+  src/lockstep_barrier.cpp
+  src/sensor_suite.cpp
+  src/sensor_suite_params.cpp)
 target_include_directories(go2_sim_sensors PUBLIC include ${EIGEN3_INCLUDE_DIR}
   PRIVATE ${BULLET_INCLUDE_DIRS})
 target_compile_options(go2_sim_sensors PRIVATE ${BULLET_CFLAGS_OTHER})
@@ -36,10 +38,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sensor_models go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
   catkin_add_gtest(test_lockstep_barrier test/lockstep_barrier_test.cpp)
   target_link_libraries(test_lockstep_barrier go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
+  catkin_add_gtest(test_sensor_suite test/sensor_suite_test.cpp)
+  target_link_libraries(test_sensor_suite go2_sim_sensors ${GTEST_MAIN_LIBRARIES})
 endif()
 
 # sensor_msgs conversions for the SimNodelet (the only ROS-dependent sensor code).
-add_library(go2_sim_sensors_ros src/sensor_msgs_conversions.cpp)
+add_library(go2_sim_sensors_ros src/sensor_msgs_conversions.cpp src/sensor_params_ros.cpp)
 target_include_directories(go2_sim_sensors_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(go2_sim_sensors_ros go2_sim_sensors ${catkin_LIBRARIES})
 add_dependencies(go2_sim_sensors_ros ${catkin_EXPORTED_TARGETS})
