@@ -159,6 +159,14 @@ class FrontierPlannerTest(unittest.TestCase):
         black = [f for f in fa.frontiers if f.blacklisted]
         self.assertTrue(all(f.goal.position.x > 10.0 for f in black))
         self.assertNotIn(fa.selected_id, [f.id for f in black])
+        # REACHED on the current plan triggers an immediate replan (a new plan).
+        st.header.stamp = rospy.Time.now()
+        st.state = ControllerStatus.REACHED
+        st.plan_seq = new_plan.header.seq
+        st.message = ""
+        self.status_pub.publish(st)
+        after = self.plan.wait(lambda p: p.header.seq > new_plan.header.seq, 10.0)
+        self.assertIsNotNone(after, "no new plan after REACHED")
 
     def test_3_exploration_finished(self):
         self.map_pub.publish(corridor(closed=True))
