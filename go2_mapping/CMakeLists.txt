@@ -1,6 +1,68 @@
 cmake_minimum_required(VERSION 3.16)
 project(go2_mapping)
 
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
 add_compile_options(-Wall -Wextra)
-find_package(catkin REQUIRED)
-catkin_package()
+
+find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib tf2 tf2_ros sensor_msgs
+  nav_msgs visualization_msgs diagnostic_msgs std_srvs geometry_msgs go2_msgs)
+find_package(octomap REQUIRED)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES go2_mapping_core
+  CATKIN_DEPENDS roscpp nodelet sensor_msgs nav_msgs visualization_msgs diagnostic_msgs std_srvs
+    go2_msgs
+  DEPENDS OCTOMAP)
+
+# ROS-free core: OctoMap + Eigen + STL only.
+add_library(go2_mapping_core
+  src/mapper_config.cpp
+  src/fast_scan_inserter.cpp
+  src/tree_comparison.cpp
+  src/synthetic_world.cpp
+  src/map_projection.cpp
+  src/terrain_layer.cpp
+  src/camera_coverage.cpp
+  src/occupancy_mapper.cpp)
+target_include_directories(go2_mapping_core PUBLIC include ${OCTOMAP_INCLUDE_DIRS})
+target_include_directories(go2_mapping_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
+target_link_libraries(go2_mapping_core PUBLIC ${OCTOMAP_LIBRARIES})
+
+# ROS layer: the server class, the nodelet and the node.
+add_library(go2_mapping_nodelet src/octomap_server.cpp src/octomap_server_nodelet.cpp)
+target_include_directories(go2_mapping_nodelet PRIVATE src ${catkin_INCLUDE_DIRS})
+target_link_libraries(go2_mapping_nodelet go2_mapping_core ${catkin_LIBRARIES})
+add_dependencies(go2_mapping_nodelet ${catkin_EXPORTED_TARGETS})
+
+add_executable(octomap_server_node src/octomap_server_node.cpp)
+target_include_directories(octomap_server_node PRIVATE src ${catkin_INCLUDE_DIRS})
+target_link_libraries(octomap_server_node go2_mapping_nodelet ${catkin_LIBRARIES})
+
+add_executable(bench_mapping bench/bench_mapping.cpp)
+target_link_libraries(bench_mapping go2_mapping_core)
+
+install(TARGETS go2_mapping_core go2_mapping_nodelet octomap_server_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(test_mapping_core
+    test/test_fast_insert.cpp
+    test/test_projection.cpp
+    test/test_coverage.cpp
+    test/test_terrain.cpp
+    test/test_config.cpp
+    test/test_main.cpp)
+  target_link_libraries(test_mapping_core go2_mapping_core)
+  add_rostest(test/octomap_server_node.test)
+  add_rostest(test/octomap_server_nodelet.test)
+endif()

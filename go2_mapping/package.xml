@@ -9,15 +9,24 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>tf2</depend>
   <depend>tf2_ros</depend>
-  <depend>tf2_sensor_msgs</depend>
+  <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>diagnostic_msgs</depend>
   <depend>std_srvs</depend>
   <depend>go2_msgs</depend>
   <depend>octomap</depend>
   <depend>eigen</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>std_msgs</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -1,0 +1,51 @@
+#pragma once
+// Parameters of the ROS-free mapping core. Names mirror the ROS parameter
+// names (octomap_server's where they overlap); validate() throws
+// std::invalid_argument naming the offending parameter.
+#include <limits>
+#include <string>
+
+namespace go2_mapping {
+
+struct OccupancyConfig {
+  double resolution_m = 0.1;       // resolution
+  double prob_hit = 0.7;           // sensor_model/hit
+  double prob_miss = 0.4;          // sensor_model/miss
+  double clamp_min = 0.12;         // sensor_model/min
+  double clamp_max = 0.97;         // sensor_model/max
+  double max_range_m = 12.0;       // sensor_model/max_range (<= 0: unlimited)
+  double occupancy_min_z_m = 0.2;  // occupancy_min_z: projection band (map frame)
+  double occupancy_max_z_m = 1.0;  // occupancy_max_z
+  // pointcloud_min_z / pointcloud_max_z: points outside (map frame) are dropped.
+  double pointcloud_min_z_m = -std::numeric_limits<double>::infinity();
+  double pointcloud_max_z_m = std::numeric_limits<double>::infinity();
+};
+
+struct TerrainConfig {
+  double min_z_m = -0.3;         // terrain/min_z: ground voxels searched in [min_z, max_z]
+  double max_z_m = 0.6;          // terrain/max_z
+  double step_free_m = 0.1;      // terrain/step_free_m: steps up to this are free (quantisation)
+  double step_max_m = 0.3;       // terrain/step_max_m: step giving difficulty 100
+  double rough_free_m = 0.05;    // terrain/rough_free_m
+  double rough_max_m = 0.15;     // terrain/rough_max_m
+  double slope_free_deg = 10.0;  // terrain/slope_free_deg
+  double slope_max_deg = 30.0;   // terrain/slope_max_deg
+};
+
+struct CoverageConfig {
+  double max_range_m = 4.0;     // coverage/max_range_m: victim recognition range
+  double min_range_m = 0.1;     // coverage/min_range_m: closer depth pixels are ignored
+  int saturation_count = 5;     // coverage/saturation_count: frames for "seen enough"
+  int pixel_stride = 4;         // coverage/pixel_stride: use every n-th pixel in u and v
+  bool count_ray_cells = true;  // coverage/count_ray_cells: cells crossed by a ray count too
+};
+
+struct MapperConfig {
+  OccupancyConfig occupancy;
+  TerrainConfig terrain;
+  CoverageConfig coverage;
+  // Throws std::invalid_argument("<parameter>: <reason>") on the first bad value.
+  void validate() const;
+};
+
+}  // namespace go2_mapping

@@ -1,0 +1,409 @@
+#include "go2_mapping/fast_scan_inserter.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace go2_mapping {
+namespace {
+
+constexpr unsigned kTreeDepth = 16;
+// Largest block table (8^3-voxel blocks); bigger scan boxes fall back to sort+unique.
+constexpr size_t kMaxBlockTable = size_t(1) << 22;
+
+uint64_t spreadBits(uint64_t v) {  // 16 bits -> every third bit of 48
+  v &= 0xffff;
+  v = (v | (v << 16)) & 0x0000ff0000ffULL;
+  v = (v | (v << 8)) & 0x00f00f00f00fULL;
+  v = (v | (v << 4)) & 0x0c30c30c30c3ULL;
+  v = (v | (v << 2)) & 0x249249249249ULL;
+  return v;
+}
+
+uint16_t compactBits(uint64_t v) {
+  v &= 0x249249249249ULL;
+  v = (v | (v >> 2)) & 0x0c30c30c30c3ULL;
+  v = (v | (v >> 4)) & 0x00f00f00f00fULL;
+  v = (v | (v >> 8)) & 0x0000ff0000ffULL;
+  v = (v | (v >> 16)) & 0xffffULL;
+  return static_cast<uint16_t>(v);
+}
+
+inline bool isNoOp(float value, float update, float clamp_min, float clamp_max) {
+  // OctoMap's early abort in OccupancyOcTreeBase::updateNode.
+  return (update >= 0 && value >= clamp_max) || (update <= 0 && value <= clamp_min);
+}
+
+}  // namespace
+
+uint64_t mortonEncode(const octomap::OcTreeKey& k) {
+  return spreadBits(k[0]) | (spreadBits(k[1]) << 1) | (spreadBits(k[2]) << 2);
+}
+
+octomap::OcTreeKey mortonDecode(uint64_t code) {
+  return octomap::OcTreeKey(compactBits(code), compactBits(code >> 1), compactBits(code >> 2));
+}
+
+void FastScanInserter::setupBlocks(const octomap::OcTree& tree, const octomap::point3d& origin) {
+  const octomap::OcTreeKey ko = tree.coordToKey(origin);
+  int lo[3] = {ko[0], ko[1], ko[2]};
+  int hi[3] = {ko[0], ko[1], ko[2]};
+  for (const Endpoint& e : endpoints_) {
+    const octomap::OcTreeKey k = tree.coordToKey(e.end);
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = std::min<int>(lo[i], k[i]);
+      hi[i] = std::max<int>(hi[i], k[i]);
+    }
+  }
+  // DDA rounding may step one voxel past an end key; keep a margin.
+  bx0_ = (lo[0] - 2) >> 3;
+  by0_ = (lo[1] - 2) >> 3;
+  bz0_ = (lo[2] - 2) >> 3;
+  nx_ = ((hi[0] + 2) >> 3) - bx0_ + 1;
+  ny_ = ((hi[1] + 2) >> 3) - by0_ + 1;
+  nz_ = ((hi[2] + 2) >> 3) - bz0_ + 1;
+  const size_t cells = size_t(nx_) * size_t(ny_) * size_t(nz_);
+  use_blocks_ = cells <= kMaxBlockTable;
+  blocks_.clear();
+  last_block_ = -1;
+  if (use_blocks_)
+    block_index_.assign(cells, -1);
+}
+
+inline FastScanInserter::Block* FastScanInserter::blockOf(const octomap::OcTreeKey& k) {
+  const unsigned x = unsigned((int(k[0]) >> 3) - bx0_), y = unsigned((int(k[1]) >> 3) - by0_),
+                 z = unsigned((int(k[2]) >> 3) - bz0_);
+  if (!use_blocks_ || x >= unsigned(nx_) || y >= unsigned(ny_) || z >= unsigned(nz_)) {
+    return nullptr;
+  }
+  int32_t& idx = block_index_[(size_t(z) * size_t(ny_) + y) * size_t(nx_) + x];
+  if (idx < 0) {
+    idx = int32_t(blocks_.size());
+    blocks_.push_back(Block{});
+  }
+  return &blocks_[size_t(idx)];
+}
+
+namespace {
+inline unsigned localMorton(const octomap::OcTreeKey& k) {
+  static constexpr unsigned kSpread[8] = {0, 1, 8, 9, 64, 65, 72, 73};
+  return kSpread[k[0] & 7] | (kSpread[k[1] & 7] << 1) | (kSpread[k[2] & 7] << 2);
+}
+}  // namespace
+
+inline void FastScanInserter::markFree(const octomap::OcTreeKey& k) {
+  // Consecutive keys of a ray mostly fall into the same block: cache it.
+  const int bx = int(k[0]) >> 3, by = int(k[1]) >> 3, bz = int(k[2]) >> 3;
+  if (bx != last_bx_ || by != last_by_ || bz != last_bz_ || last_block_ < 0) {
+    Block* b = blockOf(k);
+    if (b == nullptr) {
+      overflow_codes_.push_back(mortonEncode(k) << 1);
+      return;
+    }
+    last_bx_ = bx;
+    last_by_ = by;
+    last_bz_ = bz;
+    last_block_ = int32_t(b - blocks_.data());
+  }
+  const unsigned l = localMorton(k);
+  blocks_[size_t(last_block_)].free[l >> 6] |= uint64_t(1) << (l & 63);
+}
+
+// OcTreeBaseImpl::computeRayKeys (OctoMap 1.9, Amanatides & Woo DDA) with the
+// same arithmetic, marking keys directly instead of filling a KeyRay: the
+// keys are identical, so is the map.
+void FastScanInserter::castRay(const octomap::OcTree& tree, const octomap::point3d& origin,
+                               const octomap::point3d& end) {
+  octomap::OcTreeKey key_origin, key_end;
+  if (!tree.coordToKeyChecked(origin, key_origin) || !tree.coordToKeyChecked(end, key_end)) {
+    return;
+  }
+  if (key_origin == key_end)
+    return;
+  markFree(key_origin);
+  octomap::point3d direction = (end - origin);
+  const float length = float(direction.norm());
+  direction /= length;
+  int step[3];
+  double t_max[3];
+  double t_delta[3];
+  const octomap::OcTreeKey current_key = key_origin;
+  const double resolution = tree.getResolution();
+  for (unsigned i = 0; i < 3; ++i) {
+    if (direction(i) > 0.0) {
+      step[i] = 1;
+    } else if (direction(i) < 0.0) {
+      step[i] = -1;
+    } else {
+      step[i] = 0;
+    }
+    if (step[i] != 0) {
+      double voxel_border = tree.keyToCoord(current_key[i]);
+      voxel_border += float(step[i] * resolution * 0.5);
+      t_max[i] = (voxel_border - origin(i)) / direction(i);
+      t_delta[i] = resolution / std::fabs(direction(i));
+    } else {
+      t_max[i] = std::numeric_limits<double>::max();
+      t_delta[i] = std::numeric_limits<double>::max();
+    }
+  }
+  // Scalars instead of indexed arrays keep the loop in registers; the
+  // operations and their order are those of computeRayKeys.
+  double tx = t_max[0], ty = t_max[1], tz = t_max[2];
+  const double dx = t_delta[0], dy = t_delta[1], dz = t_delta[2];
+  int kx = current_key[0], ky = current_key[1], kz = current_key[2];
+  const int ex = key_end[0], ey = key_end[1], ez = key_end[2];
+  while (true) {
+    if (tx < ty) {
+      if (tx < tz) {
+        kx = uint16_t(kx + step[0]);
+        tx += dx;
+      } else {
+        kz = uint16_t(kz + step[2]);
+        tz += dz;
+      }
+    } else if (ty < tz) {
+      ky = uint16_t(ky + step[1]);
+      ty += dy;
+    } else {
+      kz = uint16_t(kz + step[2]);
+      tz += dz;
+    }
+    if (kx == ex && ky == ey && kz == ez)
+      break;
+    const double dist_from_origin = std::min(std::min(tx, ty), tz);
+    if (dist_from_origin > length)
+      break;
+    markFree(octomap::OcTreeKey(uint16_t(kx), uint16_t(ky), uint16_t(kz)));
+  }
+}
+
+void FastScanInserter::extractSortedCodes() {
+  block_order_.clear();
+  for (int z = 0; z < nz_; ++z) {
+    for (int y = 0; y < ny_; ++y) {
+      for (int x = 0; x < nx_; ++x) {
+        const int32_t idx = block_index_[(size_t(z) * size_t(ny_) + y) * size_t(nx_) + x];
+        if (idx < 0)
+          continue;
+        const octomap::OcTreeKey bk(uint16_t(x + bx0_), uint16_t(y + by0_), uint16_t(z + bz0_));
+        block_order_.emplace_back(mortonEncode(bk), idx);
+      }
+    }
+  }
+  std::sort(block_order_.begin(), block_order_.end());
+  for (const auto& bo : block_order_) {
+    const Block& b = blocks_[size_t(bo.second)];
+    const uint64_t base = bo.first << 9;
+    for (unsigned w = 0; w < 8; ++w) {
+      const uint64_t occ = b.occ[w];
+      uint64_t any = occ | b.free[w];  // occupied wins over free (computeUpdate)
+      while (any) {
+        const unsigned bit = unsigned(__builtin_ctzll(any));
+        any &= any - 1;
+        codes_.push_back(((base | (w * 64 + bit)) << 1) | ((occ >> bit) & 1));
+      }
+    }
+  }
+}
+
+void FastScanInserter::sortAndMergeCodes() {
+  // LSD radix sort, 8-bit digits over the 49 used bits; digits that are the
+  // same for every code (high bits of a local scan) are skipped.
+  constexpr int kPasses = 7;
+  const size_t n = codes_.size();
+  if (n < 2)
+    return;
+  std::array<std::array<size_t, 256>, kPasses> hist{};
+  for (uint64_t c : codes_) {
+    for (int p = 0; p < kPasses; ++p)
+      ++hist[p][(c >> (8 * p)) & 0xff];
+  }
+  codes_tmp_.resize(n);
+  uint64_t* src = codes_.data();
+  uint64_t* dst = codes_tmp_.data();
+  for (int p = 0; p < kPasses; ++p) {
+    auto& h = hist[p];
+    if (h[(src[0] >> (8 * p)) & 0xff] == n)
+      continue;  // constant digit
+    size_t sum = 0;
+    for (size_t& b : h) {
+      const size_t c = b;
+      b = sum;
+      sum += c;
+    }
+    for (size_t i = 0; i < n; ++i)
+      dst[h[(src[i] >> (8 * p)) & 0xff]++] = src[i];
+    std::swap(src, dst);
+  }
+  if (src != codes_.data())
+    codes_.swap(codes_tmp_);
+  // Merge duplicates (only from overflow keys): occupied wins over free, as in
+  // OctoMap's computeUpdate. Sorted order puts the free (flag 0) entry first.
+  size_t out = 0;
+  for (size_t i = 0; i < n;) {
+    size_t j = i + 1;
+    while (j < n && (codes_[j] >> 1) == (codes_[i] >> 1))
+      ++j;
+    codes_[out++] = codes_[j - 1];
+    i = j;
+  }
+  codes_.resize(out);
+}
+
+bool FastScanInserter::applyRecursive(octomap::OcTree& tree, octomap::OcTreeNode* node,
+                                      unsigned depth, bool node_is_new, size_t begin, size_t end) {
+  if (depth == kTreeDepth) {  // voxel: exactly one (unique) code
+    const bool occ = codes_[begin] & 1;
+    const float update = occ ? hit_log_ : miss_log_;
+    VoxelClass before = VoxelClass::kUnknown;
+    if (!node_is_new) {
+      const float v = node->getLogOdds();
+      if (isNoOp(v, update, clamp_min_, clamp_max_))
+        return false;
+      before = v >= occ_thres_ ? VoxelClass::kOccupied : VoxelClass::kFree;
+    }
+    tree.updateNodeLogOdds(node, update);
+    const VoxelClass after =
+        node->getLogOdds() >= occ_thres_ ? VoxelClass::kOccupied : VoxelClass::kFree;
+    if (changes_ && before != after) {
+      changes_->push_back(VoxelChange{mortonDecode(codes_[begin] >> 1), before, after});
+    }
+    return true;
+  }
+  bool changed = false;
+  if (!node_is_new && !tree.nodeHasChildren(node)) {
+    // A pruned node: skip it when every update below it is a no-op (OctoMap
+    // aborts those key by key without expanding), else expand as OctoMap does.
+    const float v = node->getLogOdds();
+    bool all_noop = true;
+    for (size_t i = begin; i < end && all_noop; ++i) {
+      all_noop = isNoOp(v, (codes_[i] & 1) ? hit_log_ : miss_log_, clamp_min_, clamp_max_);
+    }
+    if (all_noop)
+      return false;
+    tree.expandNode(node);
+    changed = true;
+  }
+  // Split [begin, end) into the (at most 8) child ranges first, so that the
+  // existing children can be prefetched before descending (memory-bound pass).
+  const unsigned shift = 3 * (kTreeDepth - 1 - depth) + 1;
+  size_t bounds[9];
+  unsigned child_pos[8];
+  unsigned n_children = 0;
+  size_t i = begin;
+  while (i < end) {
+    const unsigned pos = (codes_[i] >> shift) & 7;
+    size_t j = i + 1;
+    if (end - i > 16) {
+      j = std::partition_point(codes_.begin() + i, codes_.begin() + end,
+                               [&](uint64_t c) { return ((c >> shift) & 7) == pos; }) -
+          codes_.begin();
+    } else {
+      while (j < end && ((codes_[j] >> shift) & 7) == pos)
+        ++j;
+    }
+    bounds[n_children] = i;
+    child_pos[n_children++] = pos;
+    if (tree.nodeChildExists(node, pos))
+      __builtin_prefetch(tree.getNodeChild(node, pos));
+    i = j;
+  }
+  bounds[n_children] = end;
+  for (unsigned c = 0; c < n_children; ++c) {
+    const unsigned pos = child_pos[c];
+    bool child_new = false;
+    if (!tree.nodeChildExists(node, pos)) {
+      tree.createNodeChild(node, pos);
+      child_new = true;
+    }
+    changed |= applyRecursive(tree, tree.getNodeChild(node, pos), depth + 1, child_new, bounds[c],
+                              bounds[c + 1]);
+  }
+  if (changed && !tree.pruneNode(node))
+    node->updateOccupancyChildren();
+  return changed;
+}
+
+InsertStats FastScanInserter::insert(octomap::OcTree& tree, const octomap::point3d& origin,
+                                     const std::vector<octomap::point3d>& hits,
+                                     const std::vector<octomap::point3d>& free_only,
+                                     double max_range_m, std::vector<VoxelChange>* changes) {
+  InsertStats stats;
+  endpoints_.clear();
+  endpoints_.reserve(hits.size() + free_only.size());
+  // Same arithmetic as OccupancyOcTreeBase::computeUpdate.
+  for (const octomap::point3d& p : hits) {
+    if (max_range_m < 0.0 || (p - origin).norm() <= max_range_m) {
+      endpoints_.push_back({p, true});
+    } else {
+      const octomap::point3d direction = (p - origin).normalized();
+      endpoints_.push_back({origin + direction * float(max_range_m), false});
+      ++stats.truncated;
+    }
+  }
+  for (const octomap::point3d& p : free_only) {
+    if (max_range_m > 0.0 && (p - origin).norm() > max_range_m) {
+      endpoints_.push_back({origin + (p - origin).normalized() * float(max_range_m), false});
+      ++stats.truncated;
+    } else {
+      endpoints_.push_back({p, false});
+    }
+  }
+  stats.rays = endpoints_.size();
+  codes_.clear();
+  overflow_codes_.clear();
+  setupBlocks(tree, origin);
+  for (const Endpoint& e : endpoints_) {
+    octomap::OcTreeKey k;
+    if (!e.occupied || !tree.coordToKeyChecked(e.end, k))
+      continue;
+    if (Block* b = blockOf(k)) {
+      const unsigned l = localMorton(k);
+      b->occ[l >> 6] |= uint64_t(1) << (l & 63);
+    } else {
+      overflow_codes_.push_back((mortonEncode(k) << 1) | 1);
+    }
+  }
+  for (const Endpoint& e : endpoints_)
+    castRay(tree, origin, e.end);
+  if (use_blocks_)
+    extractSortedCodes();
+  overflow_ = overflow_codes_.size();
+  if (!overflow_codes_.empty()) {
+    codes_.insert(codes_.end(), overflow_codes_.begin(), overflow_codes_.end());
+    sortAndMergeCodes();
+  }
+  stats.bbox_overflow = overflow_;
+  for (uint64_t c : codes_)
+    (c & 1) ? ++stats.occupied_keys : ++stats.free_keys;
+  if (codes_.empty())
+    return stats;
+
+  hit_log_ = tree.getProbHitLog();
+  miss_log_ = tree.getProbMissLog();
+  clamp_min_ = tree.getClampingThresMinLog();
+  clamp_max_ = tree.getClampingThresMaxLog();
+  occ_thres_ = tree.getOccupancyThresLog();
+  changes_ = changes;
+  size_t first = 0;
+  if (tree.getRoot() == nullptr) {
+    // An empty tree: let OctoMap create the root with the first key.
+    const octomap::OcTreeKey k = mortonDecode(codes_[0] >> 1);
+    const octomap::OcTreeNode* n = tree.updateNode(k, bool(codes_[0] & 1), false);
+    if (changes_) {
+      changes_->push_back(
+          VoxelChange{k, VoxelClass::kUnknown,
+                      tree.isNodeOccupied(n) ? VoxelClass::kOccupied : VoxelClass::kFree});
+    }
+    first = 1;
+  }
+  if (first < codes_.size())
+    applyRecursive(tree, tree.getRoot(), 0, false, first, codes_.size());
+  changes_ = nullptr;
+  return stats;
+}
+
+}  // namespace go2_mapping

@@ -1,0 +1,80 @@
+#pragma once
+// ROS shell around go2_mapping::OccupancyMapper, named and parameterised like
+// octomap_server where they overlap. Constructed by the nodelet and by the
+// node with the handles they own; throws std::runtime_error naming the
+// parameter when a parameter is missing its type or out of range.
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <diagnostic_msgs/DiagnosticStatus.h>
+#include <go2_msgs/SaveMap.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "go2_mapping/occupancy_mapper.h"
+
+namespace go2_mapping {
+
+struct ServerParams {
+  std::string frame_id = "map";
+  std::string base_frame_id = "base";
+  bool filter_ground = false;
+  double ground_filter_distance_m = 0.04;  // ground_filter/distance
+  double ground_filter_plane_z_m = 0.0;    // ground_filter/plane_z (in base_frame_id)
+  double tf_timeout_s = 0.2;
+  double marker_period_s = 1.0;            // publish_markers_period_s
+  double coverage_publish_period_s = 0.5;  // coverage/publish_period_s (after depth frames)
+  MapperConfig mapper;
+};
+
+struct ServerCounters {
+  uint64_t clouds_received = 0, clouds_inserted = 0, clouds_dropped_tf = 0, clouds_dropped_bad = 0;
+  uint64_t depth_received = 0, depth_used = 0, depth_dropped_tf = 0, depth_dropped_no_info = 0,
+           depth_dropped_bad = 0;
+  double last_insert_ms = 0, last_layers_ms = 0;
+};
+
+class OctomapServer {
+ public:
+  OctomapServer(ros::NodeHandle nh, ros::NodeHandle pnh);
+  static ServerParams readParams(const ros::NodeHandle& pnh);
+
+ private:
+  void onPoints(const sensor_msgs::PointCloud2ConstPtr& msg);
+  void onDepth(const sensor_msgs::ImageConstPtr& msg);
+  void onCameraInfo(const sensor_msgs::CameraInfoConstPtr& msg);
+  bool onReset(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
+  bool onSaveMap(go2_msgs::SaveMap::Request& req, go2_msgs::SaveMap::Response& res);
+  bool lookup(const std::string& target, const std::string& source, const ros::Time& stamp,
+              Eigen::Isometry3d* out);
+  void publishMaps(const ros::Time& stamp, bool projection_and_terrain, bool coverage);
+  void publishCleared(const ros::Time& stamp);
+  void publishMarkers(const ros::Time& stamp);
+  void publishStats();
+
+  ros::NodeHandle nh_, pnh_;
+  ServerParams params_;
+  std::unique_ptr<OccupancyMapper> mapper_;
+  tf2_ros::Buffer tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  ros::Subscriber points_sub_, depth_sub_, info_sub_;
+  ros::Publisher projected_pub_, coverage_pub_, terrain_pub_, markers_pub_, stats_pub_;
+  ros::ServiceServer reset_srv_, save_srv_;
+  std::mutex mutex_;
+  sensor_msgs::CameraInfoConstPtr camera_info_;
+  ServerCounters counters_;
+  CellBox published_box_;  // geometry of the last published grids
+  nav_msgs::OccupancyGrid projected_msg_, coverage_msg_, terrain_msg_;
+  ros::WallTime last_markers_, last_coverage_;
+  std::vector<octomap::point3d> points_;
+  std::vector<uint8_t> ground_;
+};
+
+}  // namespace go2_mapping

@@ -1,0 +1,191 @@
+// FastScanInserter must build exactly the tree of OcTree::insertPointCloud.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <unordered_map>
+
+#include "go2_mapping/fast_scan_inserter.h"
+#include "go2_mapping/occupancy_mapper.h"
+#include "go2_mapping/synthetic_world.h"
+#include "go2_mapping/tree_comparison.h"
+
+using go2_mapping::FastScanInserter;
+using go2_mapping::VoxelChange;
+
+namespace {
+
+octomap::Pointcloud toCloud(const std::vector<octomap::point3d>& pts) {
+  octomap::Pointcloud pc;
+  for (const auto& p : pts)
+    pc.push_back(p);
+  return pc;
+}
+
+void expectIdentical(const octomap::OcTree& a, const octomap::OcTree& b) {
+  const go2_mapping::TreeComparison c = go2_mapping::compareTrees(a, b);
+  EXPECT_GT(c.known_either, 0u);
+  EXPECT_EQ(c.different_value, 0u);
+  EXPECT_EQ(c.same_class, c.known_either);
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.getNumLeafNodes(), b.getNumLeafNodes());
+}
+
+void randomScansAgree(double max_range, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), r(0.2, 15.0);
+  octomap::OcTree plain(0.1), fast(0.1);
+  FastScanInserter inserter;
+  for (int scan = 0; scan < 25; ++scan) {
+    // A few origins repeat so that voxels saturate, get pruned and re-expanded.
+    const octomap::point3d origin(float(2.0 * u(rng)) * (scan % 3), float(2.0 * u(rng)),
+                                  float(0.5 + 0.2 * u(rng)));
+    std::vector<octomap::point3d> pts;
+    for (int i = 0; i < 2000; ++i) {
+      octomap::point3d d(float(u(rng)), float(u(rng)), float(0.3 * u(rng)));
+      if (d.norm() < 1e-3)
+        continue;
+      d.normalize();
+      pts.push_back(origin + d * float(r(rng)));
+    }
+    plain.insertPointCloud(toCloud(pts), origin, max_range);
+    inserter.insert(fast, origin, pts, {}, max_range, nullptr);
+  }
+  expectIdentical(plain, fast);
+}
+
+}  // namespace
+
+TEST(FastScanInserter, MortonRoundTrip) {
+  const octomap::OcTreeKey k(12345, 32768, 65535);
+  const octomap::OcTreeKey back = go2_mapping::mortonDecode(go2_mapping::mortonEncode(k));
+  EXPECT_EQ(back, k);
+  // Octree order: the top level (bit 15 of z, y, x) decides before every lower level.
+  EXPECT_LT(go2_mapping::mortonEncode(octomap::OcTreeKey(65535, 65535, 32767)),
+            go2_mapping::mortonEncode(octomap::OcTreeKey(0, 0, 32768)));
+  EXPECT_LT(go2_mapping::mortonEncode(octomap::OcTreeKey(32767, 32767, 32767)),
+            go2_mapping::mortonEncode(octomap::OcTreeKey(32768, 0, 0)));
+}
+
+TEST(FastScanInserter, RandomScansMatchInsertPointCloudWithMaxRange) {
+  randomScansAgree(10.0, 1);
+}
+
+TEST(FastScanInserter, RandomScansMatchInsertPointCloudUnlimitedRange) {
+  randomScansAgree(-1.0, 2);
+}
+
+TEST(FastScanInserter, BuildingScansMatchInsertPointCloud) {
+  const auto world = go2_mapping::SyntheticWorld::building(3);
+  const auto path = go2_mapping::SyntheticWorld::buildingPath(40, 0.25);
+  go2_mapping::LidarModel lidar;
+  octomap::OcTree plain(0.1), fast(0.1);
+  FastScanInserter inserter;
+  for (const auto& pose : path) {
+    const auto pts = world.lidarScan(pose, lidar);
+    const octomap::point3d o(float(pose.x), float(pose.y), float(lidar.mount_height_m));
+    plain.insertPointCloud(toCloud(pts), o, lidar.max_range_m);
+    inserter.insert(fast, o, pts, {}, lidar.max_range_m, nullptr);
+  }
+  expectIdentical(plain, fast);
+}
+
+TEST(FastScanInserter, ReportsEveryClassChange) {
+  // Replaying the reported changes on an empty voxel map must give the tree's classes.
+  const auto world = go2_mapping::SyntheticWorld::boxRoom(6, 4, 2);
+  go2_mapping::LidarModel lidar;
+  octomap::OcTree tree(0.1);
+  FastScanInserter inserter;
+  std::unordered_map<octomap::OcTreeKey, go2_mapping::VoxelClass, octomap::OcTreeKey::KeyHash>
+      classes;
+  for (int i = 0; i < 6; ++i) {
+    const go2_mapping::PlanarPose pose{1.0 + 0.7 * i, 1.0 + 0.3 * i, 0.3 * i};
+    std::vector<VoxelChange> changes;
+    const octomap::point3d o(float(pose.x), float(pose.y), float(lidar.mount_height_m));
+    inserter.insert(tree, o, world.lidarScan(pose, lidar), {}, lidar.max_range_m, &changes);
+    for (const VoxelChange& c : changes) {
+      const auto it = classes.find(c.key);
+      const auto before = it == classes.end() ? go2_mapping::VoxelClass::kUnknown : it->second;
+      ASSERT_EQ(before, c.before);
+      ASSERT_NE(c.before, c.after);
+      classes[c.key] = c.after;
+    }
+  }
+  size_t checked = 0;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    if (it.getDepth() != 16)
+      continue;  // pruned nodes: checked through their voxels below
+    const auto c = classes.find(it.getKey());
+    ASSERT_TRUE(c != classes.end());
+    EXPECT_EQ(c->second == go2_mapping::VoxelClass::kOccupied, tree.isNodeOccupied(*it));
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000u);
+  for (const auto& kv : classes) {
+    const octomap::OcTreeNode* n = tree.search(kv.first);
+    ASSERT_NE(n, nullptr);
+    EXPECT_EQ(kv.second == go2_mapping::VoxelClass::kOccupied, tree.isNodeOccupied(n));
+  }
+}
+
+TEST(FastScanInserter, BeyondMaxRangeOnlyClearsSpace) {
+  octomap::OcTree tree(0.1);
+  FastScanInserter inserter;
+  const octomap::point3d o(0.05f, 0.05f, 0.05f);
+  const std::vector<octomap::point3d> pts = {octomap::point3d(15.05f, 0.05f, 0.05f),
+                                             octomap::point3d(0.05f, 3.05f, 0.05f)};
+  const auto s = inserter.insert(tree, o, pts, {}, 10.0, nullptr);
+  EXPECT_EQ(s.truncated, 1u);
+  EXPECT_EQ(s.occupied_keys, 1u);
+  // Free up to 10 m along x, nothing at or beyond 10 m, no obstacle at 15 m.
+  const octomap::OcTreeNode* n = tree.search(9.85, 0.05, 0.05);
+  ASSERT_NE(n, nullptr);
+  EXPECT_FALSE(tree.isNodeOccupied(n));
+  EXPECT_EQ(tree.search(10.25, 0.05, 0.05), nullptr);
+  EXPECT_EQ(tree.search(15.05, 0.05, 0.05), nullptr);
+  // The in-range hit is an obstacle.
+  n = tree.search(0.05, 3.05, 0.05);
+  ASSERT_NE(n, nullptr);
+  EXPECT_TRUE(tree.isNodeOccupied(n));
+}
+
+TEST(OccupancyMapper, NonFinitePointsAreSkippedAndCounted) {
+  go2_mapping::MapperConfig cfg;
+  go2_mapping::OccupancyMapper mapper(cfg);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<octomap::point3d> pts(100, octomap::point3d(nan, 0, 0));
+  pts.push_back(octomap::point3d(1, inf, 0));
+  pts.push_back(octomap::point3d(1, 0, -inf));
+  const auto u = mapper.insertScan(octomap::point3d(0, 0, 0.5), pts);
+  EXPECT_EQ(mapper.stats().points_nonfinite, 102u);
+  EXPECT_EQ(mapper.stats().points_inserted, 0u);
+  EXPECT_EQ(u.voxel_changes, 0u);
+  EXPECT_EQ(mapper.tree().size(), 0u);
+  EXPECT_TRUE(mapper.extent().empty());
+}
+
+TEST(OccupancyMapper, PointcloudZBandDropsPoints) {
+  go2_mapping::MapperConfig cfg;
+  cfg.occupancy.pointcloud_min_z_m = 0.0;
+  cfg.occupancy.pointcloud_max_z_m = 2.0;
+  go2_mapping::OccupancyMapper mapper(cfg);
+  const std::vector<octomap::point3d> pts = {
+      octomap::point3d(2, 0, -0.5), octomap::point3d(2, 0, 0.5), octomap::point3d(2, 0, 3.0)};
+  mapper.insertScan(octomap::point3d(0, 0, 0.5), pts);
+  EXPECT_EQ(mapper.stats().points_outside_z, 2u);
+  EXPECT_EQ(mapper.stats().points_inserted, 1u);
+}
+
+TEST(OccupancyMapper, GroundPointsOnlyClearSpace) {
+  go2_mapping::MapperConfig cfg;
+  go2_mapping::OccupancyMapper mapper(cfg);
+  const std::vector<octomap::point3d> pts = {octomap::point3d(2.05f, 0.05f, 0.05f)};
+  const std::vector<uint8_t> ground = {1};
+  mapper.insertScan(octomap::point3d(0.05f, 0.05f, 0.05f), pts, &ground);
+  EXPECT_EQ(mapper.tree().search(2.05, 0.05, 0.05), nullptr);
+  const octomap::OcTreeNode* n = mapper.tree().search(1.05, 0.05, 0.05);
+  ASSERT_NE(n, nullptr);
+  EXPECT_FALSE(mapper.tree().isNodeOccupied(n));
+}
