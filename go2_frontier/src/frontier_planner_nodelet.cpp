@@ -12,8 +12,14 @@ namespace go2_frontier {
 class FrontierPlannerNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
-    // Throws std::runtime_error naming the parameter on a bad configuration.
-    planner_ = std::make_unique<FrontierPlannerRos>(getNodeHandle(), getPrivateNodeHandle());
+    // A bad configuration throws std::runtime_error naming the parameter; log it
+    // here because the nodelet loader only reports "Failed to load nodelet".
+    try {
+      planner_ = std::make_unique<FrontierPlannerRos>(getNodeHandle(), getPrivateNodeHandle());
+    } catch (const std::exception& e) {
+      NODELET_FATAL("%s", e.what());
+      throw;
+    }
   }
   std::unique_ptr<FrontierPlannerRos> planner_;
 };

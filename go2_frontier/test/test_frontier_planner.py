@@ -174,6 +174,11 @@ class FrontierPlannerTest(unittest.TestCase):
         self.assertIsNotNone(fa, "exploration_finished never published")
         self.assertEqual(fa.selected_id, -1)
         self.assertEqual(len(fa.frontiers), 0)
+        if rospy.get_param("frontier_planner/return_to_start", False):
+            home = self.plan.wait(lambda p: len(p.poses) >= 1 and
+                                  abs(p.poses[-1].pose.position.x - 7.5) < 0.1 and
+                                  abs(p.poses[-1].pose.position.y - 4.0) < 0.1, 10.0)
+            self.assertIsNotNone(home, "return_to_start: no plan back to the start")
 
     def test_4_unknown_scorer_fails_with_the_list(self):
         env = dict(os.environ)
