@@ -3,19 +3,22 @@
 // one core; camera ms per frame. Main world: the real S2 scenario through the
 // scenario loader (go2_rescue/scenarios/s2.yaml); the generated S2-like world
 // (larger: 40 x 30 m, 338 objects) is measured too, keys prefixed "s2like_".
-// Writes $GO2_BENCH_DIR/sim_sensors.json (default build/bench).
+// Times are the benchmark thread's CPU time, best of 2-5 runs (wall clock only
+// for the 2-thread camera). Writes $GO2_BENCH_DIR/sim_sensors.json (default build/bench).
 #include <go2_sim_bullet/camera_model.h>
 #include <go2_sim_bullet/embree_ray_caster.h>
 #include <go2_sim_bullet/lidar_model.h>
 #include <go2_sim_bullet/ray_caster.h>
 #include <go2_sim_bullet/scenario_loader.h>
 #include <go2_sim_bullet/sensor_bench_world.h>
+#include <go2_sim_bullet/sensor_suite.h>
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -32,14 +35,21 @@ double nowS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// Best of `repeats` timings of `fn` (seconds); best-of filters out the other
-// processes on this shared machine.
-double bestOf(int repeats, const std::function<void()>& fn) {
+// CPU time of the calling thread: single-thread numbers do not count the time
+// this process is descheduled by the other processes on this shared machine.
+double threadCpuS() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Best of `repeats` runs of `fn`: thread CPU seconds, or wall seconds if `wall`.
+double bestOf(int repeats, const std::function<void()>& fn, bool wall = false) {
   double best = 1e30;
   for (int r = 0; r < repeats; ++r) {
-    const double t0 = nowS();
+    const double t0 = wall ? nowS() : threadCpuS();
     fn();
-    best = std::min(best, nowS() - t0);
+    best = std::min(best, (wall ? nowS() : threadCpuS()) - t0);
   }
   return best;
 }
@@ -157,6 +167,29 @@ void benchWorld(const World& world, const std::string& prefix, bool full,
       static_cast<double>(poses.size()) * cam_cfg.width * cam_cfg.height / t_cam / 1e6;
   if (!full)
     return;
+
+  // All sensors at default rates (lidar 10 Hz, camera 10 Hz, IMU 200 Hz) driven
+  // by a 1 kHz step loop for 10 s of sim time along the poses: the CPU the
+  // sensors need per sim second bounds rtf_full from above (physics excluded).
+  {
+    SensorOutputs so;
+    const int steps = 10000;
+    const double t = bestOf(2, [&] {
+      SensorSuite suite(world, SensorSuiteConfig());
+      for (int k = 0; k < steps; ++k) {
+        SensorInputs in;
+        in.sim_time_s = 0.001 * k;
+        const Eigen::Isometry3d& T = poses[static_cast<std::size_t>(k / 250) % poses.size()];
+        in.T_map_lidar = T;
+        in.T_map_camera_optical = T;
+        in.T_map_camera_optical.translation().z() = kCameraHeightM;
+        in.T_map_camera_optical.linear() = T.linear() * CameraModel::linkToOptical();
+        suite.step(in, so);
+      }
+    });
+    key("sensors_cpu_s_per_sim_s") = t / (0.001 * steps);
+    key("rtf_sensors_only") = (0.001 * steps) / t;
+  }
   for (const auto& [mode, label] : kModes) {
     RayCasterOptions opt;
     opt.embree_tile_mode = mode;
@@ -167,7 +200,8 @@ void benchWorld(const World& world, const std::string& prefix, bool full,
   CameraConfig cfg2;
   cfg2.render_threads = 2;
   const CameraModel camera2(cfg2, world);
-  const double t2 = bestOf(3, [&] { render_all(camera2, *caster, poses.size()); });
+  const double t2 = bestOf(
+      3, [&] { render_all(camera2, *caster, poses.size()); }, true);
   key("camera_ms_per_frame_2threads") = 1e3 * t2 / poses.size();
   const double t_cam_bullet = bestOf(1, [&] { render_all(camera, *bullet, 4); });
   key("camera_ms_per_frame_bullet_mesh") = 1e3 * t_cam_bullet / 4;

@@ -31,7 +31,7 @@ struct BulletRayCaster::Impl {
   std::unique_ptr<btCollisionWorld> world;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> objects;
-  std::vector<WorldObject> world_objects;
+  std::vector<HitShape> hit_shapes;
   bool mesh_mode = true;
   WorldMesh mesh;  // must outlive the btTriangleIndexVertexArray that points into it
   std::unique_ptr<btTriangleIndexVertexArray> mesh_arrays;
@@ -57,7 +57,7 @@ BulletRayCaster::BulletRayCaster(const World& world, const RayCasterOptions& opt
   validateWorldGeometry(world);
   impl_->world =
       std::make_unique<btCollisionWorld>(&impl_->dispatcher, &impl_->broadphase, &impl_->config);
-  impl_->world_objects = world.objects;
+  impl_->hit_shapes = hitShapes(world);
   impl_->mesh_mode = options.bullet_triangle_mesh;
   if (impl_->mesh_mode) {
     impl_->mesh = buildWorldMesh(world, options.cylinder_segments);
@@ -125,9 +125,9 @@ void BulletRayCaster::cast(const std::vector<Ray>& rays, float min_range_m, floa
                              ? impl_->mesh.triangle_object[static_cast<std::size_t>(cb.triangle)]
                              : cb.m_collisionObject->getUserIndex();
       Eigen::Vector3f n(cb.m_hitNormalWorld.x(), cb.m_hitNormalWorld.y(), cb.m_hitNormalWorld.z());
-      const WorldObject& o = impl_->world_objects[static_cast<std::size_t>(out.object_index)];
-      if (o.shape == Shape::Cylinder) {
-        n = cylinderNormal(o, r.origin_m + out.range_m * r.direction);
+      const HitShape& shape = impl_->hit_shapes[static_cast<std::size_t>(out.object_index)];
+      if (shape.cylinder) {
+        n = cylinderNormal(shape, r.origin_m + out.range_m * r.direction);
       }
       n.normalize();
       out.normal = n.dot(r.direction) > 0.f ? Eigen::Vector3f(-n) : n;

@@ -71,74 +71,80 @@ CameraModel::CameraModel(const CameraConfig& config, const World& world) : confi
   }
   rays_.resize(threads);
   hits_.resize(threads);
-  for (std::size_t t = 0; t < threads; ++t)
-    rays_[t].resize(chunk_begin_[t + 1] - chunk_begin_[t]);
 }
 
 void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map_optical,
                          CameraFrame& out) const {
-  const Eigen::Matrix3f rot = T_map_optical.rotation().cast<float>();
-  const Eigen::Vector3f origin = T_map_optical.translation().cast<float>();
-  auto cast_chunk = [&](std::size_t t) {
-    std::vector<Ray>& rays = rays_[t];
-    for (std::size_t k = 0; k < rays.size(); ++k) {
-      rays[k].origin_m = origin;
-      rays[k].direction = rot * directions_[chunk_begin_[t] + k];
-    }
-    caster.cast(rays, 0.f, cast_range_m_, hits_[t], RayPattern::Tiles);
-  };
-  if (rays_.size() == 1 || !caster.threadSafe()) {
-    for (std::size_t t = 0; t < rays_.size(); ++t)
-      cast_chunk(t);
-  } else {
-    std::thread second(cast_chunk, 1);
-    cast_chunk(0);
-    second.join();
-  }
-
   const std::size_t n = static_cast<std::size_t>(config_.width) * config_.height;
   out.width = config_.width;
   out.height = config_.height;
   out.rgb.resize(3 * n);
   out.depth_m.resize(n);
   out.object.resize(n);
+  const Eigen::Matrix3f rot = T_map_optical.rotation().cast<float>();
+  const Eigen::Vector3f origin = T_map_optical.translation().cast<float>();
   const float ambient = static_cast<float>(config_.ambient);
   const float min_depth = static_cast<float>(config_.min_depth_m);
   const float max_depth = static_cast<float>(config_.max_depth_m);
   const float color_range = static_cast<float>(config_.color_max_range_m);
   const float inf = std::numeric_limits<float>::infinity();
+  // Round half up; c >= 0 after the clamp (std::lround costs a libm call per channel).
   auto to_byte = [](float c) {
-    return static_cast<std::uint8_t>(std::lround(255.f * std::clamp(c, 0.f, 1.f)));
+    return static_cast<std::uint8_t>(255.f * std::clamp(c, 0.f, 1.f) + 0.5f);
   };
-  for (std::size_t i = 0, t = 0; i < directions_.size(); ++i) {
-    while (i >= chunk_begin_[t + 1])
-      ++t;
-    const RayHit& h = hits_[t][i - chunk_begin_[t]];
-    const Ray& ray = rays_[t][i - chunk_begin_[t]];
-    const std::uint32_t p = pixel_[i];
-    Rgb c = config_.background;
-    float depth = inf;
-    std::int32_t object = RayHit::kMissIndex;
-    if (h.hit) {
-      depth = h.range_m * directions_[i].z();
-      if (depth > max_depth) {
-        depth = inf;
-      } else if (depth < min_depth) {
-        depth = -inf;
+  // Blocks of kBlock rays (whole tiles): generate, cast and shade while the rays
+  // and hits are still in cache. Threads write disjoint pixels.
+  constexpr std::size_t kBlock = 1024;
+  auto render_range = [&](std::size_t t) {
+    std::vector<Ray>& rays = rays_[t];
+    std::vector<RayHit>& hits = hits_[t];
+    for (std::size_t b = chunk_begin_[t]; b < chunk_begin_[t + 1]; b += kBlock) {
+      const std::size_t count = std::min(kBlock, chunk_begin_[t + 1] - b);
+      rays.resize(count);
+      for (std::size_t k = 0; k < count; ++k) {
+        rays[k].origin_m = origin;
+        rays[k].direction = rot * directions_[b + k];
       }
-      if (h.range_m <= color_range) {
-        object = h.object_index;
-        const Rgb& albedo = h.object_index >= 0 ? colours_[static_cast<std::size_t>(h.object_index)]
-                                                : ground_colour_;
-        const float shade = ambient + (1.f - ambient) * std::abs(h.normal.dot(ray.direction));
-        c = Rgb{albedo.r * shade, albedo.g * shade, albedo.b * shade};
+      caster.cast(rays, 0.f, cast_range_m_, hits, RayPattern::Tiles);
+      for (std::size_t k = 0; k < count; ++k) {
+        const RayHit& h = hits[k];
+        const std::uint32_t p = pixel_[b + k];
+        Rgb c = config_.background;
+        float depth = inf;
+        std::int32_t object = RayHit::kMissIndex;
+        if (h.hit) {
+          depth = h.range_m * directions_[b + k].z();
+          if (depth > max_depth) {
+            depth = inf;
+          } else if (depth < min_depth) {
+            depth = -inf;
+          }
+          if (h.range_m <= color_range) {
+            object = h.object_index;
+            const Rgb& albedo = h.object_index >= 0
+                                    ? colours_[static_cast<std::size_t>(h.object_index)]
+                                    : ground_colour_;
+            const float shade =
+                ambient + (1.f - ambient) * std::abs(h.normal.dot(rays[k].direction));
+            c = Rgb{albedo.r * shade, albedo.g * shade, albedo.b * shade};
+          }
+        }
+        out.rgb[3 * p] = to_byte(c.r);
+        out.rgb[3 * p + 1] = to_byte(c.g);
+        out.rgb[3 * p + 2] = to_byte(c.b);
+        out.depth_m[p] = depth;
+        out.object[p] = object;
       }
     }
-    out.rgb[3 * p] = to_byte(c.r);
-    out.rgb[3 * p + 1] = to_byte(c.g);
-    out.rgb[3 * p + 2] = to_byte(c.b);
-    out.depth_m[p] = depth;
-    out.object[p] = object;
+  };
+  if (rays_.size() == 1 || !caster.threadSafe()) {
+    for (std::size_t t = 0; t < rays_.size(); ++t) {
+      render_range(t);
+    }
+  } else {
+    std::thread second(render_range, 1);
+    render_range(0);
+    second.join();
   }
 }
 

@@ -38,7 +38,7 @@ struct EmbreeRayCaster::Impl {
   EmbreeRayMode mode = EmbreeRayMode::Packet8;
   EmbreeRayMode tile_mode = EmbreeRayMode::Stream;
   std::vector<int> triangle_object;
-  std::vector<WorldObject> objects;  // for exact cylinder normals
+  std::vector<HitShape> shapes;  // for exact cylinder normals
 
   ~Impl() {
     if (scene)
@@ -56,23 +56,21 @@ struct EmbreeRayCaster::Impl {
 
   void finish(const Ray& r, float tfar, unsigned geom_id, unsigned prim_id, float ng_x, float ng_y,
               float ng_z, bool ground, RayHit& out) const {
-    out = RayHit();
     if (geom_id != RTC_INVALID_GEOMETRY_ID) {
       out.hit = true;
       out.range_m = tfar;
       out.object_index = triangle_object[prim_id];
-      const WorldObject& o = objects[static_cast<std::size_t>(out.object_index)];
-      Eigen::Vector3f n(ng_x, ng_y, ng_z);
-      if (o.shape == Shape::Cylinder) {
-        n = cylinderNormal(o, r.origin_m + tfar * r.direction);
-      }
-      n.normalize();
+      const HitShape& shape = shapes[static_cast<std::size_t>(out.object_index)];
+      Eigen::Vector3f n = shape.cylinder ? cylinderNormal(shape, r.origin_m + tfar * r.direction)
+                                         : Eigen::Vector3f(ng_x, ng_y, ng_z).normalized();
       out.normal = n.dot(r.direction) > 0.f ? Eigen::Vector3f(-n) : n;
     } else if (ground) {
       out.hit = true;
       out.range_m = tfar;
       out.object_index = RayHit::kGroundIndex;
       out.normal = Eigen::Vector3f::UnitZ();
+    } else {
+      out = RayHit();
     }
   }
 
@@ -192,7 +190,7 @@ EmbreeRayCaster::EmbreeRayCaster(const World& world, const RayCasterOptions& opt
   }
   impl_->mode = options.embree_mode;
   impl_->tile_mode = options.embree_tile_mode;
-  impl_->objects = world.objects;
+  impl_->shapes = hitShapes(world);
 
   const WorldMesh mesh = buildWorldMesh(world, options.cylinder_segments);
   impl_->triangle_object = mesh.triangle_object;

@@ -125,6 +125,18 @@ WorldMesh buildWorldMesh(const World& world, int cylinder_segments) {
   return mesh;
 }
 
+std::vector<HitShape> hitShapes(const World& world) {
+  std::vector<HitShape> out(world.objects.size());
+  for (std::size_t i = 0; i < world.objects.size(); ++i) {
+    const WorldObject& o = world.objects[i];
+    out[i].cylinder = o.shape == Shape::Cylinder;
+    out[i].centre_m = o.centre_m.cast<float>();
+    out[i].radius_m = 0.5f * static_cast<float>(o.size_m.x());
+    out[i].half_height_m = 0.5f * static_cast<float>(o.size_m.z());
+  }
+  return out;
+}
+
 std::unique_ptr<RayCaster> makeRayCaster(const World& world, const RayCasterOptions& options) {
   validateWorldGeometry(world);
   if (options.backend == RayBackend::Bullet) {

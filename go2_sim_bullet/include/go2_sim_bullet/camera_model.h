@@ -70,7 +70,7 @@ class CameraModel {
   std::vector<Eigen::Vector3f> directions_;  // optical frame, unit
   std::vector<std::uint32_t> pixel_;
   float cast_range_m_ = 0.f;
-  // Per render thread: a contiguous run of whole tiles.
+  // Per render thread: a contiguous run of whole tiles and its block buffers.
   std::vector<std::size_t> chunk_begin_;  // render_threads + 1 entries
   mutable std::vector<std::vector<Ray>> rays_;
   mutable std::vector<std::vector<RayHit>> hits_;

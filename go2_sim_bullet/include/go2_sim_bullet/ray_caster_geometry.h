@@ -28,16 +28,23 @@ struct WorldMesh {
 };
 WorldMesh buildWorldMesh(const World& world, int cylinder_segments);
 
+// Compact per-object data the backends need after a hit (cache-friendly: the
+// WorldObject itself carries strings).
+struct HitShape {
+  bool cylinder = false;
+  Eigen::Vector3f centre_m = Eigen::Vector3f::Zero();
+  float radius_m = 0.f, half_height_m = 0.f;
+};
+std::vector<HitShape> hitShapes(const World& world);
+
 // Outward unit normal of a cylinder (axis along map z) at a surface point:
 // radial on the side, +-z on the caps (whichever is nearer).
-inline Eigen::Vector3f cylinderNormal(const WorldObject& cylinder, const Eigen::Vector3f& p) {
-  const Eigen::Vector3f c = cylinder.centre_m.cast<float>();
-  const float radius = 0.5f * static_cast<float>(cylinder.size_m.x());
-  const float half_h = 0.5f * static_cast<float>(cylinder.size_m.z());
+inline Eigen::Vector3f cylinderNormal(const HitShape& cyl, const Eigen::Vector3f& p) {
+  const Eigen::Vector3f& c = cyl.centre_m;
   const Eigen::Vector2f radial(p.x() - c.x(), p.y() - c.y());
   const float radial_norm = radial.norm();
-  const float side_gap = std::abs(radial_norm - radius);
-  const float cap_gap = std::abs(std::abs(p.z() - c.z()) - half_h);
+  const float side_gap = std::abs(radial_norm - cyl.radius_m);
+  const float cap_gap = std::abs(std::abs(p.z() - c.z()) - cyl.half_height_m);
   if (cap_gap < side_gap || radial_norm < 1e-6f) {
     return Eigen::Vector3f(0.f, 0.f, p.z() > c.z() ? 1.f : -1.f);
   }
