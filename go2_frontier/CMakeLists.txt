@@ -49,7 +49,8 @@ target_include_directories(frontier_planner_node PRIVATE src ${catkin_INCLUDE_DI
 target_link_libraries(frontier_planner_node go2_frontier_nodelet ${catkin_LIBRARIES})
 
 # Benchmark: devel/lib/go2_frontier/bench_frontier -> $GO2_BENCH_DIR/frontier.json
-add_executable(bench_frontier src/bench_frontier.cpp src/synthetic_building.cpp)
+add_executable(bench_frontier src/bench_frontier.cpp src/synthetic_building.cpp
+               src/exploration_sim.cpp)
 target_include_directories(bench_frontier PRIVATE src)
 target_link_libraries(bench_frontier go2_frontier_core)
 
@@ -77,8 +78,10 @@ if(CATKIN_ENABLE_TESTING)
     test/test_scorers.cpp
     test/test_goal_selector.cpp
     test/test_planner_core.cpp
+    test/test_exploration_loop.cpp
     test/gtest_main.cpp
-    src/synthetic_building.cpp)
+    src/synthetic_building.cpp
+    src/exploration_sim.cpp)
   target_include_directories(test_frontier_core PRIVATE src test)
   target_link_libraries(test_frontier_core go2_frontier_core)
 

@@ -14,7 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "exploration_sim.h"
 #include "go2_frontier/frontier_planner_core.h"
+#include "go2_frontier/information_gain_scorer.h"
+#include "go2_frontier/nearest_frontier_scorer.h"
+#include "go2_frontier/risk_aware_scorer.h"
 #include "go2_frontier/situation_aware_scorer.h"
 #include "synthetic_building.h"
 
@@ -125,6 +129,27 @@ int main() {
   out["baseline_d_astar_per_candidate_ms"] = stats(t_astar_each).mean;
   out["d_speedup_dijkstra_vs_astar_each"] =
       stats(t_astar_each).mean / std::max(1e-9, stats(t_dijkstra).mean);
+
+  // Closed-loop exploration of the same building from a nearly unexplored start,
+  // per method (kinematic, see exploration_sim.h): walked path to explore it all
+  // and to first come within 2 m of the strong cue.
+  const go2_frontier::SyntheticScene start =
+      go2_frontier::makeSyntheticBuilding(40.0, 30.0, 0.1, 42u, 0.1);
+  auto run = [&](const char* key, std::shared_ptr<go2_frontier::FrontierScorer> s) {
+    s->initialize(key, go2_frontier::ScorerParams(key));
+    const go2_frontier::ExplorationRun r =
+        go2_frontier::simulateExploration(start, params, s, 600, 6.0);
+    const std::string k(key);
+    out["explore_" + k + "_path_m"] = r.path_m;
+    out["explore_" + k + "_cycles"] = r.cycles;
+    out["explore_" + k + "_path_to_cue_m"] = r.path_to_first_cue_m;
+    out["explore_" + k + "_known_fraction"] = r.known_fraction;
+    out["explore_" + k + "_finished"] = r.finished ? 1.0 : 0.0;
+  };
+  run("nf", std::make_shared<go2_frontier::NearestFrontierScorer>());
+  run("ig", std::make_shared<go2_frontier::InformationGainScorer>());
+  run("ra", std::make_shared<go2_frontier::RiskAwareScorer>());
+  run("sa", std::make_shared<go2_frontier::SituationAwareScorer>());
 
   const char* env = std::getenv("GO2_BENCH_DIR");
   const std::filesystem::path dir = env && *env ? env : "build/bench";

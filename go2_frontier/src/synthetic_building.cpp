@@ -116,6 +116,7 @@ SyntheticScene makeSyntheticBuilding(double width_m, double height_m, double res
     s.coverage.data()[i] = seen[i] >= 0 ? 0 : 100;
     s.terrain.data()[i] = terrain_truth[i];
   }
+  s.terrain_truth = terrain_truth;
   s.robot_m = Eigen::Vector2d(x_end, height_m / 2);
   s.cues.push_back({Eigen::Vector2d(x_end + 2.0, height_m / 2 + 4.0), 0.8});
   s.cues.push_back({Eigen::Vector2d(room / 2, height_m / 2 - 4.0), 0.3});

@@ -13,10 +13,11 @@
 namespace go2_frontier {
 
 struct SyntheticScene {
-  OccupancyGrid truth;     // ground-truth occupancy (0 / 100)
-  OccupancyGrid map;       // partially explored projection (-1 / 0 / 100)
-  OccupancyGrid coverage;  // 0 seen by the camera, 100 not yet, -1 unknown
-  OccupancyGrid terrain;   // difficulty 0..100 where known, -1 unknown
+  OccupancyGrid truth;          // ground-truth occupancy (0 / 100)
+  OccupancyGrid map;            // partially explored projection (-1 / 0 / 100)
+  OccupancyGrid coverage;       // 0 seen by the camera, 100 not yet, -1 unknown
+  OccupancyGrid terrain;        // difficulty 0..100 where known, -1 unknown
+  OccupancyGrid terrain_truth;  // difficulty 0..100 everywhere
   std::vector<VictimCuePoint> cues;
   Eigen::Vector2d robot_m = Eigen::Vector2d::Zero();
 };
