@@ -95,7 +95,16 @@ void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map
   // Blocks of kBlock rays (whole tiles): generate, cast and shade while the rays
   // and hits are still in cache. Threads write disjoint pixels.
   constexpr std::size_t kBlock = 1024;
-  auto render_range = [&](std::size_t t) {
+  // Raw pointers and local copies: stores through uint8_t* may alias anything, so
+  // members and vector data pointers would otherwise be reloaded per pixel.
+  std::uint8_t* const rgb_out = out.rgb.data();
+  float* const depth_out = out.depth_m.data();
+  std::int32_t* const object_out = out.object.data();
+  const Rgb* const colours = colours_.data();
+  const Rgb ground = ground_colour_, background = config_.background;
+  const std::uint32_t* const pixel = pixel_.data();
+  const Eigen::Vector3f* const dirs = directions_.data();
+  auto render_range = [=, &caster](std::size_t t) {
     std::vector<Ray>& rays = rays_[t];
     std::vector<RayHit>& hits = hits_[t];
     for (std::size_t b = chunk_begin_[t]; b < chunk_begin_[t + 1]; b += kBlock) {
@@ -103,17 +112,19 @@ void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map
       rays.resize(count);
       for (std::size_t k = 0; k < count; ++k) {
         rays[k].origin_m = origin;
-        rays[k].direction = rot * directions_[b + k];
+        rays[k].direction = rot * dirs[b + k];
       }
       caster.cast(rays, 0.f, cast_range_m_, hits, RayPattern::Tiles);
+      const Ray* const ray = rays.data();
+      const RayHit* const hit = hits.data();
       for (std::size_t k = 0; k < count; ++k) {
-        const RayHit& h = hits[k];
-        const std::uint32_t p = pixel_[b + k];
-        Rgb c = config_.background;
+        const RayHit& h = hit[k];
+        const std::uint32_t p = pixel[b + k];
+        Rgb c = background;
         float depth = inf;
         std::int32_t object = RayHit::kMissIndex;
         if (h.hit) {
-          depth = h.range_m * directions_[b + k].z();
+          depth = h.range_m * dirs[b + k].z();
           if (depth > max_depth) {
             depth = inf;
           } else if (depth < min_depth) {
@@ -121,19 +132,19 @@ void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map
           }
           if (h.range_m <= color_range) {
             object = h.object_index;
-            const Rgb& albedo = h.object_index >= 0
-                                    ? colours_[static_cast<std::size_t>(h.object_index)]
-                                    : ground_colour_;
+            const Rgb albedo =
+                h.object_index >= 0 ? colours[static_cast<std::size_t>(h.object_index)] : ground;
             const float shade =
-                ambient + (1.f - ambient) * std::abs(h.normal.dot(rays[k].direction));
+                ambient + (1.f - ambient) * std::abs(h.normal.dot(ray[k].direction));
             c = Rgb{albedo.r * shade, albedo.g * shade, albedo.b * shade};
           }
         }
-        out.rgb[3 * p] = to_byte(c.r);
-        out.rgb[3 * p + 1] = to_byte(c.g);
-        out.rgb[3 * p + 2] = to_byte(c.b);
-        out.depth_m[p] = depth;
-        out.object[p] = object;
+        depth_out[p] = depth;
+        object_out[p] = object;
+        std::uint8_t* px = rgb_out + 3 * static_cast<std::size_t>(p);
+        px[0] = to_byte(c.r);
+        px[1] = to_byte(c.g);
+        px[2] = to_byte(c.b);
       }
     }
   };
