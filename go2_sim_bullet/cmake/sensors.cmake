@@ -51,3 +51,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sensor_msgs_conversions test/sensor_msgs_conversions_test.cpp)
   target_link_libraries(test_sensor_msgs_conversions go2_sim_sensors_ros ${GTEST_MAIN_LIBRARIES})
 endif()
+
+install(TARGETS go2_sim_sensors go2_sim_sensors_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
