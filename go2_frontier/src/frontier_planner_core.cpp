@@ -1,8 +1,10 @@
 #include "go2_frontier/frontier_planner_core.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace go2_frontier {
 
@@ -30,6 +32,39 @@ FrontierPlannerCore::FrontierPlannerCore(const FrontierPlannerParams& params,
   if (!scorer_) {
     throw std::invalid_argument("FrontierPlannerCore: scorer is null");
   }
+  if (!std::isfinite(params.footprint_free_radius_m) || params.footprint_free_radius_m < 0.0) {
+    throw std::invalid_argument("footprint_free_radius_m must be finite and >= 0, got " +
+                                std::to_string(params.footprint_free_radius_m));
+  }
+}
+
+const OccupancyGrid& FrontierPlannerCore::withFootprintCleared(const OccupancyGrid& map,
+                                                               const Eigen::Vector2d& robot_m) {
+  const double r = params_.footprint_free_radius_m;
+  if (r <= 0.0) {
+    return map;
+  }
+  const double res = map.resolution_m();
+  const Eigen::Vector2d& o = map.origin_m();
+  const int x0 = std::max(0, static_cast<int>(std::floor((robot_m.x() - r - o.x()) / res)));
+  const int y0 = std::max(0, static_cast<int>(std::floor((robot_m.y() - r - o.y()) / res)));
+  const int x1 =
+      std::min(map.width() - 1, static_cast<int>(std::floor((robot_m.x() + r - o.x()) / res)));
+  const int y1 =
+      std::min(map.height() - 1, static_cast<int>(std::floor((robot_m.y() + r - o.y()) / res)));
+  bool copied = false;
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      if (map.at(x, y) < 0 && (map.cellCenter(x, y) - robot_m).norm() <= r) {
+        if (!copied) {
+          footprint_map_ = map;
+          copied = true;
+        }
+        footprint_map_.at(x, y) = 0;
+      }
+    }
+  }
+  return copied ? footprint_map_ : map;
 }
 
 CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
@@ -37,7 +72,7 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
   if (!in.map || in.map->empty()) {
     throw std::invalid_argument("FrontierPlannerCore::runCycle: no projected map");
   }
-  const OccupancyGrid& map = *in.map;
+  const OccupancyGrid& map = withFootprintCleared(*in.map, in.robot_m);
   planner_.setMap(map);
   if (!planner_.computeDistancesFrom(in.robot_m)) {
     result.status = CycleResult::Status::kRobotBlocked;

@@ -150,6 +150,7 @@ void FrontierPlannerRos::readParams() {
   nonNegative(p, "blacklist_radius_m", sp.blacklist_radius_m);
   nonNegative(p, "progress_min_m", sp.progress_min_m);
   sp.progress_timeout_s = progress_timeout_;
+  nonNegative(p, "footprint_free_radius_m", core_params_.footprint_free_radius_m);
 }
 
 void FrontierPlannerRos::loadScorer() {

@@ -88,3 +88,26 @@ TEST(FrontierPlannerCore, RobotInsideAnObstacleIsReported) {
   EXPECT_EQ(core.runCycle(in).status, CycleResult::Status::kRobotBlocked);
   EXPECT_THROW(FrontierPlannerCore(FrontierPlannerParams{}, nullptr), std::invalid_argument);
 }
+
+TEST(FrontierPlannerCore, UnknownCellsUnderTheRobotCountAsFree) {
+  // A known room with an unknown disk of 0.3 m radius where the robot stands
+  // (a lidar blind zone): with the footprint cleared there is no frontier.
+  OccupancyGrid map(50, 50, 0.1, Eigen::Vector2d::Zero(), 100);
+  map.fillBox({0.5, 0.5}, {4.5, 4.5}, 0);
+  for (int i = 0; i < map.size(); ++i) {
+    if ((map.cellCenter(i) - Eigen::Vector2d(2.5, 2.5)).norm() <= 0.3) {
+      map.data()[i] = OccupancyGrid::kUnknown;
+    }
+  }
+  CycleInput in;
+  in.map = &map;
+  in.robot_m = {2.5, 2.5};
+  FrontierPlannerParams p;
+  p.footprint_free_radius_m = 0.4;
+  EXPECT_EQ(FrontierPlannerCore(p, sa()).runCycle(in).status, CycleResult::Status::kNoFrontier);
+  p.footprint_free_radius_m = 0.0;
+  const CycleResult r = FrontierPlannerCore(p, sa()).runCycle(in);
+  EXPECT_NE(r.status, CycleResult::Status::kNoFrontier);  // the blind ring is a frontier
+  p.footprint_free_radius_m = -1.0;
+  EXPECT_THROW(FrontierPlannerCore(p, sa()), std::invalid_argument);
+}

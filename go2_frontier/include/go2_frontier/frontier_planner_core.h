@@ -22,6 +22,9 @@ struct FrontierPlannerParams {
   FeatureComputerParams features;
   NormalizerParams normalizer;
   GoalSelectorParams selector;
+  // Unknown cells this close to the robot count as free: the robot stands on
+  // them (a lidar's blind zone would otherwise leave a frontier ring around it).
+  double footprint_free_radius_m = 0.4;
 };
 
 struct FrontierCandidate {
@@ -69,6 +72,9 @@ class FrontierPlannerCore {
   const GridPlanner& planner() const { return planner_; }
 
  private:
+  const OccupancyGrid& withFootprintCleared(const OccupancyGrid& map,
+                                            const Eigen::Vector2d& robot_m);
+
   FrontierPlannerParams params_;
   std::shared_ptr<const FrontierScorer> scorer_;
   GridPlanner planner_;
@@ -76,6 +82,7 @@ class FrontierPlannerCore {
   FeatureComputer features_;
   FeatureNormalizer normalizer_;
   GoalSelector selector_;
+  OccupancyGrid footprint_map_;  // the map with the footprint cleared, when needed
 };
 
 }  // namespace go2_frontier
