@@ -55,3 +55,26 @@ endif()
 install(TARGETS go2_sim_sensors go2_sim_sensors_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+# The bridge to the physics Simulator and the SimStepHook that publishes every
+# sensor (for the SimNodelet: addHook(std::make_shared<SensorPublisherHook>(nh, pnh, world))).
+if(TARGET go2_sim_physics)
+  add_library(go2_sim_sensors_hook src/sensor_sim_inputs.cpp src/sensor_publisher_hook.cpp)
+  target_include_directories(go2_sim_sensors_hook PUBLIC ${catkin_INCLUDE_DIRS})
+  target_link_libraries(go2_sim_sensors_hook go2_sim_sensors_ros go2_sim_physics)
+  install(TARGETS go2_sim_sensors_hook
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  if(CATKIN_ENABLE_TESTING)
+    catkin_add_gtest(test_sensor_sim_inputs test/sensor_sim_inputs_test.cpp)
+    target_link_libraries(test_sensor_sim_inputs go2_sim_sensors_hook ${GTEST_MAIN_LIBRARIES})
+    target_compile_definitions(test_sensor_sim_inputs PRIVATE
+      GO2_URDF_PATH="${PROJECT_SOURCE_DIR}/urdf/go2.urdf")
+    find_package(rostest REQUIRED)
+    add_rostest_gtest(test_sensor_publisher_hook test/sensor_publisher_hook.test
+      test/sensor_publisher_hook_test.cpp)
+    target_link_libraries(test_sensor_publisher_hook go2_sim_sensors_hook ${GTEST_LIBRARIES})
+    target_compile_definitions(test_sensor_publisher_hook PRIVATE
+      GO2_URDF_PATH="${PROJECT_SOURCE_DIR}/urdf/go2.urdf")
+  endif()
+endif()

@@ -1,0 +1,34 @@
+// SimStepHook that runs the SensorSuite after every physics step and publishes
+// what is due: `points` (PointCloud2 in lidar_link), `camera/color/image_raw`,
+// `camera/color/camera_info`, `camera/depth/image_raw`, `camera/depth/camera_info`,
+// `imu`, all stamped with sim time. Parameters are read from the private handle
+// (names and defaults in docs/sim_sensors.md) and validated in the constructor,
+// which throws std::invalid_argument naming a bad one. Library go2_sim_sensors_hook.
+#pragma once
+
+#include <go2_sim_bullet/sensor_sim_inputs.h>
+#include <go2_sim_bullet/sensor_suite.h>
+#include <go2_sim_bullet/sim_step_hooks.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <string>
+
+namespace go2_sim_bullet {
+
+class SensorPublisherHook : public SimStepHook {
+ public:
+  SensorPublisherHook(ros::NodeHandle& nh, ros::NodeHandle& pnh, const World& world);
+  void afterStep(const Simulator& sim) override;
+
+  const SensorSuite& suite() const { return *suite_; }
+
+ private:
+  std::unique_ptr<SensorSuite> suite_;
+  SimSensorInputs inputs_;
+  SensorOutputs outputs_;
+  std::string lidar_frame_, camera_frame_, imu_frame_;
+  ros::Publisher points_pub_, color_pub_, color_info_pub_, depth_pub_, depth_info_pub_, imu_pub_;
+};
+
+}  // namespace go2_sim_bullet
