@@ -7,8 +7,10 @@
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "octomap_server");
+  // Handles outlive the server: destroying the last one shuts ROS (and its logging) down.
+  ros::NodeHandle nh, pnh("~");
   try {
-    go2_mapping::OctomapServer server(ros::NodeHandle(), ros::NodeHandle("~"));
+    go2_mapping::OctomapServer server(nh, pnh);
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("%s", e.what());

@@ -7,10 +7,12 @@ counted; ~save_map writes a .bt; ~reset clears the maps."""
 import math
 import os
 import struct
+import subprocess
 import tempfile
 import threading
 import unittest
 
+import roslib.packages
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticStatus
@@ -199,6 +201,24 @@ class OctomapServerTest(unittest.TestCase):
         self.assertTrue(all(v == -1 for v in cleared.data))
         cov = self.coverage.wait(lambda g: all(v == -1 for v in g.data))
         self.assertIsNotNone(cov, "coverage_map not cleared by ~reset")
+
+    def test_2_bad_parameter_stops_node(self):
+        # The node must refuse to start, naming the parameter, before advertising anything.
+        if rospy.get_param("~variant", "node") == "nodelet":
+            cmd = [roslib.packages.find_node("nodelet", "nodelet")[0], "standalone",
+                   "go2_mapping/OctomapServerNodelet"]
+        else:
+            cmd = [roslib.packages.find_node("go2_mapping", "octomap_server_node")[0]]
+        # Each case under its own name: "_param:=" values stay on the parameter server.
+        for i, (args, name) in enumerate(((["_resolution:=-1.0"], "resolution"),
+                           (["_sensor_model/hit:=0.3"], "sensor_model/hit"),
+                           (["_coverage/saturation_count:=abc"], "coverage/saturation_count"))):
+            proc = subprocess.run(cmd + ["__name:=bad_server_%d" % i] + args, stdout=subprocess.PIPE,
+                                  stderr=subprocess.STDOUT, timeout=30, env=os.environ.copy())
+            out = proc.stdout.decode(errors="replace")
+            self.assertNotEqual(proc.returncode, 0, out)
+            self.assertIn(name, out)
+            self.assertNotIn("octomap_server: resolution", out)  # never reached the start-up log
 
 
 if __name__ == "__main__":
