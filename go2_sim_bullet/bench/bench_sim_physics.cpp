@@ -1,26 +1,220 @@
-// placeholder, replaced below
+// bench_sim_physics: speed of the full multibody simulation (physics + gait) on S2 against
+// a rigid-trunk baseline in the same world and process, velocity tracking at 0.5 m/s, and
+// falls under random command sequences on flat ground and on <= 5 cm rubble.
+// Writes $GO2_BENCH_DIR/sim_physics.json (default build/bench). Usage:
+//   bench_sim_physics [--fall-minutes M]   (simulated minutes per fall test, default 30)
+#include "go2_sim_bullet/scenario_loader.h"
 #include "go2_sim_bullet/simulator.h"
+
+#include <sys/stat.h>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
+#include <cstring>
+#include <deque>
+#include <fstream>
+#include <random>
+#include <string>
+
 using namespace go2_sim_bullet;
-int main(int argc, char** argv) {
-  RobotModel m = RobotModel::fromUrdfFile(argv[1]);
-  World w;
-  SimulatorConfig c;
-  Simulator sim(m, w, c);
-  double vx = argc > 2 ? atof(argv[2]) : 0.0;
-  double wz = argc > 3 ? atof(argv[3]) : 0.0;
-  auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < 200; ++i) {
-    if (i == 20) sim.setCmdVel(vx, 0, wz);
-    sim.stepFor(0.05);
-    auto p = sim.basePose();
-    const auto& R = p.linear(); Eigen::Vector3d rpy(std::atan2(R(1,0),R(0,0)), -std::asin(R(2,0)), std::atan2(R(2,1),R(2,2)));
-    Eigen::Vector3d v = sim.baseLinearVelocity();
-    if (i % 5 == 0) printf("t=%.2f x=%.3f y=%.3f z=%.3f yaw=%.2f pitch=%.3f roll=%.3f vx=%.3f vy=%.3f st=%s\n", sim.timeS(), p.translation().x(), p.translation().y(), p.translation().z(), rpy[0], rpy[1], rpy[2], v.x(), v.y(), toString(sim.state()));
+
+namespace {
+
+double wallS() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// A random sport-mode command sequence: segments of 1-4 s, one in five is a stop.
+struct RandomCommands {
+  explicit RandomCommands(std::uint32_t seed) : rng(seed) {}
+  Eigen::Vector3d next() {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    if (u(rng) < 0.2) {
+      return Eigen::Vector3d::Zero();
+    }
+    return Eigen::Vector3d(-0.3 + 1.1 * u(rng), -0.4 + 0.8 * u(rng), -1.5 + 3.0 * u(rng));
   }
-  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  printf("us/step %.1f rtf %.1f falls %u\n", wall / sim.stepCount() * 1e6, sim.timeS() / wall, sim.fallCount());
+  double duration() { return std::uniform_real_distribution<double>(1.0, 4.0)(rng); }
+  std::mt19937 rng;
+};
+
+// Runs `sim_s` of random commands; returns wall seconds. Keeps the robot inside the box
+// |x - cx|, |y - cy| < half by teleporting it back to the centre (not counted as a fall).
+double runRandom(Simulator& sim, double sim_s, std::uint32_t seed, double cx, double cy,
+                 double half) {
+  RandomCommands cmds(seed);
+  const double t_end = sim.timeS() + sim_s;
+  const double w0 = wallS();
+  while (sim.timeS() < t_end) {
+    const Eigen::Vector3d c = cmds.next();
+    sim.setCmdVel(c.x(), c.y(), c.z());
+    const double seg_end = std::min(t_end, sim.timeS() + cmds.duration());
+    while (sim.timeS() < seg_end) {
+      const auto before = sim.fallCount();
+      sim.stepFor(0.1);
+      if (sim.fallCount() != before) {
+        const auto& p = sim.basePose();
+        std::printf("  fall at t=%.1f s at (%.2f %.2f) cmd (%.2f %.2f %.2f) z %.2f\n", sim.timeS(),
+                    p.translation().x(), p.translation().y(), c.x(), c.y(), c.z(),
+                    p.translation().z());
+      }
+      const Eigen::Vector3d p = sim.basePose().translation();
+      if (half > 0.0 && (std::abs(p.x() - cx) > half || std::abs(p.y() - cy) > half) &&
+          sim.state() != LocomotionState::Fallen) {
+        sim.resetRobot(cx, cy, std::atan2(cy - p.y(), cx - p.x()));
+      }
+    }
+  }
+  return wallS() - w0;
+}
+
+// rtf of one configuration: S2, walking a fixed pattern through the cross junction.
+double rtfOnS2(const RobotModel& model, const Scenario& s2, bool rigid, double sim_s,
+               double* us_per_step) {
+  SimulatorConfig c;
+  c.rigid_base = rigid;
+
+  Simulator sim(model, s2.world, c);
+  sim.resetRobot(14.0, 12.0, M_PI / 2);  // the north arm of the north-south corridor
+  const double w0 = wallS();
+  const double t_end = sim.timeS() + sim_s;
+  int k = 0;
+  while (sim.timeS() < t_end) {
+    // Walk 6 m up the corridor, turn around, walk back; repeat.
+    sim.setCmdVel(0.5, 0.0, 0.0);
+    sim.stepFor(std::min(6.0, t_end - sim.timeS()));
+    sim.stepFor(std::min(6.0, t_end - sim.timeS()));
+    sim.setCmdVel(0.0, 0.0, 1.0);
+    sim.stepFor(std::max(0.0, std::min(M_PI + 0.4, t_end - sim.timeS())));
+    ++k;
+  }
+  const double wall = wallS() - w0;
+  *us_per_step = wall / static_cast<double>(sim.stepCount()) * 1e6;
+  return sim.timeS() / wall;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double fall_minutes = 30.0;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--fall-minutes") == 0 && i + 1 < argc) {
+      fall_minutes = std::atof(argv[++i]);
+    }
+  }
+  const RobotModel model = RobotModel::fromUrdfFile(GO2_URDF_PATH);
+  const Scenario s2 = ScenarioLoader::loadFile(std::string(GO2_SCENARIO_DIR) + "/s2.yaml");
+
+  // Best of three 40 s runs each: the machine is shared, the best run is the least disturbed.
+  double us_full = 1e9, us_rigid = 1e9, rtf_full = 0.0, rtf_rigid = 0.0;
+  for (int rep = 0; rep < 3; ++rep) {
+    double us = 0.0;
+    rtf_full = std::max(rtf_full, rtfOnS2(model, s2, false, 40.0, &us));
+    us_full = std::min(us_full, us);
+    rtf_rigid = std::max(rtf_rigid, rtfOnS2(model, s2, true, 40.0, &us));
+    us_rigid = std::min(us_rigid, us);
+  }
+  std::printf(
+      "S2, best of 3 x 40 s: full multibody rtf %.1f (%.1f us/step), rigid base rtf %.1f (%.1f "
+      "us/step)\n",
+      rtf_full, us_full, rtf_rigid, us_rigid);
+
+  // Velocity tracking at 0.5 m/s on flat ground: error of the gait-cycle mean velocity
+  // (0.4 s window) and of the instantaneous velocity, sampled every 10 ms for 20 s.
+  double vel_rms = 0.0, vel_rms_inst = 0.0;
+  {
+    Simulator sim(model, World(), SimulatorConfig());
+    sim.setCmdVel(0.5, 0.0, 0.0);
+    sim.stepFor(3.0);
+    std::deque<Eigen::Vector3d> window;
+    const int per_cycle = static_cast<int>(std::lround(sim.config().trot.period_s / 0.01));
+    double se = 0.0, se_inst = 0.0;
+    int n = 0, n_inst = 0;
+    for (int i = 0; i < 2000; ++i) {
+      sim.stepFor(0.01);
+      const Eigen::Isometry3d p = sim.basePose();
+      const double yaw = std::atan2(p.linear()(1, 0), p.linear()(0, 0));
+      const Eigen::Vector3d vw = sim.baseLinearVelocityWorld();
+      const Eigen::Vector3d v(std::cos(yaw) * vw.x() + std::sin(yaw) * vw.y(),
+                              -std::sin(yaw) * vw.x() + std::cos(yaw) * vw.y(), 0.0);
+      se_inst += (v - Eigen::Vector3d(0.5, 0, 0)).squaredNorm();
+      ++n_inst;
+      window.push_back(v);
+      if (static_cast<int>(window.size()) > per_cycle) {
+        window.pop_front();
+      }
+      if (static_cast<int>(window.size()) == per_cycle) {
+        Eigen::Vector3d m = Eigen::Vector3d::Zero();
+        for (const auto& x : window) {
+          m += x;
+        }
+        m /= per_cycle;
+        se += (m - Eigen::Vector3d(0.5, 0, 0)).squaredNorm();
+        ++n;
+      }
+    }
+    vel_rms = std::sqrt(se / n);
+    vel_rms_inst = std::sqrt(se_inst / n_inst);
+  }
+  std::printf(
+      "tracking at 0.5 m/s: rms error %.3f m/s (gait-cycle mean), %.3f m/s (instantaneous)\n",
+      vel_rms, vel_rms_inst);
+
+  // Falls under random commands: flat ground, then a 24 x 24 m field of <= 5 cm rubble.
+  const double fall_s = fall_minutes * 60.0;
+  std::uint32_t falls_flat = 0, falls_rubble = 0;
+  double wall_flat = 0.0, wall_rubble = 0.0;
+  {
+    Simulator sim(model, World(), SimulatorConfig());
+    wall_flat = runRandom(sim, fall_s, 101, 0.0, 0.0, 0.0);
+    falls_flat = sim.fallCount();
+  }
+  {
+    World w;
+    std::mt19937 rng(202);
+    std::uniform_real_distribution<double> ux(-12.0, 12.0), us(0.06, 0.20), uh(0.01, 0.05),
+        uyaw(0.0, M_PI);
+    for (int i = 0; i < 24 * 24 * 3; ++i) {  // 3 blocks per m^2
+      WorldObject o;
+      o.kind = ObjectKind::Rubble;
+      const double h = uh(rng);
+      o.size_m = Eigen::Vector3d(us(rng), us(rng), h);
+      o.centre_m = Eigen::Vector3d(ux(rng), ux(rng), 0.5 * h);
+      o.yaw_rad = uyaw(rng);
+      w.objects.push_back(o);
+    }
+    Simulator sim(model, w, SimulatorConfig());
+    wall_rubble = runRandom(sim, fall_s, 303, 0.0, 0.0, 10.0);
+    falls_rubble = sim.fallCount();
+  }
+  const double hours = fall_s / 3600.0;
+  std::printf(
+      "random commands, %.0f simulated min each: %u falls on flat (rtf %.1f), %u on rubble (rtf "
+      "%.1f)\n",
+      fall_minutes, falls_flat, fall_s / wall_flat, falls_rubble, fall_s / wall_rubble);
+
+  const char* dir_env = std::getenv("GO2_BENCH_DIR");
+  const std::string dir = dir_env && *dir_env ? dir_env : "build/bench";
+  mkdir(dir.c_str(), 0755);
+  const std::string path = dir + "/sim_physics.json";
+  std::ofstream out(path);
+  out << "{\n"
+      << "  \"rtf_physics\": " << rtf_full << ",\n"
+      << "  \"rtf_rigid_base\": " << rtf_rigid << ",\n"
+      << "  \"us_per_step_physics\": " << us_full << ",\n"
+      << "  \"us_per_step_rigid_base\": " << us_rigid << ",\n"
+      << "  \"vel_rms_error_mps\": " << vel_rms << ",\n"
+      << "  \"vel_rms_error_instant_mps\": " << vel_rms_inst << ",\n"
+      << "  \"falls_flat_per_hour\": " << falls_flat / hours << ",\n"
+      << "  \"falls_rubble_per_hour\": " << falls_rubble / hours << ",\n"
+      << "  \"fall_test_sim_minutes\": " << fall_minutes << ",\n"
+      << "  \"rtf_flat_random\": " << fall_s / wall_flat << ",\n"
+      << "  \"rtf_rubble_random\": " << fall_s / wall_rubble << ",\n"
+      << "  \"targets\": {\"rtf_physics\": \">= 50\", \"vel_rms_error_mps\": \"<= 0.1\", "
+         "\"falls_flat_per_hour\": \"<= 0\", \"falls_rubble_per_hour\": \"<= 2\"}\n"
+      << "}\n";
+  std::printf("wrote %s\n", path.c_str());
+  return out ? 0 : 1;
 }

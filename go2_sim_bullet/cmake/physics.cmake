@@ -29,6 +29,8 @@ target_link_libraries(go2_sim_node ${catkin_LIBRARIES})
 
 add_executable(bench_sim_physics bench/bench_sim_physics.cpp)
 target_link_libraries(bench_sim_physics go2_sim_physics)
+target_compile_definitions(bench_sim_physics PRIVATE GO2_URDF_PATH="${PROJECT_SOURCE_DIR}/urdf/go2.urdf"
+  GO2_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios")
 
 install(TARGETS go2_sim_physics go2_sim_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

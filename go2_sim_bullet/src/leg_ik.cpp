@@ -46,8 +46,8 @@ Eigen::Matrix3d LegIk::jacobian(const Eigen::Vector3d& q) const {
   const double dz2 = l1 * s2 + l2 * s23, dz3 = l2 * s23;
   const double c = std::cos(q[0]), s = std::sin(q[0]);
   Eigen::Matrix3d J;
-  J << 0.0, dx2, dx3,                             //
-      -d * s - z * c, -dz2 * s, -dz3 * s,         //
+  J << 0.0, dx2, dx3,                      //
+      -d * s - z * c, -dz2 * s, -dz3 * s,  //
       d * c - z * s, dz2 * c, dz3 * c;
   return J;
 }

@@ -23,7 +23,9 @@ MultibodyRobot::~MultibodyRobot() {
   }
 }
 
-int MultibodyRobot::numMultibodyLinks() const { return mb_->getNumLinks(); }
+int MultibodyRobot::numMultibodyLinks() const {
+  return mb_->getNumLinks();
+}
 
 double MultibodyRobot::massKg() const {
   double m = mb_->getBaseMass();

@@ -43,91 +43,91 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
   }
   RobotModel m;
   // Links in a deterministic order: depth-first from the root, children in joint order.
-  std::function<void(const urdf::LinkConstSharedPtr&, int)> add = [&](const urdf::LinkConstSharedPtr& l,
-                                                                      int parent_joint) {
-    LinkSpec spec;
-    spec.name = l->name;
-    spec.parent_joint = parent_joint;
-    if (l->inertial) {
-      const auto& in = *l->inertial;
-      spec.mass_kg = in.mass;
-      const Eigen::Isometry3d o = toIsometry(in.origin);
-      if (!o.linear().isIdentity(1e-9)) {
-        fail(source, "link '" + l->name + "': inertial origin must have rpy = 0");
-      }
-      const double off = std::abs(in.ixy) + std::abs(in.ixz) + std::abs(in.iyz);
-      if (off > 1e-6 * (in.ixx + in.iyy + in.izz)) {
-        fail(source, "link '" + l->name + "': inertia must be diagonal (ixy, ixz, iyz = 0)");
-      }
-      spec.com_m = o.translation();
-      spec.inertia_diag = Eigen::Vector3d(in.ixx, in.iyy, in.izz);
-    }
-    for (const auto& c : l->collision_array) {
-      if (!c || !c->geometry) {
-        continue;
-      }
-      CollisionShapeSpec cs;
-      cs.origin = toIsometry(c->origin);
-      switch (c->geometry->type) {
-        case urdf::Geometry::BOX: {
-          const auto& b = static_cast<const urdf::Box&>(*c->geometry);
-          cs.type = CollisionShapeSpec::Type::Box;
-          cs.box_size_m = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
-          break;
+  std::function<void(const urdf::LinkConstSharedPtr&, int)> add =
+      [&](const urdf::LinkConstSharedPtr& l, int parent_joint) {
+        LinkSpec spec;
+        spec.name = l->name;
+        spec.parent_joint = parent_joint;
+        if (l->inertial) {
+          const auto& in = *l->inertial;
+          spec.mass_kg = in.mass;
+          const Eigen::Isometry3d o = toIsometry(in.origin);
+          if (!o.linear().isIdentity(1e-9)) {
+            fail(source, "link '" + l->name + "': inertial origin must have rpy = 0");
+          }
+          const double off = std::abs(in.ixy) + std::abs(in.ixz) + std::abs(in.iyz);
+          if (off > 1e-6 * (in.ixx + in.iyy + in.izz)) {
+            fail(source, "link '" + l->name + "': inertia must be diagonal (ixy, ixz, iyz = 0)");
+          }
+          spec.com_m = o.translation();
+          spec.inertia_diag = Eigen::Vector3d(in.ixx, in.iyy, in.izz);
         }
-        case urdf::Geometry::CYLINDER: {
-          const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
-          cs.type = CollisionShapeSpec::Type::Cylinder;
-          cs.radius_m = cy.radius;
-          cs.length_m = cy.length;
-          break;
+        for (const auto& c : l->collision_array) {
+          if (!c || !c->geometry) {
+            continue;
+          }
+          CollisionShapeSpec cs;
+          cs.origin = toIsometry(c->origin);
+          switch (c->geometry->type) {
+            case urdf::Geometry::BOX: {
+              const auto& b = static_cast<const urdf::Box&>(*c->geometry);
+              cs.type = CollisionShapeSpec::Type::Box;
+              cs.box_size_m = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+              break;
+            }
+            case urdf::Geometry::CYLINDER: {
+              const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
+              cs.type = CollisionShapeSpec::Type::Cylinder;
+              cs.radius_m = cy.radius;
+              cs.length_m = cy.length;
+              break;
+            }
+            case urdf::Geometry::SPHERE: {
+              cs.type = CollisionShapeSpec::Type::Sphere;
+              cs.radius_m = static_cast<const urdf::Sphere&>(*c->geometry).radius;
+              break;
+            }
+            default:
+              fail(source, "link '" + l->name + "': only box, cylinder and sphere collisions");
+          }
+          spec.collisions.push_back(cs);
         }
-        case urdf::Geometry::SPHERE: {
-          cs.type = CollisionShapeSpec::Type::Sphere;
-          cs.radius_m = static_cast<const urdf::Sphere&>(*c->geometry).radius;
-          break;
+        const int index = static_cast<int>(m.links_.size());
+        m.link_index_[spec.name] = index;
+        m.links_.push_back(spec);
+        m.topo_order_.push_back(index);
+        if (parent_joint >= 0) {
+          m.joints_[parent_joint].child_link = index;
         }
-        default:
-          fail(source, "link '" + l->name + "': only box, cylinder and sphere collisions");
-      }
-      spec.collisions.push_back(cs);
-    }
-    const int index = static_cast<int>(m.links_.size());
-    m.link_index_[spec.name] = index;
-    m.links_.push_back(spec);
-    m.topo_order_.push_back(index);
-    if (parent_joint >= 0) {
-      m.joints_[parent_joint].child_link = index;
-    }
-    for (const auto& j : l->child_joints) {
-      JointSpec js;
-      js.name = j->name;
-      js.parent_link = index;
-      js.origin = toIsometry(j->parent_to_joint_origin_transform);
-      if (j->type == urdf::Joint::REVOLUTE) {
-        js.type = JointSpec::Type::Revolute;
-        js.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z).normalized();
-        if (!j->limits) {
-          fail(source, "joint '" + j->name + "': revolute joint needs <limit>");
+        for (const auto& j : l->child_joints) {
+          JointSpec js;
+          js.name = j->name;
+          js.parent_link = index;
+          js.origin = toIsometry(j->parent_to_joint_origin_transform);
+          if (j->type == urdf::Joint::REVOLUTE) {
+            js.type = JointSpec::Type::Revolute;
+            js.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z).normalized();
+            if (!j->limits) {
+              fail(source, "joint '" + j->name + "': revolute joint needs <limit>");
+            }
+            js.lower_rad = j->limits->lower;
+            js.upper_rad = j->limits->upper;
+            js.effort_nm = j->limits->effort;
+            js.velocity_radps = j->limits->velocity;
+            if (!(js.lower_rad < js.upper_rad) || !(js.effort_nm > 0.0)) {
+              fail(source, "joint '" + j->name + "': needs lower < upper and effort > 0");
+            }
+          } else if (j->type == urdf::Joint::FIXED) {
+            js.type = JointSpec::Type::Fixed;
+          } else {
+            fail(source, "joint '" + j->name + "': only revolute and fixed joints are supported");
+          }
+          const int ji = static_cast<int>(m.joints_.size());
+          m.joint_index_[js.name] = ji;
+          m.joints_.push_back(js);
+          add(urdf->getLink(j->child_link_name), ji);
         }
-        js.lower_rad = j->limits->lower;
-        js.upper_rad = j->limits->upper;
-        js.effort_nm = j->limits->effort;
-        js.velocity_radps = j->limits->velocity;
-        if (!(js.lower_rad < js.upper_rad) || !(js.effort_nm > 0.0)) {
-          fail(source, "joint '" + j->name + "': needs lower < upper and effort > 0");
-        }
-      } else if (j->type == urdf::Joint::FIXED) {
-        js.type = JointSpec::Type::Fixed;
-      } else {
-        fail(source, "joint '" + j->name + "': only revolute and fixed joints are supported");
-      }
-      const int ji = static_cast<int>(m.joints_.size());
-      m.joint_index_[js.name] = ji;
-      m.joints_.push_back(js);
-      add(urdf->getLink(j->child_link_name), ji);
-    }
-  };
+      };
   add(urdf->getRoot(), -1);
   m.root_ = 0;
   // Actuated joints in URDF joint order (depth-first = document order for our trees).

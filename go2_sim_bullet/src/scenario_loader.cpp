@@ -301,8 +301,8 @@ Scenario ScenarioLoader::parse(const std::string& text, const std::string& sourc
     w.ground_colour = r.colour(g, "ground", w.ground_colour);
   }
 
-  auto list = [&](const std::string& key, const std::function<void(const YAML::Node&,
-                                                                     const std::string&)>& f) {
+  auto list = [&](const std::string& key,
+                  const std::function<void(const YAML::Node&, const std::string&)>& f) {
     const YAML::Node n = root[key];
     if (!n.IsDefined() || n.IsNull()) {
       return;
@@ -513,11 +513,9 @@ Scenario ScenarioLoader::parse(const std::string& text, const std::string& sourc
       r.number(sp, "spawn", "yaw_perturbation_rad", false, 0.0, 0.0, M_PI);
   const double reach = kSpawnClearanceM + sc.spawn.xy_perturbation_m * std::sqrt(2.0);
   for (const WorldObject& o : w.objects) {
-    if (o.kind != ObjectKind::Rubble &&
-        footprintDistance(o, sc.spawn.x_m, sc.spawn.y_m) < reach) {
+    if (o.kind != ObjectKind::Rubble && footprintDistance(o, sc.spawn.x_m, sc.spawn.y_m) < reach) {
       r.fail(sp, "spawn",
-             "closer than " + std::to_string(reach) + " m (clearance + perturbation) to " +
-                 o.name);
+             "closer than " + std::to_string(reach) + " m (clearance + perturbation) to " + o.name);
     }
   }
   return sc;

@@ -5,9 +5,9 @@
 #include <go2_msgs/SimStatus.h>
 #include <go2_msgs/VictimArray.h>
 #include <nav_msgs/Odometry.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
+#include <pluginlib/class_list_macros.hpp>
 
 #include <boost/make_shared.hpp>
 
@@ -33,7 +33,9 @@ T param(ros::NodeHandle& pnh, const std::string& name, const T& def, Check ok,
   return v;
 }
 
-bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+bool positive(double v) {
+  return std::isfinite(v) && v > 0.0;
+}
 
 geometry_msgs::Transform toTransform(const Eigen::Isometry3d& p) {
   geometry_msgs::Transform t;
@@ -83,43 +85,56 @@ SimNodeParams SimNodelet::readParams(ros::NodeHandle& pnh) const {
   if (!pnh.getParam("scenario", p.scenario_path) || p.scenario_path.empty()) {
     throw std::runtime_error("parameter ~scenario (path of the scenario YAML file) is required");
   }
-  p.physics_rate_hz = param(pnh, "physics_rate_hz", p.physics_rate_hz,
-                            [](double v) { return v >= 100.0 && v <= 10000.0; },
-                            "must be in [100, 10000]");
+  p.physics_rate_hz = param(
+      pnh, "physics_rate_hz", p.physics_rate_hz,
+      [](double v) { return v >= 100.0 && v <= 10000.0; }, "must be in [100, 10000]");
   p.control_rate_hz = param(pnh, "control_rate_hz", p.control_rate_hz, positive, "must be > 0");
   const double ratio = p.physics_rate_hz / p.control_rate_hz;
   if (ratio < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-6) {
     throw std::runtime_error("parameter ~control_rate_hz must divide ~physics_rate_hz");
   }
-  p.solver_iterations = param(pnh, "solver_iterations", p.solver_iterations,
-                              [](int v) { return v >= 1 && v <= 200; }, "must be in [1, 200]");
-  p.real_time_factor = param(pnh, "real_time_factor", p.real_time_factor,
-                             [](double v) { return std::isfinite(v) && v >= 0.0; },
-                             "must be >= 0 (0 = as fast as possible)");
+  p.solver_iterations = param(
+      pnh, "solver_iterations", p.solver_iterations, [](int v) { return v >= 1 && v <= 200; },
+      "must be in [1, 200]");
+  p.real_time_factor = param(
+      pnh, "real_time_factor", p.real_time_factor,
+      [](double v) { return std::isfinite(v) && v >= 0.0; },
+      "must be >= 0 (0 = as fast as possible)");
   p.clock_rate_hz = param(pnh, "clock_rate_hz", p.clock_rate_hz, positive, "must be > 0");
   p.state_rate_hz = param(pnh, "state_rate_hz", p.state_rate_hz, positive, "must be > 0");
   p.status_rate_hz = param(pnh, "status_rate_hz", p.status_rate_hz, positive, "must be > 0");
   p.cmd_timeout_s = param(pnh, "cmd_timeout_s", p.cmd_timeout_s, positive, "must be > 0");
-  p.auto_recover = param(pnh, "auto_recover", p.auto_recover, [](bool) { return true; }, "");
-  p.recover_delay_s = param(pnh, "recover_delay_s", p.recover_delay_s,
-                            [](double v) { return std::isfinite(v) && v >= 0.0; }, "must be >= 0");
-  p.fall_tilt_deg = param(pnh, "fall_tilt_deg", p.fall_tilt_deg,
-                          [](double v) { return v > 5.0 && v < 90.0; }, "must be in (5, 90)");
-  p.max_vx_mps = param(pnh, "max_vx", p.max_vx_mps,
-                       [](double v) { return v > 0.0 && v <= 1.5; }, "must be in (0, 1.5]");
-  p.max_vy_mps = param(pnh, "max_vy", p.max_vy_mps,
-                       [](double v) { return v > 0.0 && v <= 0.8; }, "must be in (0, 0.8]");
-  p.max_wz_radps = param(pnh, "max_wz", p.max_wz_radps,
-                         [](double v) { return v > 0.0 && v <= 3.0; }, "must be in (0, 3]");
-  p.spawn_seed = param(pnh, "spawn_seed", p.spawn_seed, [](int v) { return v >= -1; },
-                       "must be >= 0, or -1 for the scenario's seed");
-  p.rigid_base = param(pnh, "rigid_base", p.rigid_base, [](bool) { return true; }, "");
-  p.map_frame = param(pnh, "map_frame", p.map_frame,
-                      [](const std::string& s) { return !s.empty(); }, "must not be empty");
-  p.odom_frame = param(pnh, "odom_frame", p.odom_frame,
-                       [](const std::string& s) { return !s.empty(); }, "must not be empty");
-  p.base_frame = param(pnh, "base_frame", p.base_frame,
-                       [](const std::string& s) { return !s.empty(); }, "must not be empty");
+  p.auto_recover = param(
+      pnh, "auto_recover", p.auto_recover, [](bool) { return true; }, "");
+  p.recover_delay_s = param(
+      pnh, "recover_delay_s", p.recover_delay_s,
+      [](double v) { return std::isfinite(v) && v >= 0.0; }, "must be >= 0");
+  p.fall_tilt_deg = param(
+      pnh, "fall_tilt_deg", p.fall_tilt_deg, [](double v) { return v > 5.0 && v < 90.0; },
+      "must be in (5, 90)");
+  p.max_vx_mps = param(
+      pnh, "max_vx", p.max_vx_mps, [](double v) { return v > 0.0 && v <= 1.5; },
+      "must be in (0, 1.5]");
+  p.max_vy_mps = param(
+      pnh, "max_vy", p.max_vy_mps, [](double v) { return v > 0.0 && v <= 0.8; },
+      "must be in (0, 0.8]");
+  p.max_wz_radps = param(
+      pnh, "max_wz", p.max_wz_radps, [](double v) { return v > 0.0 && v <= 3.0; },
+      "must be in (0, 3]");
+  p.spawn_seed = param(
+      pnh, "spawn_seed", p.spawn_seed, [](int v) { return v >= -1; },
+      "must be >= 0, or -1 for the scenario's seed");
+  p.rigid_base = param(
+      pnh, "rigid_base", p.rigid_base, [](bool) { return true; }, "");
+  p.map_frame = param(
+      pnh, "map_frame", p.map_frame, [](const std::string& s) { return !s.empty(); },
+      "must not be empty");
+  p.odom_frame = param(
+      pnh, "odom_frame", p.odom_frame, [](const std::string& s) { return !s.empty(); },
+      "must not be empty");
+  p.base_frame = param(
+      pnh, "base_frame", p.base_frame, [](const std::string& s) { return !s.empty(); },
+      "must not be empty");
   return p;
 }
 
@@ -134,7 +149,8 @@ void SimNodelet::onInit() {
   }
   SimulatorConfig c;
   c.physics_dt_s = 1.0 / params_.physics_rate_hz;
-  c.control_decimation = static_cast<int>(std::lround(params_.physics_rate_hz / params_.control_rate_hz));
+  c.control_decimation =
+      static_cast<int>(std::lround(params_.physics_rate_hz / params_.control_rate_hz));
   c.solver_iterations = params_.solver_iterations;
   c.auto_recover = params_.auto_recover;
   c.recover_delay_s = params_.recover_delay_s;
@@ -168,7 +184,8 @@ void SimNodelet::onInit() {
   publishGroundTruth(sim_->timeS());
   NODELET_INFO("go2 sim: scenario '%s' (%zu objects, %zu victims), spawn (%.2f, %.2f, %.2f), %s",
                scenario_.name.c_str(), scenario_.world.objects.size(), scenario_.victims.size(),
-               spawn.x_m, spawn.y_m, spawn.yaw_rad, params_.rigid_base ? "rigid base" : "multibody");
+               spawn.x_m, spawn.y_m, spawn.yaw_rad,
+               params_.rigid_base ? "rigid base" : "multibody");
   running_ = true;
   thread_ = std::thread(&SimNodelet::loop, this);
 }
@@ -241,8 +258,9 @@ void SimNodelet::loop() {
       }
     }
     if (params_.real_time_factor > 0.0) {
-      const auto due = wall0 + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>((t - sim0) / params_.real_time_factor));
+      const auto due =
+          wall0 + std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::duration<double>((t - sim0) / params_.real_time_factor));
       if (due > Clock::now() + std::chrono::microseconds(500)) {
         std::this_thread::sleep_until(due);
       }

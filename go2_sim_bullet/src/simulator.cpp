@@ -60,6 +60,8 @@ Simulator::Simulator(const RobotModel& model, const World& world, const Simulato
   bt_ = std::make_unique<Bullet>();
   btMultiBodyDynamicsWorld& w = bt_->world;
   w.setGravity(btVector3(0, 0, -9.81));
+  // Static objects never move: do not recompute their AABBs every step (the default).
+  w.setForceUpdateAllAabbs(false);
   btContactSolverInfo& si = w.getSolverInfo();
   si.m_numIterations = config_.solver_iterations;
   si.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
@@ -108,7 +110,9 @@ void Simulator::buildWorld() {
   ground->setCollisionShape(plane.get());
   ground->setFriction(config_.ground_friction);
   ground->setRestitution(0.0);
-  w.addCollisionObject(ground.get(), kStaticGroup, kStaticMask);
+  ground->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+  ground->setActivationState(ISLAND_SLEEPING);
+  w.addCollisionObject(ground.get(), config_.build.ground_group, kStaticMask);
   ground_like_.push_back(ground.get());
   shapes_.push_back(std::move(plane));
   statics_.push_back(std::move(ground));
@@ -126,6 +130,9 @@ void Simulator::buildWorld() {
       auto obj = std::make_unique<btCollisionObject>();
       obj->setCollisionShape(shape.get());
       obj->setWorldTransform(objectTransform(o));
+      // Static and asleep: Bullet then skips its AABB update and island bookkeeping.
+      obj->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+      obj->setActivationState(ISLAND_SLEEPING);
       obj->setFriction(o.kind == ObjectKind::Rubble ? config_.ground_friction
                                                     : config_.object_friction);
       w.addCollisionObject(obj.get(), kStaticGroup, kStaticMask);
@@ -182,7 +189,9 @@ void Simulator::setCmdVel(double vx, double vy, double wz) {
   cmd_ = controller_.command();
 }
 
-void Simulator::requestSit(bool sit) { controller_.requestSit(sit); }
+void Simulator::requestSit(bool sit) {
+  controller_.requestSit(sit);
+}
 
 bool Simulator::trunkOnGround() const {
   const btCollisionDispatcher& d = bt_->dispatcher;
@@ -213,6 +222,15 @@ bool Simulator::trunkOnGround() const {
     }
   }
   return false;
+}
+
+int Simulator::contactPointCount() const {
+  int n = 0;
+  const btCollisionDispatcher& d = bt_->dispatcher;
+  for (int i = 0; i < d.getNumManifolds(); ++i) {
+    n += d.getManifoldByIndexInternal(i)->getNumContacts();
+  }
+  return n;
 }
 
 void Simulator::startRecovery() {

@@ -14,7 +14,9 @@ double rateLimit(double current, double target, double max_step) {
   return current + std::clamp(target - current, -max_step, max_step);
 }
 
-double wrap01(double x) { return x - std::floor(x); }
+double wrap01(double x) {
+  return x - std::floor(x);
+}
 
 }  // namespace
 
@@ -93,7 +95,9 @@ void TrotController::setCommand(double vx, double vy, double wz) {
                          std::clamp(finite(wz), -params_.max_wz_radps, params_.max_wz_radps));
 }
 
-void TrotController::requestSit(bool sit) { sit_requested_ = sit; }
+void TrotController::requestSit(bool sit) {
+  sit_requested_ = sit;
+}
 
 void TrotController::reset(double height_m) {
   mode_ = sit_requested_ ? Mode::Sit : Mode::Stand;
@@ -155,12 +159,14 @@ void TrotController::update(const RobotStateView& s, double dt) {
   }
   for (int leg = 0; leg < kLegs; ++leg) {
     Eigen::Vector3d& p = foot_h_[leg];
-    const Eigen::Vector3d hip_vel_cmd = v_cmd + Eigen::Vector3d(-wz_cmd * neutral[leg].y(), wz_cmd * neutral[leg].x(), 0);
+    const double stance_z = -height_m_;
+    const Eigen::Vector3d hip_vel_cmd =
+        v_cmd + Eigen::Vector3d(-wz_cmd * neutral[leg].y(), wz_cmd * neutral[leg].x(), 0);
     if (mode_ != Mode::Walk) {
       stance_[leg] = true;
       // Feet stay where they are on the ground; height follows the target.
-      vel_h[leg] = Eigen::Vector3d(0, 0, (-height_m_ - p.z()) / dt);
-      p.z() = -height_m_;
+      vel_h[leg] = Eigen::Vector3d(0, 0, (stance_z - p.z()) / dt);
+      p.z() = stance_z;
       continue;
     }
     const double lp = wrap01(phase_ + phase_offset_[leg]);
@@ -168,19 +174,20 @@ void TrotController::update(const RobotStateView& s, double dt) {
     if (!stance && stance_[leg]) {
       liftoff_h_[leg] = p;
     }
+
     stance_[leg] = stance;
     if (stance) {
       // The foot stays on the ground while the body moves: dp/dt = -v - w x p.
       const Eigen::Vector3d v = -v_cmd - Eigen::Vector3d(-wz_cmd * p.y(), wz_cmd * p.x(), 0.0);
       p += v * dt;
-      vel_h[leg] = Eigen::Vector3d(v.x(), v.y(), (-height_m_ - p.z()) / dt);
-      p.z() = -height_m_;
+      vel_h[leg] = Eigen::Vector3d(v.x(), v.y(), (stance_z - p.z()) / dt);
+      p.z() = stance_z;
     } else {
       const double sw = (lp - P.duty) / (1.0 - P.duty);  // 0..1 through the swing
       const Eigen::Vector3d hip_vel_meas =
           v_h + Eigen::Vector3d(-wz_meas * neutral[leg].y(), wz_meas * neutral[leg].x(), 0);
-      Eigen::Vector3d shift = hip_vel_cmd * (0.5 * t_stance) +
-                              P.raibert_gain_s * (hip_vel_meas - hip_vel_cmd);
+      Eigen::Vector3d shift =
+          hip_vel_cmd * (0.5 * t_stance) + P.raibert_gain_s * (hip_vel_meas - hip_vel_cmd);
       shift.z() = 0.0;
       const double n = shift.norm();
       if (n > P.max_foot_offset_m) {
@@ -189,11 +196,22 @@ void TrotController::update(const RobotStateView& s, double dt) {
       // Touchdown in the frame at touchdown time: the body keeps moving for the rest of
       // the swing, so place it relative to where the hip will be.
       const Eigen::Vector3d td = neutral[leg] + shift;
-      const double a = sw * sw * (3.0 - 2.0 * sw);
-      const double da = 6.0 * sw * (1.0 - sw) / t_swing;
+      // Lift first, then move: the foot rises during the first 30% of the swing, travels
+      // in the middle, and comes down in the last 30% (clears rubble edges).
+      auto smooth = [](double x) {
+        x = std::clamp(x, 0.0, 1.0);
+        return x * x * (3.0 - 2.0 * x);
+      };
+      auto dsmooth = [](double x) { return x <= 0.0 || x >= 1.0 ? 0.0 : 6.0 * x * (1.0 - x); };
+      const double xs = (sw - P.swing_xy_start) / (1.0 - 2.0 * P.swing_xy_start);
+      const double a = smooth(xs);
+      const double da = dsmooth(xs) / ((1.0 - 2.0 * P.swing_xy_start) * t_swing);
+      const double lift = sw < 0.5 ? smooth(sw / P.swing_lift_fraction)
+                                   : smooth((1.0 - sw) / P.swing_lift_fraction);
       const Eigen::Vector3d old = p;
       Eigen::Vector3d np = liftoff_h_[leg] + (td - liftoff_h_[leg]) * a;
-      np.z() = -height_m_ + P.swing_height_m * 0.5 * (1.0 - std::cos(2.0 * M_PI * sw));
+      const double z_td = -height_m_;
+      np.z() = liftoff_h_[leg].z() + (z_td - liftoff_h_[leg].z()) * a + P.swing_height_m * lift;
       const Eigen::Vector3d v_traj = (td - liftoff_h_[leg]) * da;
       p = np;
       vel_h[leg] = Eigen::Vector3d(v_traj.x(), v_traj.y(), (np.z() - old.z()) / dt);
@@ -214,8 +232,8 @@ void TrotController::update(const RobotStateView& s, double dt) {
     const Eigen::Matrix3d J = legs_[leg].jacobian(q);
     const Eigen::Matrix3d JJt = J * J.transpose() + 1e-4 * Eigen::Matrix3d::Identity();
     const Eigen::Vector3d qd = J.transpose() * JJt.ldlt().solve(R_rp.transpose() * vel_h[leg]);
-    const Eigen::Vector3d ff = stance_[leg] ? Eigen::Vector3d(J.transpose() * f_base)
-                                            : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d ff =
+        stance_[leg] ? Eigen::Vector3d(J.transpose() * f_base) : Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k) {
       const int i = joint_index_[leg][k];
       q_des_[i] = q[k];

@@ -6,6 +6,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace go2_sim_bullet {
@@ -17,16 +18,18 @@ btTransform toBt(const Eigen::Isometry3d& t) {
                      btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
 }
 
-btVector3 toBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+btVector3 toBt(const Eigen::Vector3d& v) {
+  return btVector3(v.x(), v.y(), v.z());
+}
 
 // One rigid body of the multibody: a link reached by a revolute joint (or the root)
 // plus every link attached below it by fixed joints.
 struct Body {
-  int link = -1;  // the link whose frame is the body frame
+  int link = -1;      // the link whose frame is the body frame
   int mb_index = -2;  // -1 base, >= 0 multibody link
   double mass_kg = 0.0;
-  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();  // in the body frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about com_m, body axes
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();                       // in the body frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();                     // about com_m, body axes
   std::vector<std::pair<Eigen::Isometry3d, CollisionShapeSpec>> shapes;  // (link->body, spec)
   bool has_foot = false;
 };
@@ -77,12 +80,13 @@ std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel& model,
     const double m_new = b.mass_kg + l.mass_kg;
     const Eigen::Vector3d com_new = (b.mass_kg * b.com_m + l.mass_kg * c) / m_new;
     auto shift = [](double m, const Eigen::Vector3d& d) {
-      return Eigen::Matrix3d(m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+      return Eigen::Matrix3d(m *
+                             (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
     };
     const Eigen::Matrix3d R = offset[li].linear();
     const Eigen::Matrix3d i_link = R * l.inertia_diag.asDiagonal() * R.transpose();
-    b.inertia = b.inertia + shift(b.mass_kg, b.com_m - com_new) + i_link +
-                shift(l.mass_kg, c - com_new);
+    b.inertia =
+        b.inertia + shift(b.mass_kg, b.com_m - com_new) + i_link + shift(l.mass_kg, c - com_new);
     b.mass_kg = m_new;
     b.com_m = com_new;
   }
@@ -97,7 +101,8 @@ std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel& model,
   const Body& root = bodies[0];
   robot->base_com_m_ = root.com_m;
   const int n_links = static_cast<int>(bodies.size()) - 1;
-  robot->mb_owner_.reset(new btMultiBody(n_links, root.mass_kg, toBt(Eigen::Vector3d(root.inertia.diagonal())),
+  robot->mb_owner_.reset(new btMultiBody(n_links, root.mass_kg,
+                                         toBt(Eigen::Vector3d(root.inertia.diagonal())),
                                          false /*fixed base*/, false /*can sleep*/));
   btMultiBody* mb = robot->mb_owner_.get();
   robot->mb_ = mb;
@@ -109,12 +114,12 @@ std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel& model,
     // Joint frame in the parent body frame; body frames are at the COM with link axes.
     const Eigen::Isometry3d parent_to_joint = offset[j.parent_link] * j.origin;
     const Eigen::Quaterniond rot_parent_to_this(parent_to_joint.linear().transpose());
-    mb->setupRevolute(b.mb_index, b.mass_kg, toBt(Eigen::Vector3d(b.inertia.diagonal())),
-                      parent.mb_index,
-                      btQuaternion(rot_parent_to_this.x(), rot_parent_to_this.y(),
-                                   rot_parent_to_this.z(), rot_parent_to_this.w()),
-                      toBt(j.axis), toBt(Eigen::Vector3d(parent_to_joint.translation() - parent.com_m)),
-                      toBt(b.com_m), true);
+    mb->setupRevolute(
+        b.mb_index, b.mass_kg, toBt(Eigen::Vector3d(b.inertia.diagonal())), parent.mb_index,
+        btQuaternion(rot_parent_to_this.x(), rot_parent_to_this.y(), rot_parent_to_this.z(),
+                     rot_parent_to_this.w()),
+        toBt(j.axis), toBt(Eigen::Vector3d(parent_to_joint.translation() - parent.com_m)),
+        toBt(b.com_m), true);
     robot->joint_to_mb_link_[j.actuated_index] = b.mb_index;
   }
   mb->finalizeMultiDof();
@@ -126,10 +131,28 @@ std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel& model,
 
   // Colliders: shapes relative to the body's COM frame; every body gets one (Bullet skips
   // constraints on links without a collider), shapeless ones meet nothing.
+  auto endsWith = [](const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
   for (const Body& b : bodies) {
-    auto compound = std::make_unique<btCompoundShape>(false, static_cast<int>(b.shapes.size()));
     const Eigen::Isometry3d com_to_body = Eigen::Isometry3d(Eigen::Translation3d(-b.com_m));
-    for (const auto& [pose, spec] : b.shapes) {
+    int mask = options.collision_mask;
+    for (const auto& suffix : options.no_ground_suffixes) {
+      if (endsWith(links[b.link].name, suffix)) {
+        mask &= ~options.ground_group;
+      }
+    }
+    btCollisionShape* shape = nullptr;
+    bool all_spheres = !b.shapes.empty();
+    for (const auto& s : b.shapes) {
+      all_spheres = all_spheres && s.second.type == CollisionShapeSpec::Type::Sphere;
+    }
+    auto keep = [&](std::unique_ptr<btCollisionShape> s) {
+      shape = s.get();
+      robot->shapes_.push_back(std::move(s));
+    };
+    auto primitive = [&](const CollisionShapeSpec& spec) -> std::unique_ptr<btCollisionShape> {
       std::unique_ptr<btCollisionShape> s;
       switch (spec.type) {
         case CollisionShapeSpec::Type::Box:
@@ -146,18 +169,57 @@ std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel& model,
       if (spec.type != CollisionShapeSpec::Type::Sphere) {
         s->setMargin(options.collision_margin_m);
       }
-      compound->addChildShape(toBt(com_to_body * pose), s.get());
-      robot->shapes_.push_back(std::move(s));
-    }
-    int mask = options.collision_mask;
+      return s;
+    };
     if (b.shapes.empty()) {
-      auto s = std::make_unique<btSphereShape>(0.01);
-      compound->addChildShape(btTransform::getIdentity(), s.get());
-      robot->shapes_.push_back(std::move(s));
-      mask = 0;
+      keep(std::make_unique<btSphereShape>(0.01));
+      mask = 0;  // a collider only so that Bullet solves this link's limit constraint
+    } else if (b.shapes.size() == 1 &&
+               (com_to_body * b.shapes[0].first).isApprox(Eigen::Isometry3d::Identity(), 1e-12)) {
+      keep(primitive(b.shapes[0].second));
+    } else if (all_spheres) {
+      std::vector<btVector3> centres;
+      std::vector<btScalar> radii;
+      for (const auto& [pose, spec] : b.shapes) {
+        centres.push_back(toBt(Eigen::Vector3d(com_to_body * pose.translation())));
+        radii.push_back(static_cast<btScalar>(spec.radius_m));
+      }
+      keep(std::make_unique<btMultiSphereShape>(centres.data(), radii.data(),
+                                                static_cast<int>(centres.size())));
+    } else if (b.shapes.size() == 1) {
+      // One offset box or cylinder: the convex hull of its corners (no compound).
+      const auto& [pose, spec] = b.shapes[0];
+      const Eigen::Isometry3d t = com_to_body * pose;
+      auto hull = std::make_unique<btConvexHullShape>();
+      if (spec.type == CollisionShapeSpec::Type::Box) {
+        for (int i = 0; i < 8; ++i) {
+          const Eigen::Vector3d c((i & 1 ? 0.5 : -0.5) * spec.box_size_m.x(),
+                                  (i & 2 ? 0.5 : -0.5) * spec.box_size_m.y(),
+                                  (i & 4 ? 0.5 : -0.5) * spec.box_size_m.z());
+          hull->addPoint(toBt(Eigen::Vector3d(t * c)), false);
+        }
+      } else {
+        for (int i = 0; i < 24; ++i) {
+          const double a = 2.0 * M_PI * (i % 12) / 12.0;
+          const Eigen::Vector3d c(spec.radius_m * std::cos(a), spec.radius_m * std::sin(a),
+                                  (i < 12 ? 0.5 : -0.5) * spec.length_m);
+          hull->addPoint(toBt(Eigen::Vector3d(t * c)), false);
+        }
+      }
+      hull->recalcLocalAabb();
+      hull->setMargin(options.collision_margin_m);
+      keep(std::move(hull));
+    } else {
+      auto compound = std::make_unique<btCompoundShape>(false, static_cast<int>(b.shapes.size()));
+      for (const auto& [pose, spec] : b.shapes) {
+        auto s = primitive(spec);
+        compound->addChildShape(toBt(com_to_body * pose), s.get());
+        robot->shapes_.push_back(std::move(s));
+      }
+      keep(std::move(compound));
     }
     auto col = std::make_unique<btMultiBodyLinkCollider>(mb, b.mb_index);
-    col->setCollisionShape(compound.get());
+    col->setCollisionShape(shape);
     col->setFriction(b.has_foot ? options.foot_friction : options.link_friction);
     col->setRestitution(0.0);
     if (b.has_foot && options.foot_friction_anchors) {
@@ -169,7 +231,6 @@ std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel& model,
     } else {
       mb->getLink(b.mb_index).m_collider = col.get();
     }
-    robot->shapes_.push_back(std::move(compound));
     robot->colliders_.push_back(std::move(col));
   }
   if (options.joint_limits) {

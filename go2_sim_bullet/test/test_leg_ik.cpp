@@ -66,6 +66,6 @@ TEST(LegIk, UnreachableTargetIsClampedAndReported) {
   const LegIk ik{LegGeometry()};
   Eigen::Vector3d q;
   EXPECT_FALSE(ik.inverse(Eigen::Vector3d(0.0, 0.0955, -0.6), &q));  // longer than the leg
-  EXPECT_NEAR(q[2], 0.0, 1e-9);  // fully stretched
+  EXPECT_NEAR(q[2], 0.0, 1e-9);                                      // fully stretched
   EXPECT_TRUE(std::isfinite(q[0]) && std::isfinite(q[1]));
 }

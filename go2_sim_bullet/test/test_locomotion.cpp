@@ -19,7 +19,9 @@ double tiltRad(const Eigen::Isometry3d& p) {
   return std::acos(std::clamp(p.linear()(2, 2), -1.0, 1.0));
 }
 
-double yawOf(const Eigen::Isometry3d& p) { return std::atan2(p.linear()(1, 0), p.linear()(0, 0)); }
+double yawOf(const Eigen::Isometry3d& p) {
+  return std::atan2(p.linear()(1, 0), p.linear()(0, 0));
+}
 
 }  // namespace
 
@@ -89,8 +91,7 @@ TEST(Locomotion, SitsAndStandsUp) {
 TEST(Locomotion, WalksOverLowRubble) {
   World w;
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> ux(0.5, 4.0), uy(-0.6, 0.6), us(0.06, 0.2),
-      uh(0.01, 0.04);
+  std::uniform_real_distribution<double> ux(0.5, 4.0), uy(-0.6, 0.6), us(0.06, 0.2), uh(0.01, 0.04);
   for (int i = 0; i < 25; ++i) {
     WorldObject o;
     o.kind = ObjectKind::Rubble;
@@ -131,7 +132,8 @@ TEST(Locomotion, LinkPosesFollowTheBase) {
   sim.resetRobot(2.0, 3.0, 1.0);
   const Eigen::Isometry3d cam = sim.linkPose("camera_link");
   const Eigen::Isometry3d base = sim.basePose();
-  EXPECT_TRUE((base.inverse() * cam).translation().isApprox(Eigen::Vector3d(0.326, 0, 0.043), 1e-9));
+  EXPECT_TRUE(
+      (base.inverse() * cam).translation().isApprox(Eigen::Vector3d(0.326, 0, 0.043), 1e-9));
   EXPECT_THROW(sim.linkPose("no_such_link"), std::out_of_range);
   EXPECT_EQ(sim.jointNames().size(), 12u);
 }

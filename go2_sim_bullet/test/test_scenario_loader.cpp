@@ -146,7 +146,10 @@ TEST(ScenarioLoader, WrongType) {
   expectError(edit("height: 2.5", "height: tall"), "walls[0].height", "expected a number");
   expectError(edit("size: [1, 0.5, 0.8]", "size: [1, 0.5]"), "boxes[0].size", "list of 3");
   expectError(edit("seed: 3", "seed: 1.5"), "seed", "expected an integer");
-  expectError(edit("walls:\n  - {from: [0, 0], to: [10, 0], thickness: 0.2, height: 2.5}\n  - {from: [5, 0], to: [5, 6]}", "walls: 3"), "walls", "expected a list");
+  expectError(edit("walls:\n  - {from: [0, 0], to: [10, 0], thickness: 0.2, height: 2.5}\n  - "
+                   "{from: [5, 0], to: [5, 6]}",
+                   "walls: 3"),
+              "walls", "expected a list");
 }
 
 TEST(ScenarioLoader, OutOfRange) {

@@ -23,7 +23,9 @@ struct BulletWorld {
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
 };
 
-RobotModel go2() { return RobotModel::fromUrdfFile(GO2_URDF_PATH); }
+RobotModel go2() {
+  return RobotModel::fromUrdfFile(GO2_URDF_PATH);
+}
 
 }  // namespace
 
@@ -34,7 +36,7 @@ TEST(UrdfBuilder, TwelveActuatedJointsAndMassEqualsUrdf) {
   BulletWorld w;
   auto robot = buildMultiBody(m, w.world, MultibodyBuildOptions());
   EXPECT_EQ(robot->numJoints(), 12);
-  EXPECT_EQ(robot->numMultibodyLinks(), 12);  // feet and sensor links merged
+  EXPECT_EQ(robot->numMultibodyLinks(), 12);            // feet and sensor links merged
   EXPECT_NEAR(robot->massKg(), m.totalMassKg(), 1e-5);  // Bullet is single precision
   for (int i = 0; i < 12; ++i) {
     EXPECT_EQ(robot->multibody()->getLink(robot->multibodyLinkOfJoint(i)).m_jointType,

@@ -44,7 +44,8 @@
     <inertial><origin xyz="0.00548 0 -0.115" rpy="0 0 0"/><mass value="0.154"/>
       <inertia ixx="0.00108" ixy="0" ixz="0" iyy="0.0011" iyz="0" izz="0.0000329"/></inertial>
     <visual><origin xyz="0 0 -0.1065" rpy="0 0 0"/><geometry><cylinder radius="0.012" length="0.18"/></geometry><material name="dark"/></visual>
-    <collision><origin xyz="0 0 -0.1 " rpy="0 0 0"/><geometry><cylinder radius="0.012" length="0.16"/></geometry></collision>
+    <!-- knee sphere: with the foot sphere it forms one tapered capsule along the shin -->
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.016"/></geometry></collision>
   </link>
   <joint name="FR_foot_joint" type="fixed">
     <origin xyz="0 0 -0.213" rpy="0 0 0"/><parent link="FR_calf"/><child link="FR_foot"/>
@@ -87,7 +88,8 @@
     <inertial><origin xyz="0.00548 0 -0.115" rpy="0 0 0"/><mass value="0.154"/>
       <inertia ixx="0.00108" ixy="0" ixz="0" iyy="0.0011" iyz="0" izz="0.0000329"/></inertial>
     <visual><origin xyz="0 0 -0.1065" rpy="0 0 0"/><geometry><cylinder radius="0.012" length="0.18"/></geometry><material name="dark"/></visual>
-    <collision><origin xyz="0 0 -0.1 " rpy="0 0 0"/><geometry><cylinder radius="0.012" length="0.16"/></geometry></collision>
+    <!-- knee sphere: with the foot sphere it forms one tapered capsule along the shin -->
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.016"/></geometry></collision>
   </link>
   <joint name="FL_foot_joint" type="fixed">
     <origin xyz="0 0 -0.213" rpy="0 0 0"/><parent link="FL_calf"/><child link="FL_foot"/>
@@ -130,7 +132,8 @@
     <inertial><origin xyz="0.00548 0 -0.115" rpy="0 0 0"/><mass value="0.154"/>
       <inertia ixx="0.00108" ixy="0" ixz="0" iyy="0.0011" iyz="0" izz="0.0000329"/></inertial>
     <visual><origin xyz="0 0 -0.1065" rpy="0 0 0"/><geometry><cylinder radius="0.012" length="0.18"/></geometry><material name="dark"/></visual>
-    <collision><origin xyz="0 0 -0.1 " rpy="0 0 0"/><geometry><cylinder radius="0.012" length="0.16"/></geometry></collision>
+    <!-- knee sphere: with the foot sphere it forms one tapered capsule along the shin -->
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.016"/></geometry></collision>
   </link>
   <joint name="RR_foot_joint" type="fixed">
     <origin xyz="0 0 -0.213" rpy="0 0 0"/><parent link="RR_calf"/><child link="RR_foot"/>
@@ -173,7 +176,8 @@
     <inertial><origin xyz="0.00548 0 -0.115" rpy="0 0 0"/><mass value="0.154"/>
       <inertia ixx="0.00108" ixy="0" ixz="0" iyy="0.0011" iyz="0" izz="0.0000329"/></inertial>
     <visual><origin xyz="0 0 -0.1065" rpy="0 0 0"/><geometry><cylinder radius="0.012" length="0.18"/></geometry><material name="dark"/></visual>
-    <collision><origin xyz="0 0 -0.1 " rpy="0 0 0"/><geometry><cylinder radius="0.012" length="0.16"/></geometry></collision>
+    <!-- knee sphere: with the foot sphere it forms one tapered capsule along the shin -->
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.016"/></geometry></collision>
   </link>
   <joint name="RL_foot_joint" type="fixed">
     <origin xyz="0 0 -0.213" rpy="0 0 0"/><parent link="RL_calf"/><child link="RL_foot"/>

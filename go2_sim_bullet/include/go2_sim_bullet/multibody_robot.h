@@ -57,7 +57,8 @@ class MultibodyRobot {
   bool owns(const btCollisionObject* obj, bool* is_base = nullptr) const;
 
  private:
-  friend std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel&, btMultiBodyDynamicsWorld&,
+  friend std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel&,
+                                                        btMultiBodyDynamicsWorld&,
                                                         const MultibodyBuildOptions&);
   MultibodyRobot(const RobotModel& model, btMultiBodyDynamicsWorld& world);
 

@@ -25,7 +25,7 @@ struct LinkSpec {
   std::string name;
   int parent_joint = -1;  // index into RobotModel::joints(), -1 for the root
   double mass_kg = 0.0;
-  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();        // centre of mass in the link frame
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();         // centre of mass in the link frame
   Eigen::Vector3d inertia_diag = Eigen::Vector3d::Zero();  // about the COM, link axes [kg m^2]
   std::vector<CollisionShapeSpec> collisions;
 };
@@ -56,7 +56,7 @@ class RobotModel {
   const std::vector<int>& actuatedJoints() const { return actuated_; }
   int numActuated() const { return static_cast<int>(actuated_.size()); }
   int rootLink() const { return root_; }
-  int linkIndex(const std::string& name) const;  // -1 if unknown
+  int linkIndex(const std::string& name) const;   // -1 if unknown
   int jointIndex(const std::string& name) const;  // -1 if unknown
   double totalMassKg() const;
 

@@ -25,7 +25,7 @@ struct VictimSpec {
 
 struct SpawnSpec {
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
-  double xy_perturbation_m = 0.0;    // uniform in [-r, r] on x and y
+  double xy_perturbation_m = 0.0;     // uniform in [-r, r] on x and y
   double yaw_perturbation_rad = 0.0;  // uniform in [-r, r]
 };
 

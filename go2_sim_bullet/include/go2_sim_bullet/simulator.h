@@ -79,6 +79,8 @@ class Simulator {
   Eigen::VectorXd jointVelocities() const;
   Eigen::VectorXd jointEfforts() const { return last_tau_; }
 
+  // Contact points in the collision world after the last step (diagnostics, benchmark).
+  int contactPointCount() const;
   LocomotionState state() const { return state_; }
   std::uint32_t fallCount() const { return fall_count_; }
   const TrotController& controller() const { return controller_; }

@@ -2,7 +2,10 @@
 // revolute joint, fixed-joint children merged into their parent (mass, COM, inertia
 // diagonal, collision shapes), a joint-limit constraint per joint, no joint motors
 // (torque control), every link with a collider, broadphase masks so robot links only
-// meet the static world.
+// meet the static world. Collision shapes per body, cheapest first: one primitive at the
+// COM; only spheres -> one btMultiSphereShape (their convex hull, e.g. knee + foot = a
+// tapered shin capsule); one offset box/cylinder -> a convex hull of its corners;
+// otherwise a compound.
 #pragma once
 
 #include "go2_sim_bullet/multibody_robot.h"
@@ -10,20 +13,25 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 class btMultiBodyDynamicsWorld;
 
 namespace go2_sim_bullet {
 
 struct MultibodyBuildOptions {
-  double foot_friction = 1.0;    // colliders holding a link whose name ends in foot_suffix
-  double link_friction = 0.6;    // every other robot collider
+  double foot_friction = 1.0;  // colliders holding a link whose name ends in foot_suffix
+  double link_friction = 0.6;  // every other robot collider
   std::string foot_suffix = "_foot";
   double collision_margin_m = 0.001;
-  bool foot_friction_anchors = true;  // CF_HAS_FRICTION_ANCHOR on foot colliders
+  bool foot_friction_anchors = false;  // CF_HAS_FRICTION_ANCHOR on foot colliders (costs ~13%)
   bool joint_limits = true;
-  int collision_group = 32;  // btBroadphaseProxy::CustomFilter-style bit of the robot
-  int collision_mask = 2;    // btBroadphaseProxy::StaticFilter: meet only static objects
+  int collision_group = 32;     // btBroadphaseProxy::CustomFilter-style bit of the robot
+  int collision_mask = 2 | 64;  // static objects (StaticFilter) and the ground (bit 64)
+  int ground_group = 64;        // broadphase bit of the ground plane
+  // Links (by name suffix) that never touch the ground in normal walking: they keep
+  // colliding with walls and objects but skip the ground plane pair.
+  std::vector<std::string> no_ground_suffixes{"_hip", "_thigh"};
 };
 
 std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel& model,
