@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 
 using namespace go2_sim_bullet;
@@ -185,4 +186,19 @@ TEST(ScenarioLoader, GeometryErrors) {
 TEST(ScenarioLoader, SpawnInsideAnObstacle) {
   expectError(edit("x: 1.0, y: 1.0", "x: 5.1, y: 1.0"), "spawn", "walls[1]");
   expectError(edit("x: 1.0, y: 1.0", "x: 11.0, y: 1.0"), "spawn.x", "must be in");
+}
+
+TEST(ScenarioLoader, GeneratedScenariosLoad) {
+  const std::string script = std::string(GO2_SCENARIO_DIR) + "/../scripts/generate_scenario";
+  for (const char* d : {"easy", "medium", "hard"}) {
+    for (int seed : {1, 2, 3, 17}) {
+      const std::string out = ::testing::TempDir() + "gen_" + d + std::to_string(seed) + ".yaml";
+      const std::string cmd = "/usr/bin/python3 " + script + " --difficulty " + d + " --seed " +
+                              std::to_string(seed) + " -o " + out;
+      ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+      const Scenario s = ScenarioLoader::loadFile(out);
+      EXPECT_FALSE(s.victims.empty()) << out;
+      EXPECT_EQ(s.seed, static_cast<std::uint32_t>(seed));
+    }
+  }
 }
