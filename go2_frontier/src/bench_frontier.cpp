@@ -2,7 +2,9 @@
 // extraction, goals, features, normalisation, scoring, goal choice, A*) on an
 // S2-sized synthetic building (40 x 30 m at 0.1 m, deterministic), plus a
 // per-stage breakdown and, as the in-process baseline, D computed by one A* per
-// candidate instead of one Dijkstra. Writes $GO2_BENCH_DIR/frontier.json.
+// candidate instead of one Dijkstra; full rebuild vs incremental extraction on
+// a moving robot; a closed-loop exploration per method. Writes
+// $GO2_BENCH_DIR/frontier.json.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -53,6 +55,8 @@ int main() {
   const go2_frontier::SyntheticScene scene =
       go2_frontier::makeSyntheticBuilding(40.0, 30.0, 0.1, 42u, 0.5);
   go2_frontier::FrontierPlannerParams params;  // the node's defaults
+  // cycle_ms: every stage recomputed from the whole grid (worst case).
+  params.incremental_extraction = false;
   auto scorer = std::make_shared<go2_frontier::SituationAwareScorer>();
   scorer->initialize("SituationAwareScorer", go2_frontier::ScorerParams("SituationAwareScorer"));
   FrontierPlannerCore core(params, scorer);
@@ -129,6 +133,63 @@ int main() {
   out["baseline_d_astar_per_candidate_ms"] = stats(t_astar_each).mean;
   out["d_speedup_dijkstra_vs_astar_each"] =
       stats(t_astar_each).mean / std::max(1e-9, stats(t_dijkstra).mean);
+
+  // Full rebuild vs incremental extraction on a moving robot: 40 maps, each
+  // revealing 6 m around the next point 0.5 m further along the corridor.
+  {
+    std::vector<go2_frontier::OccupancyGrid> maps;
+    std::vector<Eigen::Vector2d> poses;
+    go2_frontier::OccupancyGrid m = scene.map;
+    for (int i = 0; i < 41; ++i) {
+      const Eigen::Vector2d p = scene.robot_m + Eigen::Vector2d(0.5 * i, 0.0);
+      go2_frontier::revealFrom(scene.truth, p, 6.0, m);
+      maps.push_back(m);
+      poses.push_back(p);
+    }
+    // Both variants on each map back to back, so load changes hit both alike.
+    go2_frontier::FrontierPlannerParams pf = params;
+    pf.incremental_extraction = false;
+    go2_frontier::FrontierPlannerParams pi = params;
+    pi.incremental_extraction = true;
+    FrontierPlannerCore c_full(pf, scorer);
+    FrontierPlannerCore c_inc(pi, scorer);
+    std::vector<double> t_full, t_inc;
+    for (size_t i = 0; i < maps.size(); ++i) {
+      go2_frontier::CycleInput ci = in;
+      ci.map = &maps[i];
+      ci.robot_m = poses[i];
+      ci.now_s = static_cast<double>(i);
+      auto t0 = Clock::now();
+      c_full.runCycle(ci);
+      const double ms_full = msSince(t0);
+      t0 = Clock::now();
+      c_inc.runCycle(ci);
+      const double ms_inc = msSince(t0);
+      if (i > 0) {  // the first incremental call is a full rebuild
+        t_full.push_back(ms_full);
+        t_inc.push_back(ms_inc);
+      }
+    }
+    out["cycle_ms_full_rebuild"] = stats(t_full).median;
+    out["cycle_ms_incremental"] = stats(t_inc).median;
+    // Extraction alone, same sequence.
+    for (bool incremental : {false, true}) {
+      go2_frontier::FrontierExtractor ex(params.extractor);
+      std::vector<double> t;
+      for (size_t i = 0; i < maps.size(); ++i) {
+        const auto t0 = Clock::now();
+        if (incremental) {
+          ex.extractIncremental(maps[i]);
+        } else {
+          ex.extract(maps[i]);
+        }
+        if (i > 0) {
+          t.push_back(msSince(t0));
+        }
+      }
+      out[incremental ? "extract_ms_incremental" : "extract_ms_full_rebuild"] = stats(t).median;
+    }
+  }
 
   // Closed-loop exploration of the same building from a nearly unexplored start,
   // per method (kinematic, see exploration_sim.h): walked path to explore it all

@@ -62,13 +62,7 @@ bool FrontierExtractor::isFrontierCell(const OccupancyGrid& map, int x, int y) c
 
 std::vector<FrontierCluster> FrontierExtractor::extract(const OccupancyGrid& map) {
   const int n = map.size();
-  if (static_cast<int>(label_.size()) != n) {
-    label_.assign(n, 0);
-    geo_.assign(n, 0);
-    band_.assign(n, 0);
-    search_.assign(n, 0);
-    stamp_ = 0;
-  }
+  resizeBuffers(n);
   // Stamps: label_ == frontier_stamp marks a frontier cell, == cluster_stamp a clustered one.
   const int frontier_stamp = ++stamp_;
   const int w = map.width();
@@ -117,6 +111,147 @@ std::vector<FrontierCluster> FrontierExtractor::extract(const OccupancyGrid& map
     splitCluster(map, cells, clusters);
   }
   return clusters;
+}
+
+void FrontierExtractor::resizeBuffers(int n) {
+  if (static_cast<int>(label_.size()) != n) {
+    label_.assign(n, 0);
+    geo_.assign(n, 0);
+    band_.assign(n, 0);
+    search_.assign(n, 0);
+    stamp_ = 0;
+  }
+}
+
+std::vector<FrontierCluster> FrontierExtractor::assemble() const {
+  // Raster order of the components' first cells, as extract() produces them.
+  std::vector<const Component*> order;
+  order.reserve(comps_.size());
+  for (const auto& kv : comps_) {
+    order.push_back(&kv.second);
+  }
+  std::sort(order.begin(), order.end(), [](const Component* a, const Component* b) {
+    return a->cells.front() < b->cells.front();
+  });
+  std::vector<FrontierCluster> out;
+  for (const Component* c : order) {
+    out.insert(out.end(), c->pieces.begin(), c->pieces.end());
+  }
+  return out;
+}
+
+std::vector<FrontierCluster> FrontierExtractor::extractIncremental(const OccupancyGrid& map) {
+  const int n = map.size();
+  const int w = map.width();
+  const int h = map.height();
+  resizeBuffers(n);
+  const bool full = !inc_valid_ || !prev_map_.sameGeometry(map);
+  int x0 = 0, y0 = 0, x1 = w - 1, y1 = h - 1;
+  if (full) {
+    flags_.assign(n, 0);
+    comp_of_.assign(n, -1);
+    comps_.clear();
+  } else {
+    x0 = w;
+    y0 = h;
+    x1 = -1;
+    y1 = -1;
+    const std::vector<int8_t>& a = prev_map_.data();
+    const std::vector<int8_t>& b = map.data();
+    for (int y = 0; y < h; ++y) {
+      const int row = y * w;
+      for (int x = 0; x < w; ++x) {
+        if (a[row + x] != b[row + x]) {
+          x0 = std::min(x0, x);
+          x1 = std::max(x1, x);
+          y0 = std::min(y0, y);
+          y1 = std::max(y1, y);
+        }
+      }
+    }
+    if (x1 < 0) {
+      last_updated_cells_ = 0;
+      return assemble();
+    }
+  }
+  prev_map_ = map;
+  inc_valid_ = true;
+  // Frontier flags depend on the 4-neighbours: recompute in the box grown by 1.
+  const int fx0 = std::max(0, x0 - 1), fy0 = std::max(0, y0 - 1);
+  const int fx1 = std::min(w - 1, x1 + 1), fy1 = std::min(h - 1, y1 + 1);
+  last_updated_cells_ = (fx1 - fx0 + 1) * (fy1 - fy0 + 1);
+  for (int y = fy0; y <= fy1; ++y) {
+    for (int x = fx0; x <= fx1; ++x) {
+      flags_[y * w + x] = isFrontierCell(map, x, y);
+    }
+  }
+  std::vector<int> seeds;
+  if (full) {
+    for (int i = 0; i < n; ++i) {
+      if (flags_[i]) {
+        seeds.push_back(i);
+      }
+    }
+  } else {
+    // Components 8-adjacent to a recomputed cell (box grown by 2) are regrown;
+    // no other component can touch a new or changed frontier cell.
+    std::vector<int> affected;
+    for (int y = std::max(0, y0 - 2); y <= std::min(h - 1, y1 + 2); ++y) {
+      for (int x = std::max(0, x0 - 2); x <= std::min(w - 1, x1 + 2); ++x) {
+        const int id = comp_of_[y * w + x];
+        if (id >= 0 && std::find(affected.begin(), affected.end(), id) == affected.end()) {
+          affected.push_back(id);
+        }
+      }
+    }
+    for (int id : affected) {
+      for (int c : comps_[id].cells) {
+        comp_of_[c] = -1;
+        seeds.push_back(c);
+      }
+      comps_.erase(id);
+    }
+    for (int y = fy0; y <= fy1; ++y) {
+      for (int x = fx0; x <= fx1; ++x) {
+        if (flags_[y * w + x]) {
+          seeds.push_back(y * w + x);
+        }
+      }
+    }
+  }
+  std::deque<int> queue;
+  for (int seed : seeds) {
+    if (!flags_[seed] || comp_of_[seed] >= 0) {
+      continue;
+    }
+    const int id = next_comp_id_++;
+    Component comp;
+    comp_of_[seed] = id;
+    queue.push_back(seed);
+    while (!queue.empty()) {
+      const int c = queue.front();
+      queue.pop_front();
+      comp.cells.push_back(c);
+      for (int k = 0; k < 8; ++k) {
+        const int nx = c % w + kDx[k];
+        const int ny = c / w + kDy[k];
+        if (!map.inBounds(nx, ny)) {
+          continue;
+        }
+        const int ni = ny * w + nx;
+        if (flags_[ni] && comp_of_[ni] < 0) {
+          comp_of_[ni] = id;
+          queue.push_back(ni);
+        }
+      }
+    }
+    std::sort(comp.cells.begin(), comp.cells.end());
+    if (comp.cells.size() * map.resolution_m() + 1e-9 >= params_.min_frontier_size_m) {
+      splitCluster(map, comp.cells, comp.pieces);
+    }
+    comps_.emplace(id, std::move(comp));
+  }
+  return assemble();
 }
 
 void FrontierExtractor::splitCluster(const OccupancyGrid& map, const std::vector<int>& cells,
@@ -220,13 +355,7 @@ void FrontierExtractor::splitCluster(const OccupancyGrid& map, const std::vector
 int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vector2d& robot_m,
                                    std::vector<FrontierCluster>& clusters) {
   const OccupancyGrid& map = planner.map();
-  if (static_cast<int>(search_.size()) != map.size()) {
-    label_.assign(map.size(), 0);
-    geo_.assign(map.size(), 0);
-    band_.assign(map.size(), 0);
-    search_.assign(map.size(), 0);
-    stamp_ = 0;
-  }
+  resizeBuffers(map.size());
   const int w = map.width();
   const int max_steps =
       static_cast<int>(std::floor(params_.goal_search_radius_m / map.resolution_m()));

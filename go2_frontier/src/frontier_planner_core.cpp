@@ -78,7 +78,8 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
     result.status = CycleResult::Status::kRobotBlocked;
     return result;
   }
-  std::vector<FrontierCluster> clusters = extractor_.extract(map);
+  std::vector<FrontierCluster> clusters =
+      params_.incremental_extraction ? extractor_.extractIncremental(map) : extractor_.extract(map);
   result.clusters_found = static_cast<int>(clusters.size());
   result.unreachable_dropped = extractor_.assignGoals(planner_, in.robot_m, clusters);
 

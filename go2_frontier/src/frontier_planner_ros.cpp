@@ -151,6 +151,9 @@ void FrontierPlannerRos::readParams() {
   nonNegative(p, "progress_min_m", sp.progress_min_m);
   sp.progress_timeout_s = progress_timeout_;
   nonNegative(p, "footprint_free_radius_m", core_params_.footprint_free_radius_m);
+  readParam(
+      p, "incremental_extraction", core_params_.incremental_extraction, [](bool) { return true; },
+      "must be a bool");
 }
 
 void FrontierPlannerRos::loadScorer() {

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <set>
 
+#include <random>
+
+#include "synthetic_building.h"
 #include "test_scenes.h"
 
 using go2_frontier::FrontierCluster;
@@ -158,4 +161,51 @@ TEST(FrontierExtractor, RejectsBadParameters) {
   p = FrontierExtractorParams{};
   p.max_frontier_length_m = 0.0;
   EXPECT_THROW(FrontierExtractor{p}, std::invalid_argument);
+}
+
+TEST(FrontierExtractor, IncrementalEqualsFullRebuildOverASequenceOfUpdates) {
+  go2_frontier::SyntheticScene scene =
+      go2_frontier::makeSyntheticBuilding(40.0, 30.0, 0.1, 9u, 0.2);
+  OccupancyGrid map = scene.map;
+  FrontierExtractor full(FrontierExtractorParams{});
+  FrontierExtractor inc(FrontierExtractorParams{});
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> ux(1.0, 39.0), uy(1.0, 29.0);
+  int compared = 0;
+  for (int step = 0; step < 40; ++step) {
+    const auto a = full.extract(map);
+    const auto b = inc.extractIncremental(map);
+    ASSERT_EQ(a.size(), b.size()) << "step " << step;
+    for (size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a[i].cells, b[i].cells) << "step " << step << " cluster " << i;
+      EXPECT_NEAR((a[i].centroid_m - b[i].centroid_m).norm(), 0.0, 1e-12);
+    }
+    compared += static_cast<int>(a.size());
+    if (step == 0) {
+      EXPECT_EQ(inc.lastUpdatedCells(), map.size());  // first call: full rebuild
+    }
+    // Next map: reveal from a random free place, sometimes forget a patch
+    // (unknown again) or add an obstacle, to exercise removal and regrowth.
+    const Eigen::Vector2d p(ux(rng), uy(rng));
+    if (step % 5 == 3) {
+      map.fillBox(p, p + Eigen::Vector2d(1.5, 1.0), OccupancyGrid::kUnknown);
+    } else if (step % 5 == 4) {
+      map.fillBox(p, p + Eigen::Vector2d(0.3, 2.0), 100);
+    } else if (scene.truth.valueAtWorld(p) == 0) {
+      go2_frontier::revealFrom(scene.truth, p, 3.0, map);
+    }
+  }
+  EXPECT_GT(compared, 200);
+  // An unchanged map re-extracts nothing (the loop changed it once more).
+  inc.extractIncremental(map);
+  EXPECT_GT(inc.lastUpdatedCells(), 0);
+  EXPECT_LT(inc.lastUpdatedCells(), map.size() / 4);
+  inc.extractIncremental(map);
+  EXPECT_EQ(inc.lastUpdatedCells(), 0);
+  // A different geometry is a full rebuild.
+  OccupancyGrid other(100, 100, 0.1, Eigen::Vector2d::Zero(), 0);
+  other.fillBox({2.0, 2.0}, {3.0, 3.0}, OccupancyGrid::kUnknown);
+  const auto c = inc.extractIncremental(other);
+  EXPECT_EQ(inc.lastUpdatedCells(), other.size());
+  EXPECT_EQ(c.size(), full.extract(other).size());
 }

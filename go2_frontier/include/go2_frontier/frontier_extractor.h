@@ -5,6 +5,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <map>
 #include <vector>
 
 #include "go2_frontier/frontier_cluster.h"
@@ -30,6 +32,14 @@ class FrontierExtractor {
   bool isFrontierCell(const OccupancyGrid& map, int x, int y) const;
   // Clusters in deterministic order (raster order of their first cell).
   std::vector<FrontierCluster> extract(const OccupancyGrid& map);
+  // Same result as extract(), but only re-extracts around the cells that changed
+  // since the previous call (FUEL-style): frontier flags are recomputed in the
+  // changed box grown by one cell, the connected components touching it are
+  // dropped and regrown, all others (and their split pieces) are reused. A
+  // change of geometry, or the first call, rebuilds everything.
+  std::vector<FrontierCluster> extractIncremental(const OccupancyGrid& map);
+  // Cells whose frontier flag was recomputed by the last extractIncremental().
+  int lastUpdatedCells() const { return last_updated_cells_; }
   // Gives each cluster the reachable goal cell (finite Dijkstra distance in
   // `planner`, at least min_goal_distance_m from the robot, reached from the
   // cluster through known-free cells within goal_search_radius_m) closest to its
@@ -40,7 +50,13 @@ class FrontierExtractor {
   const FrontierExtractorParams& params() const { return params_; }
 
  private:
+  struct Component {
+    std::vector<int> cells;               // sorted
+    std::vector<FrontierCluster> pieces;  // after the size filter and the split
+  };
   bool isFree(const OccupancyGrid& map, int idx) const;
+  void resizeBuffers(int n);
+  std::vector<FrontierCluster> assemble() const;
   void splitCluster(const OccupancyGrid& map, const std::vector<int>& cells,
                     std::vector<FrontierCluster>& out);
 
@@ -50,6 +66,14 @@ class FrontierExtractor {
   std::vector<int> band_;    // per cell: split band
   std::vector<int> search_;  // per cell: stamp of the goal search
   int stamp_ = 0;
+  // incremental state
+  bool inc_valid_ = false;
+  OccupancyGrid prev_map_;
+  std::vector<uint8_t> flags_;  // frontier cell flags of prev_map_
+  std::vector<int> comp_of_;    // component id per cell, -1 none
+  std::map<int, Component> comps_;
+  int next_comp_id_ = 0;
+  int last_updated_cells_ = 0;
 };
 
 }  // namespace go2_frontier

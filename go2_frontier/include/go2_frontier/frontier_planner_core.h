@@ -25,6 +25,7 @@ struct FrontierPlannerParams {
   // Unknown cells this close to the robot count as free: the robot stands on
   // them (a lidar's blind zone would otherwise leave a frontier ring around it).
   double footprint_free_radius_m = 0.4;
+  bool incremental_extraction = true;  // FrontierExtractor::extractIncremental (same result)
 };
 
 struct FrontierCandidate {
