@@ -170,12 +170,14 @@ void benchWorld(const World& world, const std::string& prefix, bool full,
 
   // All sensors at default rates (lidar 10 Hz, camera 10 Hz, IMU 200 Hz) driven
   // by a 1 kHz step loop for 10 s of sim time along the poses: the CPU the
-  // sensors need per sim second bounds rtf_full from above (physics excluded).
-  {
-    SensorOutputs so;
+  // sensors need per sim second on the simulation thread bounds rtf_full from
+  // above (physics excluded). "_async": camera 50 ms latency, rendered on a
+  // second thread (only the simulation thread's CPU is counted).
+  auto run_suite = [&](const SensorSuiteConfig& cfg) {
     const int steps = 10000;
+    SensorOutputs so;
     const double t = bestOf(2, [&] {
-      SensorSuite suite(world, SensorSuiteConfig());
+      SensorSuite suite(world, cfg);
       for (int k = 0; k < steps; ++k) {
         SensorInputs in;
         in.sim_time_s = 0.001 * k;
@@ -187,9 +189,15 @@ void benchWorld(const World& world, const std::string& prefix, bool full,
         suite.step(in, so);
       }
     });
-    key("sensors_cpu_s_per_sim_s") = t / (0.001 * steps);
-    key("rtf_sensors_only") = (0.001 * steps) / t;
-  }
+    return t / (0.001 * steps);
+  };
+  key("sensors_cpu_s_per_sim_s") = run_suite(SensorSuiteConfig());
+  key("rtf_sensors_only") = 1.0 / key("sensors_cpu_s_per_sim_s");
+  SensorSuiteConfig async_cfg;
+  async_cfg.camera_latency_s = 0.05;
+  async_cfg.camera_async = true;
+  key("sensors_cpu_s_per_sim_s_async") = run_suite(async_cfg);
+  key("rtf_sensors_only_async") = 1.0 / key("sensors_cpu_s_per_sim_s_async");
   for (const auto& [mode, label] : kModes) {
     RayCasterOptions opt;
     opt.embree_tile_mode = mode;

@@ -1,6 +1,9 @@
 #include <go2_sim_bullet/sensor_suite.h>
 
+#include <go2_sim_bullet/sensor_validation.h>
+
 #include <cmath>
+#include <utility>
 
 namespace go2_sim_bullet {
 
@@ -13,7 +16,23 @@ SensorSuite::SensorSuite(const World& world, const SensorSuiteConfig& config)
       drift_(config.odom_drift),
       lidar_faults_(config.lidar_faults, "faults/lidar/"),
       camera_faults_(config.camera_faults, "faults/camera/"),
-      imu_faults_(config.imu_faults, "faults/imu/") {}
+      imu_faults_(config.imu_faults, "faults/imu/") {
+  requireInRange("camera/latency_s", config_.camera_latency_s, 0.0, 0.999 / config_.camera.rate_hz);
+}
+
+SensorSuite::~SensorSuite() {
+  if (worker_.joinable())
+    worker_.join();
+}
+
+void SensorSuite::finishPendingCamera(SensorOutputs& out) {
+  if (worker_.joinable())
+    worker_.join();
+  std::swap(out.frame, camera_back_);
+  out.camera_ready = true;
+  out.camera_stamp_s = camera_pending_stamp_s_;
+  camera_pending_ = false;
+}
 
 bool SensorSuite::due(double t_s, double rate_hz, std::uint64_t& next_index, double& stamp_s) {
   // Sample n is due at n / rate (a small tolerance absorbs accumulated step
@@ -36,11 +55,26 @@ void SensorSuite::step(const SensorInputs& in, SensorOutputs& out) {
       out.lidar_stamp_s = stamp;
     }
   }
+  if (camera_pending_ && in.sim_time_s + 1e-9 >= camera_publish_at_s_) {
+    finishPendingCamera(out);
+  }
   if (config_.camera_enabled && due(in.sim_time_s, config_.camera.rate_hz, camera_next_, stamp)) {
     if (camera_faults_.deliver(stamp)) {
-      camera_.render(*caster_, in.T_map_camera_optical, out.frame);
-      out.camera_ready = true;
-      out.camera_stamp_s = stamp;
+      if (camera_pending_) {
+        finishPendingCamera(out);  // only after a coarse step
+      }
+      camera_pending_ = true;
+      camera_pending_stamp_s_ = stamp;
+      camera_publish_at_s_ = stamp + config_.camera_latency_s;
+      const Eigen::Isometry3d pose = in.T_map_camera_optical;
+      if (config_.camera_async && caster_->threadSafe()) {
+        worker_ = std::thread([this, pose] { camera_.render(*caster_, pose, camera_back_); });
+      } else {
+        camera_.render(*caster_, pose, camera_back_);
+      }
+      if (in.sim_time_s + 1e-9 >= camera_publish_at_s_) {
+        finishPendingCamera(out);
+      }
     }
   }
   if (config_.imu_enabled && due(in.sim_time_s, config_.imu.rate_hz, imu_next_, stamp)) {

@@ -69,7 +69,10 @@ SensorSuiteConfig readSensorSuiteConfig(const SensorParamSource& s) {
   if (s.getDouble("camera/background/b", v))
     k.background.b = static_cast<float>(v);
   s.getInt("camera/render_threads", k.render_threads);
+  s.getDouble("camera/latency_s", c.camera_latency_s);
+  s.getBool("camera/async", c.camera_async);
   k.validate("camera/");
+  requireInRange("camera/latency_s", c.camera_latency_s, 0.0, 0.999 / k.rate_hz);
 
   ImuConfig& i = c.imu;
   s.getDouble("imu/rate_hz", i.rate_hz);

@@ -188,5 +188,47 @@ TEST(SensorSuite, IdenticalRunsGiveIdenticalOutputs) {
   EXPECT_LT(delivered, 20);
 }
 
+TEST(SensorSuite, CameraLatencyAndAsyncRenderAreDeterministic) {
+  SensorSuiteConfig cfg;
+  cfg.camera.width = 80;
+  cfg.camera.height = 60;
+  cfg.lidar_enabled = false;
+  SensorSuiteConfig late = cfg;
+  late.camera_latency_s = 0.05;
+  SensorSuiteConfig async = late;
+  async.camera_async = true;
+  World w = test::boxRoom();
+  SensorSuite now(w, cfg), delayed(w, late), threaded(w, async);
+  SensorOutputs o0, o1, o2;
+  std::vector<CameraFrame> f0;
+  std::vector<double> t1, t2;
+  int matched = 0;
+  for (int k = 0; k < 1000; ++k) {
+    SensorInputs in = inputsAt(0.001 * k);
+    in.T_map_camera_optical.translation().x() = 0.002 * k;  // moving camera
+    now.step(in, o0);
+    delayed.step(in, o1);
+    threaded.step(in, o2);
+    if (o0.camera_ready)
+      f0.push_back(o0.frame);
+    ASSERT_EQ(o1.camera_ready, o2.camera_ready) << k;
+    if (o1.camera_ready) {
+      t1.push_back(0.001 * k);
+      EXPECT_NEAR(0.001 * k - o1.camera_stamp_s, 0.05, 1e-9);  // delivered 50 ms later
+      EXPECT_EQ(o1.camera_stamp_s, o2.camera_stamp_s);
+      EXPECT_EQ(o1.frame.rgb, o2.frame.rgb);
+      EXPECT_EQ(o1.frame.depth_m, o2.frame.depth_m);
+      const std::size_t n = t1.size() - 1;  // same content as the immediate render
+      ASSERT_LT(n, f0.size());
+      EXPECT_EQ(o1.frame.rgb, f0[n].rgb);
+      ++matched;
+    }
+  }
+  EXPECT_EQ(f0.size(), 10u);
+  EXPECT_EQ(matched, 10);      // 0.05 ... 0.95: all delivered within the run
+  cfg.camera_latency_s = 0.2;  // >= one period (0.1 s)
+  EXPECT_THROW(SensorSuite(w, cfg), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace go2_sim_bullet

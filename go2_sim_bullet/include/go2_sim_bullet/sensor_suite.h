@@ -15,6 +15,7 @@
 
 #include <memory>
 #include <string>
+#include <thread>
 
 namespace go2_sim_bullet {
 
@@ -26,6 +27,13 @@ struct SensorSuiteConfig {
   ImuConfig imu;
   OdometryDriftConfig odom_drift;
   SensorFaultConfig lidar_faults, camera_faults, imu_faults;
+  // Camera frames are delivered camera_latency_s of sim time after their stamp
+  // ([0, 1/camera.rate_hz)), as a real camera's pipeline does. With camera_async
+  // (and a thread-safe ray caster) the frame renders on a second thread meanwhile,
+  // overlapping the physics; the result and the step it is delivered at are the
+  // same either way (deterministic).
+  double camera_latency_s = 0.0;
+  bool camera_async = false;
 };
 
 // What the simulator knows at a step (all in map unless said).
@@ -52,6 +60,9 @@ class SensorSuite {
   // Validates every config (errors name the parameter, e.g. 'lidar/rings') and
   // builds the ray caster over `world`.
   SensorSuite(const World& world, const SensorSuiteConfig& config);
+  ~SensorSuite();
+  SensorSuite(const SensorSuite&) = delete;
+  SensorSuite& operator=(const SensorSuite&) = delete;
 
   // Renders every sensor whose next sample time (multiples of 1/rate_hz from 0)
   // has been reached, at most one sample per sensor per call (after a coarse step
@@ -71,6 +82,7 @@ class SensorSuite {
  private:
   // True once per period when sim time reaches the next sample; sets `stamp_s`.
   static bool due(double t_s, double rate_hz, std::uint64_t& next_index, double& stamp_s);
+  void finishPendingCamera(SensorOutputs& out);
 
   SensorSuiteConfig config_;
   std::unique_ptr<RayCaster> caster_;
@@ -81,6 +93,11 @@ class SensorSuite {
   SensorFaultInjector lidar_faults_, camera_faults_, imu_faults_;
   std::uint64_t lidar_next_ = 0, camera_next_ = 0, imu_next_ = 0;
   double imu_last_stamp_s_ = -1.0;
+  // A camera frame rendered (or rendering on worker_) but not yet delivered.
+  bool camera_pending_ = false;
+  double camera_pending_stamp_s_ = 0.0, camera_publish_at_s_ = 0.0;
+  CameraFrame camera_back_;
+  std::thread worker_;
 };
 
 }  // namespace go2_sim_bullet
