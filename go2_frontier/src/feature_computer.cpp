@@ -213,9 +213,10 @@ FrontierFeatures FeatureComputer::compute(const OccupancyGrid& map, const Occupa
                                           const DistanceField& clearance,
                                           const std::vector<VictimCuePoint>& cues,
                                           const FrontierCluster& cluster,
-                                          const std::vector<int>& path, double path_length_m) {
+                                          const std::vector<int>& path, double path_length_m,
+                                          const double* info_gain_cells) {
   FrontierFeatures f;
-  f.info_gain_cells = informationGain(map, cluster.goal_m);
+  f.info_gain_cells = info_gain_cells ? *info_gain_cells : informationGain(map, cluster.goal_m);
   f.observation_deficit_m2 = coverage ? observationDeficit(*coverage, cluster.goal_m) : 0.0;
   f.rescue_relevance = rescueRelevance(cues, cluster.goal_m);
   const TerrainCost t = terrainCost(map, terrain, clearance, path);

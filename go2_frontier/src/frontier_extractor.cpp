@@ -1,6 +1,7 @@
 #include "go2_frontier/frontier_extractor.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -60,7 +61,17 @@ bool FrontierExtractor::isFrontierCell(const OccupancyGrid& map, int x, int y) c
   return false;
 }
 
+bool FrontierExtractor::changedNear(int x, int y, int radius_cells) const {
+  if (!last_incremental_) {
+    return true;
+  }
+  const auto& b = changed_box_;
+  return b[2] >= 0 && x + radius_cells >= b[0] && x - radius_cells <= b[2] &&
+         y + radius_cells >= b[1] && y - radius_cells <= b[3];
+}
+
 std::vector<FrontierCluster> FrontierExtractor::extract(const OccupancyGrid& map) {
+  last_incremental_ = false;
   const int n = map.size();
   resizeBuffers(n);
   // Stamps: label_ == frontier_stamp marks a frontier cell, == cluster_stamp a clustered one.
@@ -151,6 +162,7 @@ std::vector<FrontierCluster> FrontierExtractor::extractIncremental(const Occupan
     flags_.assign(n, 0);
     comp_of_.assign(n, -1);
     comps_.clear();
+    last_incremental_ = false;
   } else {
     x0 = w;
     y0 = h;
@@ -169,6 +181,8 @@ std::vector<FrontierCluster> FrontierExtractor::extractIncremental(const Occupan
         }
       }
     }
+    changed_box_ = {x0, y0, x1, y1};
+    last_incremental_ = true;
     if (x1 < 0) {
       last_updated_cells_ = 0;
       return assemble();

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace go2_frontier {
 
@@ -85,11 +86,24 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
 
   std::vector<FrontierFeatures> features;
   features.reserve(clusters.size());
+  // I depends only on map cells within sensor range of the goal: reuse last
+  // cycle's value for the same goal cell when nothing changed near it.
+  const int range_cells =
+      static_cast<int>(std::ceil(params_.features.sensor_range_m / map.resolution_m())) + 2;
+  std::unordered_map<int, double> gain_cache;
   for (const FrontierCluster& c : clusters) {
     const std::vector<int> path = planner_.treePath(c.goal_cell);
+    const auto hit = gain_cache_.find(c.goal_cell);
+    const bool reuse =
+        params_.incremental_extraction && hit != gain_cache_.end() &&
+        !extractor_.changedNear(map.cellX(c.goal_cell), map.cellY(c.goal_cell), range_cells);
     features.push_back(features_.compute(map, in.coverage, in.terrain, planner_.distanceField(),
-                                         in.cues, c, path, planner_.distance_m(c.goal_cell)));
+                                         in.cues, c, path, planner_.distance_m(c.goal_cell),
+                                         reuse ? &hit->second : nullptr));
+    result.info_gain_reused += reuse ? 1 : 0;
+    gain_cache[c.goal_cell] = features.back().info_gain_cells;
   }
+  gain_cache_ = std::move(gain_cache);
   result.non_finite_features = normalizer_.normalize(features);
 
   ScoringContext context;

@@ -111,3 +111,41 @@ TEST(FrontierPlannerCore, UnknownCellsUnderTheRobotCountAsFree) {
   p.footprint_free_radius_m = -1.0;
   EXPECT_THROW(FrontierPlannerCore(p, sa()), std::invalid_argument);
 }
+
+TEST(FrontierPlannerCore, IncrementalCycleEqualsFullRebuildOnAMovingRobot) {
+  const SyntheticScene scene = makeSyntheticBuilding(40.0, 30.0, 0.1, 21u, 0.4);
+  FrontierPlannerParams pf;
+  pf.incremental_extraction = false;
+  FrontierPlannerParams pi;
+  pi.incremental_extraction = true;
+  FrontierPlannerCore full(pf, sa());
+  FrontierPlannerCore inc(pi, sa());
+  OccupancyGrid map = scene.map;
+  int reused = 0;
+  for (int i = 0; i < 25; ++i) {
+    const Eigen::Vector2d robot = scene.robot_m + Eigen::Vector2d(0.5 * i, 0.0);
+    revealFrom(scene.truth, robot, 6.0, map);
+    CycleInput in;
+    in.map = &map;
+    in.coverage = &scene.coverage;
+    in.terrain = &scene.terrain;
+    in.cues = scene.cues;
+    in.robot_m = robot;
+    in.now_s = i;
+    const CycleResult a = full.runCycle(in);
+    const CycleResult b = inc.runCycle(in);
+    ASSERT_EQ(a.candidates.size(), b.candidates.size()) << "cycle " << i;
+    EXPECT_EQ(a.selected, b.selected);
+    for (size_t k = 0; k < a.candidates.size(); ++k) {
+      EXPECT_EQ(a.candidates[k].cluster.cells, b.candidates[k].cluster.cells);
+      EXPECT_EQ(a.candidates[k].cluster.goal_cell, b.candidates[k].cluster.goal_cell);
+      EXPECT_DOUBLE_EQ(a.candidates[k].features.info_gain_cells,
+                       b.candidates[k].features.info_gain_cells)
+          << "cycle " << i << " candidate " << k;
+      EXPECT_DOUBLE_EQ(a.candidates[k].score, b.candidates[k].score);
+    }
+    reused += b.info_gain_reused;
+    EXPECT_EQ(a.info_gain_reused, 0);
+  }
+  EXPECT_GT(reused, 50);  // the cache is actually used
+}

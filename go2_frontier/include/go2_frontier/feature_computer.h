@@ -51,10 +51,12 @@ class FeatureComputer {
 
   // Every raw feature of one candidate (coverage/terrain may be null: O = 0,
   // terrain difficulty 0 and U = 0). travel_cost_m is set to `path_length_m`.
+  // A non-null `info_gain_cells` is used as I instead of ray casting (cache).
   FrontierFeatures compute(const OccupancyGrid& map, const OccupancyGrid* coverage,
                            const OccupancyGrid* terrain, const DistanceField& clearance,
                            const std::vector<VictimCuePoint>& cues, const FrontierCluster& cluster,
-                           const std::vector<int>& path, double path_length_m);
+                           const std::vector<int>& path, double path_length_m,
+                           const double* info_gain_cells = nullptr);
 
   const FeatureComputerParams& params() const { return params_; }
 

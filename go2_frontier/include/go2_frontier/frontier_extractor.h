@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <map>
 #include <vector>
@@ -40,6 +41,10 @@ class FrontierExtractor {
   std::vector<FrontierCluster> extractIncremental(const OccupancyGrid& map);
   // Cells whose frontier flag was recomputed by the last extractIncremental().
   int lastUpdatedCells() const { return last_updated_cells_; }
+  // Whether a cell of the last map that extractIncremental() compared with its
+  // predecessor changed within radius_cells (Chebyshev) of (x, y); true after
+  // a full rebuild or extract(), so callers may cache per-cell results safely.
+  bool changedNear(int x, int y, int radius_cells) const;
   // Gives each cluster the reachable goal cell (finite Dijkstra distance in
   // `planner`, at least min_goal_distance_m from the robot, reached from the
   // cluster through known-free cells within goal_search_radius_m) closest to its
@@ -74,6 +79,8 @@ class FrontierExtractor {
   std::map<int, Component> comps_;
   int next_comp_id_ = 0;
   int last_updated_cells_ = 0;
+  bool last_incremental_ = false;
+  std::array<int, 4> changed_box_{{0, 0, -1, -1}};  // x0, y0, x1, y1; x1 < 0: no change
 };
 
 }  // namespace go2_frontier

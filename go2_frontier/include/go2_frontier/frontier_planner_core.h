@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "go2_frontier/feature_computer.h"
@@ -25,7 +26,8 @@ struct FrontierPlannerParams {
   // Unknown cells this close to the robot count as free: the robot stands on
   // them (a lidar's blind zone would otherwise leave a frontier ring around it).
   double footprint_free_radius_m = 0.4;
-  bool incremental_extraction = true;  // FrontierExtractor::extractIncremental (same result)
+  // FrontierExtractor::extractIncremental and the I cache (same results).
+  bool incremental_extraction = true;
 };
 
 struct FrontierCandidate {
@@ -56,6 +58,7 @@ struct CycleResult {
   int clusters_found = 0;
   int unreachable_dropped = 0;
   int non_finite_features = 0;
+  int info_gain_reused = 0;  // candidates whose I came from the cache
 };
 
 class FrontierPlannerCore {
@@ -83,7 +86,8 @@ class FrontierPlannerCore {
   FeatureComputer features_;
   FeatureNormalizer normalizer_;
   GoalSelector selector_;
-  OccupancyGrid footprint_map_;  // the map with the footprint cleared, when needed
+  OccupancyGrid footprint_map_;                 // the map with the footprint cleared, when needed
+  std::unordered_map<int, double> gain_cache_;  // I per goal cell of the last cycle
 };
 
 }  // namespace go2_frontier
