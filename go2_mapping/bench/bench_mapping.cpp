@@ -6,12 +6,15 @@
 // lidar by analytic ray casting along a loop path) or a recorded file
 // (binary: "GO2SCANS1\n", then per scan float32 origin[3], uint32 n, float32 xyz[n][3]).
 #include <sys/stat.h>
+#include <time.h>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -73,8 +76,26 @@ void writeScans(const std::string& path, const std::vector<Scan>& scans) {
   }
 }
 
-double ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
+// CPU time of this thread [ms]: the machine is shared, so wall time would
+// count other processes' time slices; wall-clock speedup is reported too.
+struct Stamp {
+  double cpu_ms, wall_ms;
+};
+
+Stamp now() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  const double wall =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch())
+          .count();
+  return {double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6, wall};
+}
+
+double ms(const Stamp& a, const Stamp& b) {
+  return b.cpu_ms - a.cpu_ms;
+}
+double wallMs(const Stamp& a, const Stamp& b) {
+  return b.wall_ms - a.wall_ms;
 }
 
 }  // namespace
@@ -121,13 +142,56 @@ int main(int argc, char** argv) {
   if (!write_file.empty())
     writeScans(write_file, scans);
 
+  // Depth frames for the coverage layer (synthetic scans only): every 3rd pose,
+  // a 640 x 480 camera (86 deg horizontal FOV) 0.35 m above the floor looking
+  // along the path; only the pixels the layer samples (pixel_stride) are rendered.
+  struct DepthFrame {
+    std::vector<float> depth;
+    Eigen::Isometry3d pose;
+  };
+  std::vector<DepthFrame> frames;
+  go2_mapping::PinholeIntrinsics cam;
+  cam.width = 640;
+  cam.height = 480;
+  cam.fx = cam.fy = 320.0 / std::tan(43.0 * M_PI / 180.0);
+  cam.cx = 319.5;
+  cam.cy = 239.5;
+  if (scans_file.empty()) {
+    const auto world = go2_mapping::SyntheticWorld::building(42);
+    const auto path = go2_mapping::SyntheticWorld::buildingPath(n_scans, step_m);
+    const int stride = cfg.coverage.pixel_stride;
+    for (size_t i = 0; i < path.size(); i += 3) {
+      DepthFrame f;
+      f.depth.assign(size_t(cam.width) * size_t(cam.height),
+                     std::numeric_limits<float>::quiet_NaN());
+      Eigen::Matrix3d opt_to_body;  // optical (z fwd, x right, y down) -> body (x fwd, z up)
+      opt_to_body << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+      f.pose = Eigen::Isometry3d::Identity();
+      f.pose.linear() =
+          Eigen::AngleAxisd(path[i].yaw, Eigen::Vector3d::UnitZ()).matrix() * opt_to_body;
+      f.pose.translation() = Eigen::Vector3d(path[i].x, path[i].y, 0.35);
+      const octomap::point3d o(float(path[i].x), float(path[i].y), 0.35f);
+      for (int v = stride / 2; v < cam.height; v += stride) {
+        for (int u = stride / 2; u < cam.width; u += stride) {
+          const Eigen::Vector3d ray_opt((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
+          const Eigen::Vector3d d = (f.pose.linear() * ray_opt).normalized();
+          const double t =
+              world.raycast(o, octomap::point3d(float(d.x()), float(d.y()), float(d.z())), 20.0);
+          f.depth[size_t(v) * size_t(cam.width) + size_t(u)] =
+              t < 0 ? std::numeric_limits<float>::infinity() : float(t / ray_opt.norm());
+        }
+      }
+      frames.push_back(std::move(f));
+    }
+  }
+
   octomap::OcTree plain(cfg.occupancy.resolution_m);
   plain.setProbHit(cfg.occupancy.prob_hit);
   plain.setProbMiss(cfg.occupancy.prob_miss);
   plain.setClampingThresMin(cfg.occupancy.clamp_min);
   plain.setClampingThresMax(cfg.occupancy.clamp_max);
   go2_mapping::OccupancyMapper mapper(cfg);
-  double t_plain = 0, t_ours = 0, t_2d = 0, t_2d_max = 0;
+  double t_plain = 0, t_ours = 0, t_2d = 0, t_2d_max = 0, w_plain = 0, w_ours = 0;
   size_t points = 0;
   for (const Scan& s : scans) {
     octomap::Pointcloud pc;
@@ -135,22 +199,32 @@ int main(int argc, char** argv) {
     for (const auto& p : s.points)
       pc.push_back(p);
     points += s.points.size();
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = now();
     plain.insertPointCloud(pc, s.origin, cfg.occupancy.max_range_m);
-    const auto t1 = std::chrono::steady_clock::now();
+    const auto t1 = now();
     go2_mapping::ScanUpdate u;
     u.insert = mapper.insertVoxels(s.origin, s.points, nullptr);
-    const auto t2 = std::chrono::steady_clock::now();
+    const auto t2 = now();
     mapper.updateLayers(&u);
-    const auto t3 = std::chrono::steady_clock::now();
+    const auto t3 = now();
     t_plain += ms(t0, t1);
     t_ours += ms(t1, t2);
+    w_plain += wallMs(t0, t1);
+    w_ours += wallMs(t1, t2);
     t_2d += ms(t2, t3);
     t_2d_max = std::max(t_2d_max, ms(t2, t3));
   }
+  double t_cov = 0;
+  for (const DepthFrame& f : frames) {
+    const auto t0 = now();
+    mapper.integrateDepth(f.depth.data(), cam.width, cam, f.pose);
+    t_cov += ms(t0, now());
+  }
+  const double ms_coverage = frames.empty() ? 0.0 : t_cov / double(frames.size());
   const double n = double(scans.size());
   const go2_mapping::TreeComparison cmp = go2_mapping::compareTrees(plain, mapper.tree());
   const double speedup = t_plain / t_ours;
+  const double speedup_wall = w_plain / w_ours;
 
   const char* env = std::getenv("GO2_BENCH_DIR");
   const std::string dir = env && *env ? env : "build/bench";
@@ -164,23 +238,26 @@ int main(int argc, char** argv) {
   std::fprintf(f,
                "{\n  \"scans\": %zu,\n  \"points_per_scan\": %.1f,\n"
                "  \"ms_per_scan_ours\": %.3f,\n  \"ms_per_scan_octomap\": %.3f,\n"
-               "  \"speedup\": %.3f,\n  \"agreement\": %.6f,\n"
+               "  \"speedup\": %.3f,\n  \"speedup_wall\": %.3f,\n  \"agreement\": %.6f,\n"
                "  \"voxels_with_different_logodds\": %llu,\n"
                "  \"ms_2d_update\": %.3f,\n  \"ms_2d_update_max\": %.3f,\n"
-               "  \"tree_nodes\": %zu,\n"
+               "  \"tree_nodes\": %zu,\n  \"ms_coverage_frame\": %.3f,\n"
                "  \"targets\": {\"speedup\": \">= 5\", \"agreement\": \">= 0.995\", "
                "\"ms_2d_update\": \"<= 2\"}\n}\n",
-               scans.size(), double(points) / n, t_ours / n, t_plain / n, speedup, cmp.agreement(),
-               static_cast<unsigned long long>(cmp.different_value), t_2d / n, t_2d_max,
-               mapper.tree().size());
+               scans.size(), double(points) / n, t_ours / n, t_plain / n, speedup, speedup_wall,
+               cmp.agreement(), static_cast<unsigned long long>(cmp.different_value), t_2d / n,
+               t_2d_max, mapper.tree().size(), ms_coverage);
   std::fclose(f);
   std::printf(
       "bench_mapping (%s, %zu scans, %.0f points/scan)\n"
-      "  ms_per_scan_ours     %.3f\n  ms_per_scan_octomap  %.3f\n  speedup              %.2f\n"
+      "  ms_per_scan_ours     %.3f  (thread CPU time)\n  ms_per_scan_octomap  %.3f\n"
+      "  speedup              %.2f  (wall clock %.2f)\n"
       "  agreement            %.6f  (voxels with different log-odds: %llu of %llu known)\n"
-      "  ms_2d_update         %.3f  (max %.3f)\n  -> %s\n",
-      source, scans.size(), double(points) / n, t_ours / n, t_plain / n, speedup, cmp.agreement(),
-      static_cast<unsigned long long>(cmp.different_value),
-      static_cast<unsigned long long>(cmp.known_either), t_2d / n, t_2d_max, path.c_str());
+      "  ms_2d_update         %.3f  (max %.3f)\n"
+      "  ms_coverage_frame    %.3f  (%zu depth frames 640x480, pixel stride %d)\n  -> %s\n",
+      source, scans.size(), double(points) / n, t_ours / n, t_plain / n, speedup, speedup_wall,
+      cmp.agreement(), static_cast<unsigned long long>(cmp.different_value),
+      static_cast<unsigned long long>(cmp.known_either), t_2d / n, t_2d_max, ms_coverage,
+      frames.size(), cfg.coverage.pixel_stride, path.c_str());
   return 0;
 }

@@ -61,9 +61,17 @@ void MapProjection::apply(const std::vector<VoxelChange>& changes, ProjectionUpd
     ColumnMasks& m = columns_.at(x, y);
     if (m.stamp != batch_) {
       m.stamp = batch_;
-      touched_.push_back({x, y, projected(x, y), groundBit(x, y)});
+      touched_.push_back({x, y, projectedOf(m), groundBitOf(m)});
     }
-    setVoxel(x, y, ch.key[2], ch.after);
+    const uint64_t bit = uint64_t(1) << b;
+    m.occupied &= ~bit;
+    m.free &= ~bit;
+    if (ch.after == VoxelClass::kOccupied)
+      m.occupied |= bit;
+    if (ch.after == VoxelClass::kFree)
+      m.free |= bit;
+    if (ch.after != VoxelClass::kUnknown)
+      extent_.add(x, y);
   }
   if (update == nullptr)
     return;
@@ -101,7 +109,7 @@ bool MapProjection::groundHeight(int x, int y, double* z_m) const {
   if (m == 0)
     return false;
   const int top_bit = 63 - __builtin_clzll(m);
-  *z_m = double(window_base_key_ + top_bit - kKeyOffset + 1) * resolution_m_;
+  *z_m = bitTopZ(top_bit);
   return true;
 }
 

@@ -14,23 +14,27 @@ double ramp(double v, double free_v, double max_v) {
 
 TerrainTerms TerrainLayer::terms(const MapProjection& p, int x, int y) const {
   TerrainTerms t;
-  if (p.projected(x, y) == 100) {
+  const ColumnMasks centre = p.masks(x, y);
+  if (p.projectedOf(centre) == 100) {
     t.known = true;
     t.difficulty = 100;
     return t;
   }
-  double gc;
-  if (!p.groundHeight(x, y, &gc))
-    return t;
+  const int centre_bit = p.groundBitOf(centre);
+  if (centre_bit < 0) return t;
   t.known = true;
   const double res = p.resolution();
+  const double gc = p.bitTopZ(centre_bit);
+  // One column lookup per neighbour: ground height and obstacle status from its masks.
   double g[5][5];
   bool ok[5][5];
   for (int dy = -kRadius; dy <= kRadius; ++dy) {
     for (int dx = -kRadius; dx <= kRadius; ++dx) {
-      bool& k = ok[dy + kRadius][dx + kRadius];
-      k = p.projected(x + dx, y + dy) != 100 &&
-          p.groundHeight(x + dx, y + dy, &g[dy + kRadius][dx + kRadius]);
+      const ColumnMasks m = p.masks(x + dx, y + dy);
+      const int b = p.groundBitOf(m);
+      const bool k = b >= 0 && p.projectedOf(m) != 100;
+      ok[dy + kRadius][dx + kRadius] = k;
+      g[dy + kRadius][dx + kRadius] = k ? p.bitTopZ(b) : 0.0;
     }
   }
   // Step and roughness over the 3x3 neighbourhood.

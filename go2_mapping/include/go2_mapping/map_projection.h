@@ -45,21 +45,25 @@ class MapProjection {
   void clear();
 
   // 100 occupied, 0 free, -1 unknown (octomap_server's projected_map rule).
-  int8_t projected(int x, int y) const {
-    const ColumnMasks m = columns_.get(x, y);
+  int8_t projected(int x, int y) const { return projectedOf(columns_.get(x, y)); }
+  int8_t projectedOf(const ColumnMasks& m) const {
     if (m.occupied & band_mask_)
       return 100;
     if (m.free & band_mask_)
       return 0;
     return -1;
   }
+  // Window bit of the ground voxel of a column, -1 if none.
+  int groundBitOf(const ColumnMasks& m) const {
+    const uint64_t g = m.occupied & terrain_mask_;
+    return g == 0 ? -1 : 63 - __builtin_clzll(g);
+  }
+  // Height of the top face of the voxel of window bit b [m].
+  double bitTopZ(int b) const { return double(window_base_key_ + b - 32768 + 1) * resolution_m_; }
   // Top of the highest occupied voxel in the terrain band (metres), false if none.
   bool groundHeight(int x, int y, double* z_m) const;
   // Window bit of the ground voxel, -1 if none.
-  int groundBit(int x, int y) const {
-    const uint64_t m = columns_.get(x, y).occupied & terrain_mask_;
-    return m == 0 ? -1 : 63 - __builtin_clzll(m);
-  }
+  int groundBit(int x, int y) const { return groundBitOf(columns_.get(x, y)); }
   ColumnMasks masks(int x, int y) const { return columns_.get(x, y); }
   // Box of all columns that ever held a known voxel in the window.
   const CellBox& extent() const { return extent_; }
