@@ -21,7 +21,8 @@ TerrainTerms TerrainLayer::terms(const MapProjection& p, int x, int y) const {
     return t;
   }
   const int centre_bit = p.groundBitOf(centre);
-  if (centre_bit < 0) return t;
+  if (centre_bit < 0)
+    return t;
   t.known = true;
   const double res = p.resolution();
   const double gc = p.bitTopZ(centre_bit);
