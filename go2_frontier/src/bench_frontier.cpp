@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -31,6 +32,14 @@ namespace {
 
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// CPU time of this thread [ms]: unlike wall time, not inflated when the
+// machine is shared (the core is single-threaded).
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
 struct Stats {
@@ -67,15 +76,18 @@ int main() {
   in.cues = scene.cues;
   in.robot_m = scene.robot_m;
 
-  std::vector<double> cycle;
+  std::vector<double> cycle, cycle_cpu;
   go2_frontier::CycleResult last;
   for (int i = 0; i < kRuns + 3; ++i) {
     in.now_s = i;
     const auto t0 = Clock::now();
+    const double c0 = threadCpuMs();
     last = core.runCycle(in);
+    const double cpu = threadCpuMs() - c0;
     const double ms = msSince(t0);
     if (i >= 3) {
       cycle.push_back(ms);
+      cycle_cpu.push_back(cpu);
     }
   }
   if (last.status != go2_frontier::CycleResult::Status::kGoalSelected) {
@@ -120,9 +132,10 @@ int main() {
 
   const Stats c = stats(cycle);
   std::map<std::string, double> out;
-  out["cycle_ms"] = c.mean;
-  out["cycle_ms_median"] = c.median;
+  out["cycle_ms"] = c.median;  // median: robust to load spikes on a shared machine
+  out["cycle_ms_mean"] = c.mean;
   out["cycle_ms_p95"] = c.p95;
+  out["cycle_cpu_ms_median"] = stats(cycle_cpu).median;
   out["candidates"] = static_cast<double>(last.candidates.size());
   out["map_cells"] = static_cast<double>(scene.map.size());
   out["stage_inflate_edt_ms"] = stats(t_inflate).mean;
@@ -153,25 +166,33 @@ int main() {
     pi.incremental_extraction = true;
     FrontierPlannerCore c_full(pf, scorer);
     FrontierPlannerCore c_inc(pi, scorer);
-    std::vector<double> t_full, t_inc;
+    std::vector<double> t_full, t_inc, cpu_full, cpu_inc;
     for (size_t i = 0; i < maps.size(); ++i) {
       go2_frontier::CycleInput ci = in;
       ci.map = &maps[i];
       ci.robot_m = poses[i];
       ci.now_s = static_cast<double>(i);
       auto t0 = Clock::now();
+      double c0 = threadCpuMs();
       c_full.runCycle(ci);
+      const double cpu_f = threadCpuMs() - c0;
       const double ms_full = msSince(t0);
       t0 = Clock::now();
+      c0 = threadCpuMs();
       c_inc.runCycle(ci);
+      const double cpu_i = threadCpuMs() - c0;
       const double ms_inc = msSince(t0);
       if (i > 0) {  // the first incremental call is a full rebuild
         t_full.push_back(ms_full);
         t_inc.push_back(ms_inc);
+        cpu_full.push_back(cpu_f);
+        cpu_inc.push_back(cpu_i);
       }
     }
     out["cycle_ms_full_rebuild"] = stats(t_full).median;
     out["cycle_ms_incremental"] = stats(t_inc).median;
+    out["cycle_cpu_ms_full_rebuild"] = stats(cpu_full).median;
+    out["cycle_cpu_ms_incremental"] = stats(cpu_inc).median;
     // Extraction alone, same sequence.
     for (bool incremental : {false, true}) {
       go2_frontier::FrontierExtractor ex(params.extractor);
