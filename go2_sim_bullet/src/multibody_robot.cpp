@@ -95,6 +95,15 @@ void MultibodyRobot::resetState(const Eigen::Isometry3d& base_pose, const Eigen:
   mb_->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
 }
 
+int MultibodyRobot::jointOfCollider(const btCollisionObject* obj) const {
+  const auto* col = btMultiBodyLinkCollider::upcast(obj);
+  if (!col || col->m_multiBody != mb_ || col->m_link < 0 ||
+      col->m_link >= static_cast<int>(mb_link_to_joint_.size())) {
+    return -1;
+  }
+  return mb_link_to_joint_[col->m_link];
+}
+
 bool MultibodyRobot::owns(const btCollisionObject* obj, bool* is_base) const {
   const auto* col = btMultiBodyLinkCollider::upcast(obj);
   if (!col || col->m_multiBody != mb_) {

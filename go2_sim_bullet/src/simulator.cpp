@@ -261,6 +261,23 @@ void Simulator::controlUpdate() {
   s.ang_vel_world = robot_->baseAngularVelocityWorld();
   s.q = robot_->jointPositions();
   s.qd = robot_->jointVelocities();
+  s.link_contact.assign(model_.numActuated(), 0);
+  const btCollisionDispatcher& d = bt_->dispatcher;
+  for (int i = 0; i < d.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = d.getManifoldByIndexInternal(i);
+    bool touching = false;
+    for (int c = 0; c < m->getNumContacts() && !touching; ++c) {
+      touching = m->getContactPoint(c).getDistance() < 0.003;
+    }
+    if (touching) {
+      for (const btCollisionObject* o : {m->getBody0(), m->getBody1()}) {
+        const int j = robot_->jointOfCollider(o);
+        if (j >= 0) {
+          s.link_contact[j] = 1;
+        }
+      }
+    }
+  }
   const double tilt = std::acos(std::clamp(s.base_pose.linear()(2, 2), -1.0, 1.0));
   if (tilt > config_.fall_tilt_rad || trunkOnGround()) {
     state_ = LocomotionState::Fallen;

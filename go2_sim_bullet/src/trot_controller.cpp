@@ -108,6 +108,7 @@ void TrotController::reset(double height_m) {
   computeNeutral(height_m, &foot_h_);
   liftoff_h_ = foot_h_;
   stance_.fill(true);
+  ground_m_.fill(0.0);
 }
 
 void TrotController::update(const RobotStateView& s, double dt) {
@@ -157,9 +158,27 @@ void TrotController::update(const RobotStateView& s, double dt) {
       mode_ = Mode::Stand;
     }
   }
+  // Ground height under each foot (world z at its last touchdown; the floor is z = 0).
+  // Stance legs stand on what they touched instead of pushing through it, and the trunk
+  // keeps body_height_m above the mean of the four.
+  double mean_ground = 0.0;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    mean_ground += ground_m_[leg] / kLegs;
+  }
   for (int leg = 0; leg < kLegs; ++leg) {
     Eigen::Vector3d& p = foot_h_[leg];
-    const double stance_z = -height_m_;
+    const int calf = joint_index_[leg][2];
+    const bool touching = !s.link_contact.empty() && s.link_contact[calf];
+    if (P.terrain_following && !s.link_contact.empty() && mode_ == Mode::Walk && stance_[leg]) {
+      if (touching) {  // the foot is on something: that is the ground under it
+        const Eigen::Vector3d ql(s.q[joint_index_[leg][0]], s.q[joint_index_[leg][1]], s.q[calf]);
+        const double z = (s.base_pose * legs_[leg].forward(ql)).z() - P.foot_radius_m;
+        ground_m_[leg] += 0.5 * (std::clamp(z, 0.0, P.max_ground_height_m) - ground_m_[leg]);
+      } else {  // a stance foot in the air: reach down for the ground
+        ground_m_[leg] = std::max(0.0, ground_m_[leg] - P.ground_search_mps * dt);
+      }
+    }
+    const double stance_z = -height_m_ + ground_m_[leg] - mean_ground;
     const Eigen::Vector3d hip_vel_cmd =
         v_cmd + Eigen::Vector3d(-wz_cmd * neutral[leg].y(), wz_cmd * neutral[leg].x(), 0);
     if (mode_ != Mode::Walk) {
@@ -210,7 +229,7 @@ void TrotController::update(const RobotStateView& s, double dt) {
                                    : smooth((1.0 - sw) / P.swing_lift_fraction);
       const Eigen::Vector3d old = p;
       Eigen::Vector3d np = liftoff_h_[leg] + (td - liftoff_h_[leg]) * a;
-      const double z_td = -height_m_;
+      const double z_td = -height_m_ - mean_ground;  // aim at the floor, stop on what is hit
       np.z() = liftoff_h_[leg].z() + (z_td - liftoff_h_[leg].z()) * a + P.swing_height_m * lift;
       const Eigen::Vector3d v_traj = (td - liftoff_h_[leg]) * da;
       p = np;

@@ -122,6 +122,10 @@ std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel& model,
         toBt(b.com_m), true);
     robot->joint_to_mb_link_[j.actuated_index] = b.mb_index;
   }
+  robot->mb_link_to_joint_.assign(n_links, -1);
+  for (int a = 0; a < model.numActuated(); ++a) {
+    robot->mb_link_to_joint_[robot->joint_to_mb_link_[a]] = a;
+  }
   mb->finalizeMultiDof();
   mb->setLinearDamping(0.0);
   mb->setAngularDamping(0.0);

@@ -55,6 +55,8 @@ class MultibodyRobot {
 
   // True if this collision object belongs to the robot; *is_base tells if it is the trunk.
   bool owns(const btCollisionObject* obj, bool* is_base = nullptr) const;
+  // Actuated joint whose child body is this collider, -1 for the base or a foreign object.
+  int jointOfCollider(const btCollisionObject* obj) const;
 
  private:
   friend std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel&,
@@ -70,6 +72,7 @@ class MultibodyRobot {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints_;
   std::vector<int> joint_to_mb_link_;
+  std::vector<int> mb_link_to_joint_;
   Eigen::Vector3d base_com_m_ = Eigen::Vector3d::Zero();  // root COM in the root link frame
 };
 

@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <vector>
 
 namespace go2_sim_bullet {
 
@@ -32,7 +33,11 @@ struct TrotParams {
   double kp_swing = 60.0, kd_swing = 1.5;
   double max_vx_mps = 0.8, max_vy_mps = 0.4, max_wz_radps = 1.5;
   double max_lin_accel_mps2 = 1.5, max_yaw_accel_radps2 = 4.0;
-  double stop_delay_s = 0.3;  // zero command for this long -> stop stepping
+  bool terrain_following = true;  // stance legs keep the ground height they touched
+  double foot_radius_m = 0.022;
+  double max_ground_height_m = 0.10;  // clamp of the ground estimate above the floor
+  double ground_search_mps = 0.3;     // a stance foot without contact reaches down this fast
+  double stop_delay_s = 0.3;          // zero command for this long -> stop stepping
 };
 
 struct RobotStateView {
@@ -40,6 +45,8 @@ struct RobotStateView {
   Eigen::Vector3d lin_vel_world = Eigen::Vector3d::Zero();
   Eigen::Vector3d ang_vel_world = Eigen::Vector3d::Zero();
   Eigen::VectorXd q, qd;  // actuated joints, model order
+  // Per actuated joint: the body it moves (e.g. calf + foot) touches something. Empty: unknown.
+  std::vector<char> link_contact;
 };
 
 class TrotController {
@@ -95,6 +102,7 @@ class TrotController {
   std::array<bool, kLegs> stance_{{true, true, true, true}};
   std::array<Eigen::Vector3d, kLegs> foot_h_;     // foot targets, horizontal frame [m]
   std::array<Eigen::Vector3d, kLegs> liftoff_h_;  // swing start
+  std::array<double, kLegs> ground_m_{};          // ground height under each foot [m]
 };
 
 }  // namespace go2_sim_bullet
