@@ -196,6 +196,18 @@ void OctomapServer::onPoints(const sensor_msgs::PointCloud2ConstPtr& msg) {
     publishStats();
     return;
   }
+  // The iterators walk point_step by point_step over data: rows must be dense
+  // and data must hold width * height points, or they would read past the end.
+  if (size_t(msg->row_step) != size_t(msg->width) * msg->point_step ||
+      msg->data.size() < size_t(msg->row_step) * msg->height) {
+    ++counters_.clouds_dropped_bad;
+    ROS_WARN_THROTTLE(5.0,
+                      "octomap_server: malformed cloud dropped (width %u height %u point_step %u "
+                      "row_step %u, %zu data bytes)",
+                      msg->width, msg->height, msg->point_step, msg->row_step, msg->data.size());
+    publishStats();
+    return;
+  }
   const size_t n = size_t(msg->width) * size_t(msg->height);
   points_.resize(n);
   ground_.assign(params_.filter_ground ? n : 0, 0);

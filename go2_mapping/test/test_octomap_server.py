@@ -185,6 +185,14 @@ class OctomapServerTest(unittest.TestCase):
                                 lambda m: stat(m, "clouds_dropped_tf") >= d0 + 1)
         self.assertIsNotNone(st, "cloud without transform not counted as dropped")
 
+        # 4b. A malformed cloud (data shorter than width * point_step): dropped and counted.
+        b0 = stat(self.stats.msg, "clouds_dropped_bad")
+        short = room_cloud(rospy.Time.now())
+        short.data = short.data[: len(short.data) // 2]
+        st = self.publish_until(self.points, short, self.stats,
+                                lambda m: stat(m, "clouds_dropped_bad") >= b0 + 1)
+        self.assertIsNotNone(st, "malformed cloud not counted as dropped")
+
         # 5. ~save_map writes an OctoMap .bt.
         path = os.path.join(tempfile.mkdtemp(), "room.bt")
         res = self.save(path)
