@@ -43,13 +43,17 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 # sensor_msgs conversions for the SimNodelet (the only ROS-dependent sensor code).
-add_library(go2_sim_sensors_ros src/sensor_msgs_conversions.cpp src/sensor_params_ros.cpp)
+add_library(go2_sim_sensors_ros src/sensor_msgs_conversions.cpp src/sensor_params_ros.cpp
+  src/lockstep_ros.cpp)
 target_include_directories(go2_sim_sensors_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(go2_sim_sensors_ros go2_sim_sensors ${catkin_LIBRARIES})
 add_dependencies(go2_sim_sensors_ros ${catkin_EXPORTED_TARGETS})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sensor_msgs_conversions test/sensor_msgs_conversions_test.cpp)
   target_link_libraries(test_sensor_msgs_conversions go2_sim_sensors_ros ${GTEST_MAIN_LIBRARIES})
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_lockstep_ros test/lockstep_ros.test test/lockstep_ros_test.cpp)
+  target_link_libraries(test_lockstep_ros go2_sim_sensors_ros ${GTEST_LIBRARIES})
 endif()
 
 install(TARGETS go2_sim_sensors go2_sim_sensors_ros
