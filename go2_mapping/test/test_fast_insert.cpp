@@ -91,6 +91,29 @@ TEST(FastScanInserter, BuildingScansMatchInsertPointCloud) {
   expectIdentical(plain, fast);
 }
 
+TEST(FastScanInserter, HugeScanBoxFallsBackToSortingAndStillMatches) {
+  // Points 1 km apart: the block table would be too large, every key goes
+  // through the radix-sort + merge path (duplicates, occupied wins over free).
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  octomap::OcTree plain(0.1), fast(0.1);
+  FastScanInserter inserter;
+  size_t overflow = 0;
+  for (int scan = 0; scan < 2; ++scan) {
+    const octomap::point3d origin(float(u(rng)), float(u(rng)), 0.5f);
+    std::vector<octomap::point3d> pts;
+    for (int i = 0; i < 20; ++i) {
+      pts.emplace_back(float(1000 * u(rng)), float(1000 * u(rng)), float(100 * u(rng)));
+      pts.emplace_back(float(5 * u(rng)), float(5 * u(rng)), float(u(rng)));
+    }
+    pts.push_back(pts.back());  // a duplicate endpoint
+    plain.insertPointCloud(toCloud(pts), origin, -1.0);
+    overflow += inserter.insert(fast, origin, pts, {}, -1.0, nullptr).bbox_overflow;
+  }
+  EXPECT_GT(overflow, 0u);
+  expectIdentical(plain, fast);
+}
+
 TEST(FastScanInserter, ReportsEveryClassChange) {
   // Replaying the reported changes on an empty voxel map must give the tree's classes.
   const auto world = go2_mapping::SyntheticWorld::boxRoom(6, 4, 2);
