@@ -169,7 +169,7 @@ void TrotController::update(const RobotStateView& s, double dt) {
     Eigen::Vector3d& p = foot_h_[leg];
     const int calf = joint_index_[leg][2];
     const bool touching = !s.link_contact.empty() && s.link_contact[calf];
-    if (P.terrain_following && !s.link_contact.empty() && mode_ == Mode::Walk && stance_[leg]) {
+    if (P.terrain_following && !s.link_contact.empty() && stance_[leg]) {
       if (touching) {  // the foot is on something: that is the ground under it
         const Eigen::Vector3d ql(s.q[joint_index_[leg][0]], s.q[joint_index_[leg][1]], s.q[calf]);
         const double z = (s.base_pose * legs_[leg].forward(ql)).z() - P.foot_radius_m;
