@@ -63,6 +63,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_config.cpp
     test/test_main.cpp)
   target_link_libraries(test_mapping_core go2_mapping_core)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch)
   add_rostest(test/octomap_server_node.test)
   add_rostest(test/octomap_server_nodelet.test)
 endif()

@@ -22,6 +22,7 @@
   <depend>octomap</depend>
   <depend>eigen</depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rospy</test_depend>
