@@ -485,10 +485,13 @@ void FrontierPlannerRos::publishFrontiers(const CycleResult& result, bool finish
     f.rescue_relevance = x.rescue_relevance;
     f.terrain_penalty = x.terrain_penalty;
     f.travel_cost = x.travel_cost_m;
+    f.terrain_uncertainty = x.terrain_uncertainty;
+    f.terrain_max = x.terrain_max;
     f.info_gain_norm = x.info_gain_norm;
     f.observation_deficit_norm = x.observation_deficit_norm;
     f.rescue_relevance_norm = x.rescue_relevance_norm;
     f.terrain_penalty_norm = x.terrain_penalty_norm;
+    f.terrain_uncertainty_norm = x.terrain_uncertainty_norm;
     f.travel_cost_norm = x.travel_cost_norm;
     f.score = c.score;
     f.path_length_m = static_cast<int>(i) == result.selected && !result.plan_m.empty()

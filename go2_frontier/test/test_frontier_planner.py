@@ -119,7 +119,8 @@ class FrontierPlannerTest(unittest.TestCase):
         self.assertEqual(sel.score, max(f.score for f in fa.frontiers))
         for f in fa.frontiers:
             for v in (f.info_gain_norm, f.observation_deficit_norm, f.rescue_relevance_norm,
-                      f.terrain_penalty_norm, f.travel_cost_norm):
+                      f.terrain_penalty_norm, f.terrain_uncertainty_norm, f.travel_cost_norm,
+                      f.terrain_uncertainty, f.terrain_max):
                 self.assertGreaterEqual(v, 0.0)
                 self.assertLessEqual(v, 1.0)
             self.assertGreater(f.travel_cost, 0.0)

@@ -12,12 +12,15 @@ float64 observation_deficit     # O(f): camera observation deficit around f
 float64 rescue_relevance        # R(f): sum_v s_v exp(-|p_f - p_v|^2 / 2 sigma_R^2)
 float64 terrain_penalty         # T(f): traversal difficulty along the path
 float64 travel_cost             # D(f): path length from the robot [m]
+float64 terrain_uncertainty     # U(f): share of the path over unknown terrain, [0, 1] (risk-aware)
+float64 terrain_max             # worst terrain difficulty on the path, [0, 1] (risk-aware veto)
 
 # normalised across the candidates of one cycle, in [0, 1]
 float64 info_gain_norm
 float64 observation_deficit_norm
 float64 rescue_relevance_norm
 float64 terrain_penalty_norm
+float64 terrain_uncertainty_norm
 float64 travel_cost_norm
 
 float64 score                   # total score of the active scorer (J for SituationAware)

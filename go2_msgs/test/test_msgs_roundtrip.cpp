@@ -100,10 +100,13 @@ go2_msgs::Frontier frontier(uint32_t id) {
   f.rescue_relevance = 0.31;
   f.terrain_penalty = 0.12;
   f.travel_cost = 8.4;
+  f.terrain_uncertainty = 0.2;
+  f.terrain_max = 0.6;
   f.info_gain_norm = 1.0;
   f.observation_deficit_norm = 0.5;
   f.rescue_relevance_norm = 0.25;
   f.terrain_penalty_norm = 0.125;
+  f.terrain_uncertainty_norm = 0.75;
   f.travel_cost_norm = 0.0625;
   f.score = 1.7;
   f.path_length_m = 8.4;
@@ -171,10 +174,13 @@ TEST(MsgsRoundTrip, FrontierArray) {
   EXPECT_DOUBLE_EQ(f.rescue_relevance, 0.31);
   EXPECT_DOUBLE_EQ(f.terrain_penalty, 0.12);
   EXPECT_DOUBLE_EQ(f.travel_cost, 8.4);
+  EXPECT_DOUBLE_EQ(f.terrain_uncertainty, 0.2);
+  EXPECT_DOUBLE_EQ(f.terrain_max, 0.6);
   EXPECT_DOUBLE_EQ(f.info_gain_norm, 1.0);
   EXPECT_DOUBLE_EQ(f.observation_deficit_norm, 0.5);
   EXPECT_DOUBLE_EQ(f.rescue_relevance_norm, 0.25);
   EXPECT_DOUBLE_EQ(f.terrain_penalty_norm, 0.125);
+  EXPECT_DOUBLE_EQ(f.terrain_uncertainty_norm, 0.75);
   EXPECT_DOUBLE_EQ(f.travel_cost_norm, 0.0625);
   EXPECT_DOUBLE_EQ(f.score, 1.7);
   EXPECT_DOUBLE_EQ(f.path_length_m, 8.4);
