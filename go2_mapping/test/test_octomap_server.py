@@ -161,12 +161,13 @@ class OctomapServerTest(unittest.TestCase):
         img.header.frame_id = "camera_optical_frame"
         img.data = struct.pack("<%df" % (64 * 48), *([2.0] * (64 * 48)))
         cov = self.publish_until(self.depth, img, self.coverage,
-                                 lambda g: (cell(g, 4.05, 2.05) or 100) < 100)
+                                 lambda g: cell(g, 4.05, 2.05) in range(0, 100))
         self.assertIsNotNone(cov, "coverage_map never saw the cell in front of the camera")
         self.assertEqual(cell(cov, 2.05, 2.05), 100)  # behind the camera: mapped, never seen
 
         # 3. A cloud full of NaNs: counted, map unchanged.
         before = self.projected.msg
+        count0 = self.projected.count
         st0 = self.stats.msg
         nan = float("nan")
         nan_cloud = make_cloud([(nan, nan, nan, 0.0, 0)] * 1000, "lidar_link", rospy.Time.now())
@@ -175,7 +176,9 @@ class OctomapServerTest(unittest.TestCase):
                                 lambda m: stat(m, "points_nonfinite") >= n0 + 1000)
         self.assertIsNotNone(st, "NaN points not counted on ~stats")
         self.assertEqual(stat(st, "voxel_changes"), stat(st0, "voxel_changes"))
-        after = self.projected.msg
+        # The maps are republished after every inserted cloud: compare that publication.
+        after = self.projected.wait(lambda g: self.projected.count > count0)
+        self.assertIsNotNone(after, "no projected_map after the NaN cloud")
         self.assertEqual(list(after.data), list(before.data))
 
         # 4. A cloud in a frame without a transform: dropped and counted.
