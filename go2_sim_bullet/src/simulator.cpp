@@ -67,6 +67,17 @@ Simulator::Simulator(const RobotModel& model, const World& world, const Simulato
   si.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
   buildWorld();
   last_tau_ = Eigen::VectorXd::Zero(model_.numActuated());
+  for (size_t i = 0; i < model_.links().size(); ++i) {
+    bool fixed_chain = true;
+    for (int l = static_cast<int>(i); l >= 0 && model_.links()[l].parent_joint >= 0;) {
+      const JointSpec& j = model_.joints()[model_.links()[l].parent_joint];
+      fixed_chain = fixed_chain && j.type == JointSpec::Type::Fixed;
+      l = j.parent_link;
+    }
+    rigid_link_in_root_.emplace_back(
+        fixed_chain,
+        model_.linkPoseInRoot(static_cast<int>(i), Eigen::VectorXd::Zero(model_.numActuated())));
+  }
   if (config_.rigid_base) {
     // The trunk with the legs' footprint as one body sliding at standing height.
     const double m = model_.totalMassKg();
@@ -368,6 +379,9 @@ Eigen::Isometry3d Simulator::linkPose(const std::string& link) const {
   const int i = model_.linkIndex(link);
   if (i < 0) {
     throw std::out_of_range("unknown URDF link '" + link + "'");
+  }
+  if (rigid_link_in_root_[i].first) {
+    return basePose() * rigid_link_in_root_[i].second;
   }
   return basePose() * model_.linkPoseInRoot(i, jointPositions());
 }

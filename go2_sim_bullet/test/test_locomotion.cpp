@@ -134,6 +134,10 @@ TEST(Locomotion, LinkPosesFollowTheBase) {
   const Eigen::Isometry3d base = sim.basePose();
   EXPECT_TRUE(
       (base.inverse() * cam).translation().isApprox(Eigen::Vector3d(0.326, 0, 0.043), 1e-9));
+  const int foot = go2().linkIndex("FL_foot");
+  const Eigen::Isometry3d fk = base * go2().linkPoseInRoot(foot, sim.jointPositions());
+  EXPECT_TRUE(sim.linkPose("FL_foot").isApprox(fk, 1e-9));
+  EXPECT_LT(sim.linkPose("FL_foot").translation().z(), 0.05);  // standing: the foot is down
   EXPECT_THROW(sim.linkPose("no_such_link"), std::out_of_range);
   EXPECT_EQ(sim.jointNames().size(), 12u);
 }

@@ -105,6 +105,9 @@ class Simulator {
   std::unique_ptr<MultibodyRobot> robot_;
   std::unique_ptr<btRigidBody> rigid_base_;
 
+  // Pose in the root of links attached to it by fixed joints only (sensor frames): their
+  // world pose needs no joint state. Identity + false for links behind a moving joint.
+  std::vector<std::pair<bool, Eigen::Isometry3d>> rigid_link_in_root_;
   std::uint64_t steps_ = 0;
   Eigen::VectorXd last_tau_;
   LocomotionState state_ = LocomotionState::Standing;
