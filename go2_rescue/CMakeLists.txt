@@ -5,6 +5,10 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib go2_msgs std_msgs)
 catkin_package()
 
+catkin_install_python(PROGRAMS scripts/generate_scenario
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY config scenarios DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # Test fixture nodelet: relays go2_msgs topics inside one manager (zero copy).
