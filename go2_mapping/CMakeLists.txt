@@ -42,8 +42,15 @@ add_executable(octomap_server_node src/octomap_server_node.cpp)
 target_include_directories(octomap_server_node PRIVATE src ${catkin_INCLUDE_DIRS})
 target_link_libraries(octomap_server_node go2_mapping_nodelet ${catkin_LIBRARIES})
 
-add_executable(bench_mapping bench/bench_mapping.cpp)
-target_link_libraries(bench_mapping go2_mapping_core)
+# Benchmark only: records its S2 scans with the simulator's scenario loader
+# (go2_sim_physics) and lidar / camera models (go2_sim_sensors); the core, the
+# nodelet and the node do not depend on go2_sim_bullet.
+find_package(go2_sim_bullet REQUIRED)
+add_executable(bench_mapping bench/bench_mapping.cpp bench/s2_recording.cpp)
+target_include_directories(bench_mapping SYSTEM PRIVATE ${go2_sim_bullet_INCLUDE_DIRS})
+target_link_libraries(bench_mapping go2_mapping_core ${go2_sim_bullet_LIBRARIES})
+target_compile_definitions(bench_mapping PRIVATE
+  GO2_S2_SCENARIO="${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios/s2.yaml")
 
 install(TARGETS go2_mapping_core go2_mapping_nodelet octomap_server_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

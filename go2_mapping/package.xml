@@ -21,6 +21,8 @@
   <depend>go2_msgs</depend>
   <depend>octomap</depend>
   <depend>eigen</depend>
+  <!-- bench_mapping only (S2 scans from the simulator's lidar); not the core or the nodelet -->
+  <build_depend>go2_sim_bullet</build_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rosunit</test_depend>

@@ -1,10 +1,16 @@
 // bench_mapping: scan insertion of go2_mapping (FastScanInserter + 2-D layers)
 // against plain OcTree::insertPointCloud on the same scans in the same process.
 // Writes $GO2_BENCH_DIR/mapping.json (default build/bench).
-//   bench_mapping [--scans N] [--step M] [--scans-file F] [--write-scans F]
-// Scans: a deterministic S2-like sequence (SyntheticWorld::building, 16 x 360
-// lidar by analytic ray casting along a loop path) or a recorded file
-// (binary: "GO2SCANS1\n", then per scan float32 origin[3], uint32 n, float32 xyz[n][3]).
+//   bench_mapping [--scans N] [--step M] [--seed S] [--scenario YAML] [--scans-file F]
+//                 [--write-scans F] [--synthetic-scans N]
+// Main input (unprefixed keys): S2 scans recorded from the simulator itself
+// (s2_recording.h: go2_sim_bullet's scenario loader on go2_rescue/scenarios/s2.yaml,
+// a seeded free-space walk of the Go2, its LidarModel cast with Embree, depth
+// frames of its CameraModel), or a recorded file (--scans-file). --write-scans
+// saves the main scans as such a file (binary: "GO2SCANS1\n", then per scan
+// float32 origin[3], uint32 n, float32 xyz[n][3], map frame, misses included).
+// Secondary (keys "synthetic_*", comparable with earlier runs): the analytic
+// S2-like building of SyntheticWorld (16 x 360 lidar along a loop path).
 #include <sys/stat.h>
 #include <time.h>
 #include <chrono>
@@ -15,19 +21,23 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "go2_mapping/occupancy_mapper.h"
 #include "go2_mapping/synthetic_world.h"
 #include "go2_mapping/tree_comparison.h"
+#include "s2_recording.h"
+
+#ifndef GO2_S2_SCENARIO
+#define GO2_S2_SCENARIO "go2_rescue/scenarios/s2.yaml"
+#endif
 
 namespace {
 
-struct Scan {
-  octomap::point3d origin;
-  std::vector<octomap::point3d> points;
-};
+using go2_mapping_bench::BenchDepthFrame;
+using Scan = go2_mapping_bench::BenchScan;
 
 const char kMagic[] = "GO2SCANS1\n";
 
@@ -61,7 +71,7 @@ bool readScans(const std::string& path, std::vector<Scan>* scans) {
   return !scans->empty();
 }
 
-void writeScans(const std::string& path, const std::vector<Scan>& scans) {
+bool writeScans(const std::string& path, const std::vector<Scan>& scans) {
   std::ofstream f(path, std::ios::binary);
   f.write(kMagic, sizeof(kMagic) - 1);
   for (const Scan& s : scans) {
@@ -74,6 +84,8 @@ void writeScans(const std::string& path, const std::vector<Scan>& scans) {
       f.write(reinterpret_cast<const char*>(xyz), sizeof(xyz));
     }
   }
+  f.close();
+  return !f.fail();
 }
 
 // CPU time of this thread [ms]: the machine is shared, so wall time would
@@ -98,93 +110,18 @@ double wallMs(const Stamp& a, const Stamp& b) {
   return b.wall_ms - a.wall_ms;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  int n_scans = 200;
-  double step_m = 0.1;  // 1 m/s at 10 Hz
-  std::string scans_file, write_file;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--scans" && i + 1 < argc) {
-      n_scans = std::atoi(argv[++i]);
-    } else if (a == "--step" && i + 1 < argc) {
-      step_m = std::atof(argv[++i]);
-    } else if (a == "--scans-file" && i + 1 < argc) {
-      scans_file = argv[++i];
-    } else if (a == "--write-scans" && i + 1 < argc) {
-      write_file = argv[++i];
-    } else {
-      std::cerr << "usage: bench_mapping [--scans N] [--step M] [--scans-file F] "
-                   "[--write-scans F]\n";
-      return 2;
-    }
-  }
-  go2_mapping::MapperConfig cfg;  // defaults: 0.1 m, max range 12 m
-  go2_mapping::LidarModel lidar;
-  cfg.occupancy.max_range_m = lidar.max_range_m;
-
+// One input: scans (and optional depth frames) inserted into a plain OcTree and
+// into OccupancyMapper, alternating per scan.
+struct Input {
   std::vector<Scan> scans;
-  const char* source = "synthetic S2-like building";
-  if (!scans_file.empty()) {
-    if (!readScans(scans_file, &scans))
-      return 1;
-    source = scans_file.c_str();
-  } else {
-    const auto world = go2_mapping::SyntheticWorld::building(42);
-    for (const auto& pose : go2_mapping::SyntheticWorld::buildingPath(n_scans, step_m)) {
-      Scan s;
-      s.origin = octomap::point3d(float(pose.x), float(pose.y), float(lidar.mount_height_m));
-      s.points = world.lidarScan(pose, lidar);
-      scans.push_back(std::move(s));
-    }
-  }
-  if (!write_file.empty())
-    writeScans(write_file, scans);
-
-  // Depth frames for the coverage layer (synthetic scans only): every 3rd pose,
-  // a 640 x 480 camera (86 deg horizontal FOV) 0.35 m above the floor looking
-  // along the path; only the pixels the layer samples (pixel_stride) are rendered.
-  struct DepthFrame {
-    std::vector<float> depth;
-    Eigen::Isometry3d pose;
-  };
-  std::vector<DepthFrame> frames;
+  std::vector<BenchDepthFrame> frames;
   go2_mapping::PinholeIntrinsics cam;
-  cam.width = 640;
-  cam.height = 480;
-  cam.fx = cam.fy = 320.0 / std::tan(43.0 * M_PI / 180.0);
-  cam.cx = 319.5;
-  cam.cy = 239.5;
-  if (scans_file.empty()) {
-    const auto world = go2_mapping::SyntheticWorld::building(42);
-    const auto path = go2_mapping::SyntheticWorld::buildingPath(n_scans, step_m);
-    const int stride = cfg.coverage.pixel_stride;
-    for (size_t i = 0; i < path.size(); i += 3) {
-      DepthFrame f;
-      f.depth.assign(size_t(cam.width) * size_t(cam.height),
-                     std::numeric_limits<float>::quiet_NaN());
-      Eigen::Matrix3d opt_to_body;  // optical (z fwd, x right, y down) -> body (x fwd, z up)
-      opt_to_body << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-      f.pose = Eigen::Isometry3d::Identity();
-      f.pose.linear() =
-          Eigen::AngleAxisd(path[i].yaw, Eigen::Vector3d::UnitZ()).matrix() * opt_to_body;
-      f.pose.translation() = Eigen::Vector3d(path[i].x, path[i].y, 0.35);
-      const octomap::point3d o(float(path[i].x), float(path[i].y), 0.35f);
-      for (int v = stride / 2; v < cam.height; v += stride) {
-        for (int u = stride / 2; u < cam.width; u += stride) {
-          const Eigen::Vector3d ray_opt((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
-          const Eigen::Vector3d d = (f.pose.linear() * ray_opt).normalized();
-          const double t =
-              world.raycast(o, octomap::point3d(float(d.x()), float(d.y()), float(d.z())), 20.0);
-          f.depth[size_t(v) * size_t(cam.width) + size_t(u)] =
-              t < 0 ? std::numeric_limits<float>::infinity() : float(t / ray_opt.norm());
-        }
-      }
-      frames.push_back(std::move(f));
-    }
-  }
+};
 
+void run(const Input& in, const std::string& prefix, const std::string& label,
+         std::map<std::string, double>* out) {
+  go2_mapping::MapperConfig cfg;  // defaults: 0.1 m, max range 12 m (= the node's)
+  cfg.occupancy.max_range_m = 12.0;
   octomap::OcTree plain(cfg.occupancy.resolution_m);
   plain.setProbHit(cfg.occupancy.prob_hit);
   plain.setProbMiss(cfg.occupancy.prob_miss);
@@ -192,18 +129,21 @@ int main(int argc, char** argv) {
   plain.setClampingThresMax(cfg.occupancy.clamp_max);
   go2_mapping::OccupancyMapper mapper(cfg);
   double t_plain = 0, t_ours = 0, t_2d = 0, t_2d_max = 0, w_plain = 0, w_ours = 0;
-  size_t points = 0;
-  for (const Scan& s : scans) {
+  size_t points = 0, beyond = 0;
+  const double max_range = cfg.occupancy.max_range_m;
+  for (const Scan& s : in.scans) {
     octomap::Pointcloud pc;
     pc.reserve(s.points.size());
-    for (const auto& p : s.points)
+    for (const auto& p : s.points) {
       pc.push_back(p);
+      beyond += (p - s.origin).norm() > max_range ? 1 : 0;
+    }
     points += s.points.size();
     const auto t0 = now();
-    plain.insertPointCloud(pc, s.origin, cfg.occupancy.max_range_m);
+    plain.insertPointCloud(pc, s.origin, max_range);
     const auto t1 = now();
     go2_mapping::ScanUpdate u;
-    u.insert = mapper.insertVoxels(s.origin, s.points, nullptr);
+    u.insert = mapper.insertVoxels(s.origin, s.points, nullptr);  // as OctomapServer
     const auto t2 = now();
     mapper.updateLayers(&u);
     const auto t3 = now();
@@ -215,16 +155,179 @@ int main(int argc, char** argv) {
     t_2d_max = std::max(t_2d_max, ms(t2, t3));
   }
   double t_cov = 0;
-  for (const DepthFrame& f : frames) {
+  for (const BenchDepthFrame& f : in.frames) {
     const auto t0 = now();
-    mapper.integrateDepth(f.depth.data(), cam.width, cam, f.pose);
+    mapper.integrateDepth(f.depth.data(), in.cam.width, in.cam, f.T_map_optical);
     t_cov += ms(t0, now());
   }
-  const double ms_coverage = frames.empty() ? 0.0 : t_cov / double(frames.size());
-  const double n = double(scans.size());
+  const double n = double(in.scans.size());
   const go2_mapping::TreeComparison cmp = go2_mapping::compareTrees(plain, mapper.tree());
-  const double speedup = t_plain / t_ours;
-  const double speedup_wall = w_plain / w_ours;
+  auto key = [&](const char* k) -> double& { return (*out)[prefix + k]; };
+  key("scans") = n;
+  key("points_per_scan") = double(points) / n;
+  key("beyond_max_range_per_scan") = double(beyond) / n;
+  key("ms_per_scan_ours") = t_ours / n;
+  key("ms_per_scan_octomap") = t_plain / n;
+  key("speedup") = t_plain / t_ours;
+  key("speedup_wall") = w_plain / w_ours;
+  key("agreement") = cmp.agreement();
+  key("voxels_with_different_logodds") = double(cmp.different_value);
+  key("known_voxels") = double(cmp.known_either);
+  key("ms_2d_update") = t_2d / n;
+  key("ms_2d_update_max") = t_2d_max;
+  key("tree_nodes") = double(mapper.tree().size());
+  if (!in.frames.empty()) {
+    key("ms_coverage_frame") = t_cov / double(in.frames.size());
+    key("coverage_frames") = double(in.frames.size());
+  }
+  std::printf(
+      "bench_mapping: %s (%zu scans, %.0f points/scan, %.0f beyond max range)\n"
+      "  %sms_per_scan_ours     %.3f  (thread CPU time)\n  %sms_per_scan_octomap  %.3f\n"
+      "  %sspeedup              %.2f  (wall clock %.2f)\n"
+      "  %sagreement            %.6f  (voxels with different log-odds: %llu of %llu known)\n"
+      "  %sms_2d_update         %.3f  (max %.3f)\n",
+      label.c_str(), in.scans.size(), double(points) / n, double(beyond) / n, prefix.c_str(),
+      t_ours / n, prefix.c_str(), t_plain / n, prefix.c_str(), t_plain / t_ours, w_plain / w_ours,
+      prefix.c_str(), cmp.agreement(), static_cast<unsigned long long>(cmp.different_value),
+      static_cast<unsigned long long>(cmp.known_either), prefix.c_str(), t_2d / n, t_2d_max);
+  if (!in.frames.empty())
+    std::printf("  %sms_coverage_frame    %.3f  (%zu depth frames %dx%d, pixel stride %d)\n",
+                prefix.c_str(), t_cov / double(in.frames.size()), in.frames.size(), in.cam.width,
+                in.cam.height, cfg.coverage.pixel_stride);
+}
+
+// The analytic building of the earlier runs: 16 x 360 lidar along a loop path,
+// a 640 x 480 depth camera (86 deg) 0.35 m high on every 3rd pose.
+Input syntheticInput(int n_scans, double step_m) {
+  Input in;
+  go2_mapping::LidarModel lidar;
+  const auto world = go2_mapping::SyntheticWorld::building(42);
+  const auto path = go2_mapping::SyntheticWorld::buildingPath(n_scans, step_m);
+  for (const auto& pose : path) {
+    Scan s;
+    s.origin = octomap::point3d(float(pose.x), float(pose.y), float(lidar.mount_height_m));
+    s.points = world.lidarScan(pose, lidar);
+    in.scans.push_back(std::move(s));
+  }
+  go2_mapping::PinholeIntrinsics& cam = in.cam;
+  cam.width = 640;
+  cam.height = 480;
+  cam.fx = cam.fy = 320.0 / std::tan(43.0 * M_PI / 180.0);
+  cam.cx = 319.5;
+  cam.cy = 239.5;
+  const int stride = go2_mapping::MapperConfig().coverage.pixel_stride;
+  for (size_t i = 0; i < path.size(); i += 3) {
+    BenchDepthFrame f;
+    f.depth.assign(size_t(cam.width) * size_t(cam.height), std::numeric_limits<float>::quiet_NaN());
+    Eigen::Matrix3d opt_to_body;  // optical (z fwd, x right, y down) -> body (x fwd, z up)
+    opt_to_body << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+    f.T_map_optical.linear() =
+        Eigen::AngleAxisd(path[i].yaw, Eigen::Vector3d::UnitZ()).matrix() * opt_to_body;
+    f.T_map_optical.translation() = Eigen::Vector3d(path[i].x, path[i].y, 0.35);
+    const octomap::point3d o(float(path[i].x), float(path[i].y), 0.35f);
+    for (int v = stride / 2; v < cam.height; v += stride) {
+      for (int u = stride / 2; u < cam.width; u += stride) {
+        const Eigen::Vector3d ray_opt((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
+        const Eigen::Vector3d d = (f.T_map_optical.linear() * ray_opt).normalized();
+        const double t =
+            world.raycast(o, octomap::point3d(float(d.x()), float(d.y()), float(d.z())), 20.0);
+        f.depth[size_t(v) * size_t(cam.width) + size_t(u)] =
+            t < 0 ? std::numeric_limits<float>::infinity() : float(t / ray_opt.norm());
+      }
+    }
+    in.frames.push_back(std::move(f));
+  }
+  return in;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  go2_mapping_bench::WalkOptions walk;  // 300 poses 0.1 m apart, seed 11
+  int n_synthetic = 200;
+  std::string scenario = GO2_S2_SCENARIO, scans_file, write_file;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--scans" && i + 1 < argc) {
+      walk.poses = std::atoi(argv[++i]);
+    } else if (a == "--step" && i + 1 < argc) {
+      walk.step_m = std::atof(argv[++i]);
+    } else if (a == "--seed" && i + 1 < argc) {
+      walk.seed = uint32_t(std::strtoul(argv[++i], nullptr, 10));
+    } else if (a == "--scenario" && i + 1 < argc) {
+      scenario = argv[++i];
+    } else if (a == "--scans-file" && i + 1 < argc) {
+      scans_file = argv[++i];
+    } else if (a == "--write-scans" && i + 1 < argc) {
+      write_file = argv[++i];
+    } else if (a == "--synthetic-scans" && i + 1 < argc) {
+      n_synthetic = std::atoi(argv[++i]);
+    } else {
+      std::cerr << "usage: bench_mapping [--scans N] [--step M] [--seed S] [--scenario YAML] "
+                   "[--scans-file F] [--write-scans F] [--synthetic-scans N]\n";
+      return 2;
+    }
+  }
+  if (walk.poses < 1 || !(walk.step_m > 0) || n_synthetic < 0) {
+    std::cerr << "bench_mapping: --scans must be >= 1, --step > 0, --synthetic-scans >= 0\n";
+    return 2;
+  }
+
+  std::map<std::string, double> out;
+  Input main_in;
+  std::string label;
+  if (!scans_file.empty()) {
+    if (!readScans(scans_file, &main_in.scans))
+      return 1;
+    label = "recorded file " + scans_file;
+    out["input_is_s2_sim"] = 0;
+  } else {
+    go2_mapping_bench::S2Recording rec;
+    try {
+      rec = go2_mapping_bench::recordS2(scenario, walk, 3);
+    } catch (const std::exception& e) {
+      std::cerr << "bench_mapping: cannot record S2 scans from " << scenario << ": " << e.what()
+                << "\n";
+      return 1;
+    }
+    if (rec.scans.empty()) {
+      std::cerr << "bench_mapping: " << scenario << ": the free-space walk has no pose\n";
+      return 1;
+    }
+    main_in.scans = std::move(rec.scans);
+    main_in.frames = std::move(rec.depth);
+    main_in.cam.width = rec.depth_width;
+    main_in.cam.height = rec.depth_height;
+    main_in.cam.fx = rec.fx;
+    main_in.cam.fy = rec.fy;
+    main_in.cam.cx = rec.cx;
+    main_in.cam.cy = rec.cy;
+    const double beams = double(rec.hits + rec.misses + rec.too_close);
+    out["input_is_s2_sim"] = 1;
+    out["s2_walk_length_m"] = rec.walk_info.length_m;
+    out["s2_walk_waypoints"] = rec.walk_info.waypoints_visited;
+    out["s2_lidar_height_m"] = rec.lidar_height_m;
+    out["s2_hit_fraction"] = double(rec.hits) / beams;
+    out["s2_miss_fraction"] = double(rec.misses) / beams;
+    label = "S2 scans of go2_sim_bullet's lidar on " + scenario + " (" +
+            std::to_string(main_in.scans.size()) + " poses, walk " +
+            std::to_string(rec.walk_info.length_m).substr(0, 5) + " m, " +
+            std::to_string(rec.walk_info.waypoints_visited) + " waypoints)";
+    std::printf(
+        "S2 walk: %zu poses from (%.2f, %.2f) to (%.2f, %.2f); %d free / %d reachable cells\n",
+        rec.walk.size(), rec.walk.front().x_m, rec.walk.front().y_m, rec.walk.back().x_m,
+        rec.walk.back().y_m, rec.walk_info.free_cells, rec.walk_info.reachable_cells);
+  }
+  if (!write_file.empty()) {
+    if (!writeScans(write_file, main_in.scans)) {
+      std::cerr << "bench_mapping: cannot write " << write_file << "\n";
+      return 1;
+    }
+    std::printf("wrote %zu scans to %s\n", main_in.scans.size(), write_file.c_str());
+  }
+  run(main_in, "", label, &out);
+  if (n_synthetic > 0)
+    run(syntheticInput(n_synthetic, walk.step_m), "synthetic_", "synthetic S2-like building", &out);
 
   const char* env = std::getenv("GO2_BENCH_DIR");
   const std::string dir = env && *env ? env : "build/bench";
@@ -235,29 +338,13 @@ int main(int argc, char** argv) {
     std::cerr << "bench_mapping: cannot write " << path << "\n";
     return 1;
   }
+  std::fprintf(f, "{\n");
+  for (const auto& [k, v] : out)
+    std::fprintf(f, "  \"%s\": %.6g,\n", k.c_str(), v);
   std::fprintf(f,
-               "{\n  \"scans\": %zu,\n  \"points_per_scan\": %.1f,\n"
-               "  \"ms_per_scan_ours\": %.3f,\n  \"ms_per_scan_octomap\": %.3f,\n"
-               "  \"speedup\": %.3f,\n  \"speedup_wall\": %.3f,\n  \"agreement\": %.6f,\n"
-               "  \"voxels_with_different_logodds\": %llu,\n"
-               "  \"ms_2d_update\": %.3f,\n  \"ms_2d_update_max\": %.3f,\n"
-               "  \"tree_nodes\": %zu,\n  \"ms_coverage_frame\": %.3f,\n"
                "  \"targets\": {\"speedup\": \">= 5\", \"agreement\": \">= 0.995\", "
-               "\"ms_2d_update\": \"<= 2\"}\n}\n",
-               scans.size(), double(points) / n, t_ours / n, t_plain / n, speedup, speedup_wall,
-               cmp.agreement(), static_cast<unsigned long long>(cmp.different_value), t_2d / n,
-               t_2d_max, mapper.tree().size(), ms_coverage);
-  std::fclose(f);
-  std::printf(
-      "bench_mapping (%s, %zu scans, %.0f points/scan)\n"
-      "  ms_per_scan_ours     %.3f  (thread CPU time)\n  ms_per_scan_octomap  %.3f\n"
-      "  speedup              %.2f  (wall clock %.2f)\n"
-      "  agreement            %.6f  (voxels with different log-odds: %llu of %llu known)\n"
-      "  ms_2d_update         %.3f  (max %.3f)\n"
-      "  ms_coverage_frame    %.3f  (%zu depth frames 640x480, pixel stride %d)\n  -> %s\n",
-      source, scans.size(), double(points) / n, t_ours / n, t_plain / n, speedup, speedup_wall,
-      cmp.agreement(), static_cast<unsigned long long>(cmp.different_value),
-      static_cast<unsigned long long>(cmp.known_either), t_2d / n, t_2d_max, ms_coverage,
-      frames.size(), cfg.coverage.pixel_stride, path.c_str());
-  return 0;
+               "\"ms_2d_update\": \"<= 2\"}\n}\n");
+  const bool ok = std::fclose(f) == 0;
+  std::printf("  -> %s\n", path.c_str());
+  return ok ? 0 : 1;
 }
