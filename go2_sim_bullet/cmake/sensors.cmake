@@ -66,6 +66,10 @@ if(TARGET go2_sim_physics)
   add_library(go2_sim_sensors_hook src/sensor_sim_inputs.cpp src/sensor_publisher_hook.cpp)
   target_include_directories(go2_sim_sensors_hook PUBLIC ${catkin_INCLUDE_DIRS})
   target_link_libraries(go2_sim_sensors_hook go2_sim_sensors_ros go2_sim_physics)
+  # The SimNodelet (physics.cmake) publishes the sensors through this hook and runs lockstep.
+  if(TARGET go2_sim_nodelet)
+    target_link_libraries(go2_sim_nodelet go2_sim_sensors_hook)
+  endif()
   install(TARGETS go2_sim_sensors_hook
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -80,5 +84,9 @@ if(TARGET go2_sim_physics)
     target_link_libraries(test_sensor_publisher_hook go2_sim_sensors_hook ${GTEST_LIBRARIES})
     target_compile_definitions(test_sensor_publisher_hook PRIVATE
       GO2_URDF_PATH="${PROJECT_SOURCE_DIR}/urdf/go2.urdf")
+    # The real SimNodelet: sensors, lockstep determinism, stalled consumer.
+    add_rostest(test/sim_sensors.test)
+    add_rostest(test/lockstep_determinism.test)
+    add_rostest(test/lockstep_timeout.test)
   endif()
 endif()

@@ -29,6 +29,31 @@ void LockstepBarrier::registerConsumer(const std::string& name, std::uint64_t pe
   }
 }
 
+void LockstepBarrier::registerTriggeredConsumer(const std::string& name) {
+  if (name.empty())
+    throw std::invalid_argument("lockstep: consumer name is empty");
+  std::lock_guard<std::mutex> lock(mutex_);
+  Consumer c;
+  c.triggered = true;
+  if (!consumers_.emplace(name, c).second) {
+    throw std::invalid_argument("lockstep: consumer '" + name + "' is already registered");
+  }
+}
+
+void LockstepBarrier::expect(const std::string& name, std::uint64_t step) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = consumers_.find(name);
+  if (it == consumers_.end() || !it->second.triggered) {
+    throw std::invalid_argument("lockstep: expect() for '" + name +
+                                "', which is not a registered triggered consumer");
+  }
+  Consumer& c = it->second;
+  if (!c.has_expect || step > c.expected) {
+    c.expected = step;
+    c.has_expect = true;
+  }
+}
+
 void LockstepBarrier::unregisterConsumer(const std::string& name) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -75,9 +100,16 @@ bool LockstepBarrier::requiredAt(const std::string& name, std::uint64_t step) co
 }
 
 bool LockstepBarrier::waitFor(std::uint64_t step) {
+  return waitFor(step, timeout_.count());
+}
+
+bool LockstepBarrier::waitFor(std::uint64_t step, double timeout_s) {
+  if (!std::isfinite(timeout_s) || timeout_s <= 0.0)
+    throw std::invalid_argument("lockstep: waitFor timeout must be finite and > 0");
+  const std::chrono::duration<double> timeout(timeout_s);
   std::unique_lock<std::mutex> lock(mutex_);
   const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(timeout_);
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(timeout);
   const bool done =
       cv_.wait_until(lock, deadline, [&] { return shutdown_ || pendingLocked(step).empty(); });
   if (shutdown_)
@@ -86,11 +118,14 @@ bool LockstepBarrier::waitFor(std::uint64_t step) {
     return true;
   const std::vector<std::string> missing = pendingLocked(step);
   std::ostringstream s;
-  s << "lockstep: no acknowledgement of step " << step << " within " << timeout_.count()
+  s << "lockstep: no acknowledgement of step " << step << " within " << timeout_s
     << " s (wall clock) from ";
   for (std::size_t i = 0; i < missing.size(); ++i) {
     const Consumer& c = consumers_.at(missing[i]);
-    s << (i ? ", " : "") << "consumer '" << missing[i] << "' (last acknowledged step: ";
+    s << (i ? ", " : "") << "consumer '" << missing[i] << "' (";
+    if (c.triggered)
+      s << "expected step " << c.expected << ", ";
+    s << "last acknowledged step: ";
     if (c.acked_any) {
       s << c.last_ack;
     } else {

@@ -29,13 +29,17 @@ SensorPublisherHook::SensorPublisherHook(ros::NodeHandle& nh, ros::NodeHandle& p
       camera_frame_(frameParam(pnh, "camera_frame", "camera_optical_frame")),
       imu_frame_(frameParam(pnh, "imu_frame", "imu_link")) {
   const SensorSuiteConfig& c = suite_->config();
+  // In lockstep (the nodelet's lockstep/enabled) points and camera are latched: a consumer
+  // that connects late still gets the message the simulation waits for it to acknowledge.
+  bool latch = false;
+  RosSensorParamSource(pnh).getBool("lockstep/enabled", latch);
   if (c.lidar_enabled)
-    points_pub_ = nh.advertise<sensor_msgs::PointCloud2>("points", 2);
+    points_pub_ = nh.advertise<sensor_msgs::PointCloud2>("points", 2, latch);
   if (c.camera_enabled) {
-    color_pub_ = nh.advertise<sensor_msgs::Image>("camera/color/image_raw", 2);
-    color_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/color/camera_info", 2);
-    depth_pub_ = nh.advertise<sensor_msgs::Image>("camera/depth/image_raw", 2);
-    depth_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/depth/camera_info", 2);
+    color_pub_ = nh.advertise<sensor_msgs::Image>("camera/color/image_raw", 2, latch);
+    color_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/color/camera_info", 2, latch);
+    depth_pub_ = nh.advertise<sensor_msgs::Image>("camera/depth/image_raw", 2, latch);
+    depth_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/depth/camera_info", 2, latch);
   }
   if (c.imu_enabled)
     imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu", 50);

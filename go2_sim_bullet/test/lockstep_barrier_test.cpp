@@ -197,5 +197,27 @@ TEST(LockstepBarrier, LockstepLoopIsIdenticalRunToRun) {
   EXPECT_NEAR(a.back(), 2.0 * (1.0 - std::pow(0.975, 200)), 1e-9);
 }
 
+TEST(LockstepBarrier, TriggeredConsumerIsRequiredOnlyAfterExpect) {
+  LockstepBarrier barrier(0.05);
+  barrier.registerTriggeredConsumer("mapper");
+  EXPECT_TRUE(barrier.waitFor(0));  // nothing expected yet
+  EXPECT_TRUE(barrier.waitFor(7));
+  barrier.expect("mapper", 5);
+  EXPECT_FALSE(barrier.requiredAt("mapper", 4));
+  EXPECT_TRUE(barrier.requiredAt("mapper", 8));
+  try {
+    barrier.waitFor(8);
+    FAIL() << "expected a timeout";
+  } catch (const LockstepTimeout& e) {
+    EXPECT_NE(std::string(e.what()).find("'mapper' (expected step 5"), std::string::npos)
+        << e.what();
+  }
+  barrier.acknowledge("mapper", 5);  // the scan stamped at step 5 is inserted
+  EXPECT_TRUE(barrier.waitFor(8));
+  EXPECT_TRUE(barrier.waitFor(100));
+  EXPECT_THROW(barrier.expect("nobody", 1), std::invalid_argument);
+  EXPECT_THROW(barrier.waitFor(1, 0.0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace go2_sim_bullet

@@ -47,6 +47,14 @@ class LockstepBarrier {
                         std::uint64_t first_step = 0);
   void unregisterConsumer(const std::string& name);
 
+  // A consumer required only when data was produced for it: after expect(name, s)
+  // every waitFor(step >= s) needs an acknowledgement of s or later (e.g. the mapper
+  // must have inserted the scan stamped at step s). Same errors as registerConsumer.
+  void registerTriggeredConsumer(const std::string& name);
+  // Data for the triggered consumer `name`, stamped at `step`, has been published.
+  // Throws std::invalid_argument on an unknown or periodic consumer.
+  void expect(const std::string& name, std::uint64_t step);
+
   // `name` has finished everything up to and including `step` (monotonic: an
   // older step than already acknowledged is ignored). Throws on unknown names.
   void acknowledge(const std::string& name, std::uint64_t step);
@@ -55,6 +63,9 @@ class LockstepBarrier {
   // false if shutdown() was called; throws LockstepTimeout after the timeout,
   // naming every missing consumer, the step and its last acknowledged step.
   bool waitFor(std::uint64_t step);
+  // The same with another timeout for this call (e.g. a longer one while the
+  // consumers start up); `timeout_s` > 0.
+  bool waitFor(std::uint64_t step, double timeout_s);
 
   // Consumers required at `step` that have not acknowledged it yet (sorted).
   std::vector<std::string> pending(std::uint64_t step) const;
@@ -69,12 +80,17 @@ class LockstepBarrier {
     std::uint64_t first_step = 0;
     bool acked_any = false;
     std::uint64_t last_ack = 0;
+    bool triggered = false;  // required only after expect()
+    bool has_expect = false;
+    std::uint64_t expected = 0;  // latest expected step (triggered consumers)
   };
   static bool required(const Consumer& c, std::uint64_t step) {
+    if (c.triggered)
+      return c.has_expect && c.expected <= step;
     return step >= c.first_step && (step - c.first_step) % c.period_steps == 0;
   }
   static bool satisfied(const Consumer& c, std::uint64_t step) {
-    return !required(c, step) || (c.acked_any && c.last_ack >= step);
+    return !required(c, step) || (c.acked_any && c.last_ack >= (c.triggered ? c.expected : step));
   }
   std::vector<std::string> pendingLocked(std::uint64_t step) const;
 

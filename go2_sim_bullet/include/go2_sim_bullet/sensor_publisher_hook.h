@@ -22,6 +22,9 @@ class SensorPublisherHook : public SimStepHook {
   void afterStep(const Simulator& sim) override;
 
   const SensorSuite& suite() const { return *suite_; }
+  SensorSuite& suite() { return *suite_; }
+  // What the last afterStep() produced and published (*_ready, stamps).
+  const SensorOutputs& lastOutputs() const { return outputs_; }
 
  private:
   std::unique_ptr<SensorSuite> suite_;

@@ -1,0 +1,43 @@
+#!/usr/bin/python3
+"""rostest: two lockstep sims (namespaces run_a, run_b; same scenario and seed) driven by
+the same scripted consumer give bit-identical odom sequences, one per step, no step
+skipped; the mapper (triggered by points) acknowledges every scan."""
+import math
+import unittest
+
+import rospy
+import rostest
+
+from lockstep_consumer import ScriptedConsumer
+
+STEPS = 150  # 3 s of sim time at 0.02 s per step
+
+
+class LockstepDeterminismTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_lockstep_determinism")
+
+    def test_identical_runs(self):
+        runs = [ScriptedConsumer(ns, STEPS, mapper="mapper") for ns in ("run_a", "run_b")]
+        for r in runs:
+            self.assertTrue(r.done.wait(50.0), "%s: only %d odom messages" % (r.ns, len(r.odoms)))
+        a, b = runs[0].odoms, runs[1].odoms
+        # one odom per lockstep step, from step 0, none skipped or repeated
+        for r in runs:
+            stamps = [o[0] for o in r.odoms]
+            self.assertEqual(stamps, [k * 20000000 for k in range(STEPS)], r.ns)
+        self.assertEqual(len(a), len(b))
+        for k, (oa, ob) in enumerate(zip(a, b)):
+            self.assertEqual(oa, ob, "odom differs at step %d" % k)
+        # the script did something: walked forward and turned
+        dist = math.hypot(a[-1][1] - a[0][1], a[-1][2] - a[0][2])
+        self.assertGreater(dist, 0.5)
+        # every scan up to the end was seen (10 Hz: stamps 0, 0.1, ...) in both runs
+        for r in runs:
+            self.assertGreaterEqual(len(r.scans), 25, r.ns)
+            self.assertEqual(r.scans[:25], [round(0.1 * i, 6) for i in range(25)], r.ns)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("go2_sim_bullet", "lockstep_determinism", LockstepDeterminismTest)
