@@ -22,10 +22,13 @@ target_link_libraries(go2_sim_sensors PUBLIC Threads::Threads PRIVATE embree ${B
 
 # Benchmark: devel/lib/go2_sim_bullet/bench_sim_sensors -> $GO2_BENCH_DIR/sim_sensors.json
 # (links go2_sim_physics only for the scenario loader, to bench on the real S2).
-add_executable(bench_sim_sensors src/bench_sim_sensors.cpp)
+# rtf_full runs the physics loop with the SensorSuite (sensor_sim_inputs.cpp compiled in,
+# the ROS-free bridge, so the bench needs no ROS library).
+add_executable(bench_sim_sensors src/bench_sim_sensors.cpp src/sensor_sim_inputs.cpp)
 target_link_libraries(bench_sim_sensors go2_sim_sensors go2_sim_physics)
 target_compile_definitions(bench_sim_sensors PRIVATE
-  GO2_S2_SCENARIO="${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios/s2.yaml")
+  GO2_S2_SCENARIO="${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios/s2.yaml"
+  GO2_URDF_PATH="${PROJECT_SOURCE_DIR}/urdf/go2.urdf")
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_ray_caster test/test_ray_caster.cpp)

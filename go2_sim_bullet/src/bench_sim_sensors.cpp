@@ -11,17 +11,21 @@
 #include <go2_sim_bullet/ray_caster.h>
 #include <go2_sim_bullet/scenario_loader.h>
 #include <go2_sim_bullet/sensor_bench_world.h>
+#include <go2_sim_bullet/sensor_sim_inputs.h>
 #include <go2_sim_bullet/sensor_suite.h>
+#include <go2_sim_bullet/simulator.h>
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -191,7 +195,10 @@ void benchWorld(const World& world, const std::string& prefix, bool full,
     });
     return t / (0.001 * steps);
   };
-  key("sensors_cpu_s_per_sim_s") = run_suite(SensorSuiteConfig());
+  SensorSuiteConfig sync_suite;  // synchronous camera, no latency
+  sync_suite.camera_async = false;
+  sync_suite.camera_latency_s = 0.0;
+  key("sensors_cpu_s_per_sim_s") = run_suite(sync_suite);
   key("rtf_sensors_only") = 1.0 / key("sensors_cpu_s_per_sim_s");
   SensorSuiteConfig async_cfg;
   async_cfg.camera_latency_s = 0.05;
@@ -217,6 +224,100 @@ void benchWorld(const World& world, const std::string& prefix, bool full,
   key("camera_ms_per_frame_bullet") = 1e3 * t_cam_prim / 4;
 }
 
+double processCpuS() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+struct FullTiming {
+  double thread_cpu_s = 0, process_cpu_s = 0, wall_s = 0, sim_s = 0;
+  std::uint32_t falls = 0;
+  std::uint64_t scans = 0, frames = 0, imus = 0;
+};
+
+// The simulation loop of the SimNodelet without ROS: physics + gait (multibody, 1 kHz,
+// gait 500 Hz) on S2 walking up and down the north-south corridor, and (if `cfg`) the
+// SensorSuite after every step at its rates, as the SensorPublisherHook runs it.
+FullTiming runFull(const RobotModel& model, const World& world, const SensorSuiteConfig* cfg,
+                   double sim_s) {
+  Simulator sim(model, world, SimulatorConfig());
+  sim.resetRobot(14.0, 12.0, M_PI / 2);
+  std::unique_ptr<SensorSuite> suite;
+  if (cfg)
+    suite = std::make_unique<SensorSuite>(world, *cfg);
+  SimSensorInputs inputs;
+  SensorOutputs out;
+  FullTiming r;
+  const double w0 = nowS(), c0 = threadCpuS(), p0 = processCpuS();
+  const double t0 = sim.timeS(), t_end = t0 + sim_s;
+  while (sim.timeS() < t_end) {
+    const double phase = std::fmod(sim.timeS() - t0, 12.0 + M_PI + 0.4);
+    if (phase < 12.0) {
+      sim.setCmdVel(0.5, 0.0, 0.0);
+    } else {
+      sim.setCmdVel(0.0, 0.0, 1.0);
+    }
+    sim.step();
+    if (suite) {
+      suite->step(inputs.update(sim), out);
+      r.scans += out.lidar_ready;
+      r.frames += out.camera_ready;
+      r.imus += out.imu_ready;
+    }
+  }
+  r.thread_cpu_s = threadCpuS() - c0;
+  r.process_cpu_s = processCpuS() - p0;
+  r.wall_s = nowS() - w0;
+  r.sim_s = sim.timeS() - t0;
+  r.falls = sim.fallCount();
+  return r;
+}
+
+// rtf_full: physics + gait + all sensors at their default rates on S2, one simulation
+// thread. Reported from thread CPU time (the machine is shared; the cost on one core),
+// the process CPU time (includes the async camera worker: the one-core cost) and wall.
+void benchFull(const World& world, std::map<std::string, double>& out) {
+  const RobotModel model = RobotModel::fromUrdfFile(GO2_URDF_PATH);
+  const double sim_s = 20.0;
+  auto best = [&](const SensorSuiteConfig* cfg) {
+    FullTiming b;
+    for (int i = 0; i < 2; ++i) {
+      const FullTiming t = runFull(model, world, cfg, sim_s);
+      if (i == 0 || t.thread_cpu_s < b.thread_cpu_s)
+        b = t;
+    }
+    return b;
+  };
+  const FullTiming phys = best(nullptr);
+  out["rtf_physics_only"] = phys.sim_s / phys.thread_cpu_s;
+  SensorSuiteConfig sync_cfg;
+  sync_cfg.camera_async = false;
+  sync_cfg.camera_latency_s = 0.0;
+  const FullTiming sync = best(&sync_cfg);
+  out["rtf_full_sync"] = sync.sim_s / sync.thread_cpu_s;
+  out["rtf_full_sync_wall"] = sync.sim_s / sync.wall_s;
+  SensorSuiteConfig async_cfg;
+  async_cfg.camera_async = true;
+  async_cfg.camera_latency_s = 0.08;
+  const FullTiming async = best(&async_cfg);
+  out["rtf_full_async"] = async.sim_s / async.thread_cpu_s;
+  out["rtf_full_async_process_cpu"] = async.sim_s / async.process_cpu_s;
+  out["rtf_full_async_wall"] = async.sim_s / async.wall_s;
+  SensorSuiteConfig nocam_cfg;
+  nocam_cfg.camera_enabled = false;
+  const FullTiming nocam = best(&nocam_cfg);
+  out["rtf_full_no_camera"] = nocam.sim_s / nocam.thread_cpu_s;
+  const SensorSuiteConfig def_cfg;  // the shipped defaults
+  const FullTiming def = def_cfg.camera_async ? async : sync;
+  out["rtf_full"] = def.sim_s / def.thread_cpu_s;
+  out["rtf_full_one_core"] = def.sim_s / def.process_cpu_s;
+  out["rtf_full_falls"] = static_cast<double>(def.falls);
+  out["rtf_full_scans_per_sim_s"] = static_cast<double>(def.scans) / def.sim_s;
+  out["rtf_full_frames_per_sim_s"] = static_cast<double>(def.frames) / def.sim_s;
+  out["rtf_full_imu_per_sim_s"] = static_cast<double>(def.imus) / def.sim_s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -233,6 +334,12 @@ int main(int argc, char** argv) {
     real_s2 = false;
   }
   out["world_is_real_s2"] = real_s2 ? 1.0 : 0.0;
+  benchFull(s2, out);
+  if (argc > 2 && std::string(argv[2]) == "--full-only") {
+    for (const auto& [k, v] : out)
+      std::printf("%-40s %10.3f\n", k.c_str(), v);
+    return 0;
+  }
   benchWorld(s2, "", true, out);
   if (real_s2)
     benchWorld(makeS2LikeWorld(), "s2like_", false, out);
@@ -250,7 +357,7 @@ int main(int argc, char** argv) {
   const std::string backend = makeRayCaster(World())->name();
   f << "  \"default_backend\": \"" << backend << "\",\n";
   f << "  \"targets\": {\"lidar_mrays_per_s_embree\": \">= 5\", "
-       "\"embree_speedup_vs_bullet\": \">= 5\"}\n}\n";
+       "\"embree_speedup_vs_bullet\": \">= 5\", \"rtf_full\": \">= 30\"}\n}\n";
   std::printf("default backend: %s\nwrote %s\n", backend.c_str(), path.c_str());
   return f.good() ? 0 : 1;
 }

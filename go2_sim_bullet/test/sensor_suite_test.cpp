@@ -193,6 +193,8 @@ TEST(SensorSuite, CameraLatencyAndAsyncRenderAreDeterministic) {
   cfg.camera.width = 80;
   cfg.camera.height = 60;
   cfg.lidar_enabled = false;
+  cfg.camera_async = false;  // the immediate, synchronous reference
+  cfg.camera_latency_s = 0.0;
   SensorSuiteConfig late = cfg;
   late.camera_latency_s = 0.05;
   SensorSuiteConfig async = late;

@@ -32,8 +32,10 @@ struct SensorSuiteConfig {
   // (and a thread-safe ray caster) the frame renders on a second thread meanwhile,
   // overlapping the physics; the result and the step it is delivered at are the
   // same either way (deterministic).
-  double camera_latency_s = 0.0;
-  bool camera_async = false;
+  // Default: async with 0.08 s latency, so the render overlaps ~80 physics steps and the
+  // simulation thread does not wait (measured in docs/sim_sensors.md, rtf_full).
+  double camera_latency_s = 0.08;
+  bool camera_async = true;
 };
 
 // What the simulator knows at a step (all in map unless said).
