@@ -1,8 +1,8 @@
 // bench_mapping: scan insertion of go2_mapping (FastScanInserter + 2-D layers)
 // against plain OcTree::insertPointCloud on the same scans in the same process.
 // Writes $GO2_BENCH_DIR/mapping.json (default build/bench).
-//   bench_mapping [--scans N] [--step M] [--seed S] [--scenario YAML] [--scans-file F]
-//                 [--write-scans F] [--synthetic-scans N]
+//   bench_mapping [--scans N] [--step M] [--seed S] [--waypoints K] [--scenario YAML]
+//                 [--scans-file F] [--write-scans F] [--synthetic-scans N]
 // Main input (unprefixed keys): S2 scans recorded from the simulator itself
 // (s2_recording.h: go2_sim_bullet's scenario loader on go2_rescue/scenarios/s2.yaml,
 // a seeded free-space walk of the Go2, its LidarModel cast with Embree, depth
@@ -243,7 +243,7 @@ Input syntheticInput(int n_scans, double step_m) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  go2_mapping_bench::WalkOptions walk;  // 300 poses 0.1 m apart, seed 11
+  go2_mapping_bench::WalkOptions walk;  // 600 poses 0.1 m apart, 12 waypoints, seed 11
   int n_synthetic = 200;
   std::string scenario = GO2_S2_SCENARIO, scans_file, write_file;
   for (int i = 1; i < argc; ++i) {
@@ -254,6 +254,8 @@ int main(int argc, char** argv) {
       walk.step_m = std::atof(argv[++i]);
     } else if (a == "--seed" && i + 1 < argc) {
       walk.seed = uint32_t(std::strtoul(argv[++i], nullptr, 10));
+    } else if (a == "--waypoints" && i + 1 < argc) {
+      walk.waypoints = std::atoi(argv[++i]);
     } else if (a == "--scenario" && i + 1 < argc) {
       scenario = argv[++i];
     } else if (a == "--scans-file" && i + 1 < argc) {
@@ -264,7 +266,7 @@ int main(int argc, char** argv) {
       n_synthetic = std::atoi(argv[++i]);
     } else {
       std::cerr << "usage: bench_mapping [--scans N] [--step M] [--seed S] [--scenario YAML] "
-                   "[--scans-file F] [--write-scans F] [--synthetic-scans N]\n";
+                   "[--waypoints K] [--scans-file F] [--write-scans F] [--synthetic-scans N]\n";
       return 2;
     }
   }
@@ -340,7 +342,7 @@ int main(int argc, char** argv) {
   }
   std::fprintf(f, "{\n");
   for (const auto& [k, v] : out)
-    std::fprintf(f, "  \"%s\": %.6g,\n", k.c_str(), v);
+    std::fprintf(f, "  \"%s\": %.10g,\n", k.c_str(), v);
   std::fprintf(f,
                "  \"targets\": {\"speedup\": \">= 5\", \"agreement\": \">= 0.995\", "
                "\"ms_2d_update\": \"<= 2\"}\n}\n");

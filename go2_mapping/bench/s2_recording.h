@@ -33,12 +33,12 @@ struct BasePose {
 };
 
 struct WalkOptions {
-  int poses = 300;
+  int poses = 600;
   double step_m = 0.1;        // 1 m/s at the 10 Hz lidar rate
   double clearance_m = 0.35;  // base centre to any object footprint (the spawn check's)
   double grid_m = 0.1;        // planning grid
   double max_turn_rad = 0.2;  // heading change per pose (2 rad/s at 10 Hz)
-  int waypoints = 64;         // seeded free-space candidates (freeSensorPoses)
+  int waypoints = 12;         // seeded free-space candidates (freeSensorPoses)
   uint32_t seed = 11;
 };
 
