@@ -1,12 +1,18 @@
 // bench_sim_physics: speed of the full multibody simulation (physics + gait) on S2 against
 // a rigid-trunk baseline in the same world and process, velocity tracking at 0.5 m/s, and
 // falls under random command sequences on flat ground and on <= 5 cm rubble.
+// Speeds are given twice: from thread CPU time (CLOCK_THREAD_CPUTIME_ID: the cost on one
+// core, the number the targets are judged on, robust on a shared machine) and from the
+// wall clock (what a run on this machine at this moment gave).
 // Writes $GO2_BENCH_DIR/sim_physics.json (default build/bench). Usage:
-//   bench_sim_physics [--fall-minutes M]   (simulated minutes per fall test, default 30)
+//   bench_sim_physics [--fall-minutes M] [--fall-seeds N] [--rtf-only] [--rtf-sim-s S]
+//   M: simulated minutes per fall test and seed (default 30); N: command seeds per fall
+//   test (default 1); --rtf-only: speed only; S: simulated seconds per speed run (40).
 #include "go2_sim_bullet/scenario_loader.h"
 #include "go2_sim_bullet/simulator.h"
 
 #include <sys/stat.h>
+#include <time.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,6 +32,18 @@ double wallS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// CPU time of this thread: what the simulation costs on one core, unaffected by other
+// processes competing for the (shared) machine.
+double cpuS() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Timing {
+  double wall_s = 0.0, cpu_s = 0.0;
+};
+
 // A random sport-mode command sequence: segments of 1-4 s, one in five is a stop.
 struct RandomCommands {
   explicit RandomCommands(std::uint32_t seed) : rng(seed) {}
@@ -40,13 +58,13 @@ struct RandomCommands {
   std::mt19937 rng;
 };
 
-// Runs `sim_s` of random commands; returns wall seconds. Keeps the robot inside the box
+// Runs `sim_s` of random commands; returns wall and CPU seconds. Keeps the robot inside the box
 // |x - cx|, |y - cy| < half by teleporting it back to the centre (not counted as a fall).
-double runRandom(Simulator& sim, double sim_s, std::uint32_t seed, double cx, double cy,
+Timing runRandom(Simulator& sim, double sim_s, std::uint32_t seed, double cx, double cy,
                  double half) {
   RandomCommands cmds(seed);
   const double t_end = sim.timeS() + sim_s;
-  const double w0 = wallS();
+  const double w0 = wallS(), c0 = cpuS();
   while (sim.timeS() < t_end) {
     const Eigen::Vector3d c = cmds.next();
     sim.setCmdVel(c.x(), c.y(), c.z());
@@ -56,9 +74,9 @@ double runRandom(Simulator& sim, double sim_s, std::uint32_t seed, double cx, do
       sim.stepFor(0.1);
       if (sim.fallCount() != before) {
         const auto& p = sim.basePose();
-        std::printf("  fall at t=%.1f s at (%.2f %.2f) cmd (%.2f %.2f %.2f) z %.2f\n", sim.timeS(),
-                    p.translation().x(), p.translation().y(), c.x(), c.y(), c.z(),
-                    p.translation().z());
+        std::printf("  seed %u: fall at t=%.1f s at (%.2f %.2f) cmd (%.2f %.2f %.2f) z %.2f\n",
+                    seed, sim.timeS(), p.translation().x(), p.translation().y(), c.x(), c.y(),
+                    c.z(), p.translation().z());
       }
       const Eigen::Vector3d p = sim.basePose().translation();
       if (half > 0.0 && (std::abs(p.x() - cx) > half || std::abs(p.y() - cy) > half) &&
@@ -67,20 +85,19 @@ double runRandom(Simulator& sim, double sim_s, std::uint32_t seed, double cx, do
       }
     }
   }
-  return wallS() - w0;
+  return Timing{wallS() - w0, cpuS() - c0};
 }
 
 // rtf of one configuration: S2, walking a fixed pattern through the cross junction.
-double rtfOnS2(const RobotModel& model, const Scenario& s2, bool rigid, double sim_s,
-               double* us_per_step) {
+Timing rtfOnS2(const RobotModel& model, const Scenario& s2, bool rigid, double sim_s,
+               std::uint64_t* steps) {
   SimulatorConfig c;
   c.rigid_base = rigid;
 
   Simulator sim(model, s2.world, c);
   sim.resetRobot(14.0, 12.0, M_PI / 2);  // the north arm of the north-south corridor
-  const double w0 = wallS();
+  const double w0 = wallS(), c0 = cpuS();
   const double t_end = sim.timeS() + sim_s;
-  int k = 0;
   while (sim.timeS() < t_end) {
     // Walk 6 m up the corridor, turn around, walk back; repeat.
     sim.setCmdVel(0.5, 0.0, 0.0);
@@ -88,38 +105,64 @@ double rtfOnS2(const RobotModel& model, const Scenario& s2, bool rigid, double s
     sim.stepFor(std::min(6.0, t_end - sim.timeS()));
     sim.setCmdVel(0.0, 0.0, 1.0);
     sim.stepFor(std::max(0.0, std::min(M_PI + 0.4, t_end - sim.timeS())));
-    ++k;
   }
-  const double wall = wallS() - w0;
-  *us_per_step = wall / static_cast<double>(sim.stepCount()) * 1e6;
-  return sim.timeS() / wall;
+  const Timing t{wallS() - w0, cpuS() - c0};
+  if (sim.fallCount() != 0) {
+    std::printf("  warning: %u falls during the speed run\n", sim.fallCount());
+  }
+  *steps = sim.stepCount();
+  return t;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  double fall_minutes = 30.0;
+  double fall_minutes = 30.0, rtf_sim_s = 40.0;
+  int fall_seeds = 1;
+  bool rtf_only = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--fall-minutes") == 0 && i + 1 < argc) {
       fall_minutes = std::atof(argv[++i]);
+    } else if (std::strcmp(argv[i], "--fall-seeds") == 0 && i + 1 < argc) {
+      fall_seeds = std::max(1, std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--rtf-sim-s") == 0 && i + 1 < argc) {
+      rtf_sim_s = std::max(1.0, std::atof(argv[++i]));
+    } else if (std::strcmp(argv[i], "--rtf-only") == 0) {
+      rtf_only = true;
+    } else {
+      std::fprintf(stderr,
+                   "usage: %s [--fall-minutes M] [--fall-seeds N] [--rtf-only] [--rtf-sim-s S]\n",
+                   argv[0]);
+      return 2;
     }
+  }
+  if (!(fall_minutes > 0.0)) {
+    std::fprintf(stderr, "--fall-minutes must be > 0\n");
+    return 2;
   }
   const RobotModel model = RobotModel::fromUrdfFile(GO2_URDF_PATH);
   const Scenario s2 = ScenarioLoader::loadFile(std::string(GO2_SCENARIO_DIR) + "/s2.yaml");
 
-  // Best of three 40 s runs each: the machine is shared, the best run is the least disturbed.
-  double us_full = 1e9, us_rigid = 1e9, rtf_full = 0.0, rtf_rigid = 0.0;
+  // Best of three runs each (least disturbed), by CPU time and by wall time separately.
+  Timing full{1e9, 1e9}, rigid{1e9, 1e9};
+  std::uint64_t steps_full = 1, steps_rigid = 1;
   for (int rep = 0; rep < 3; ++rep) {
-    double us = 0.0;
-    rtf_full = std::max(rtf_full, rtfOnS2(model, s2, false, 40.0, &us));
-    us_full = std::min(us_full, us);
-    rtf_rigid = std::max(rtf_rigid, rtfOnS2(model, s2, true, 40.0, &us));
-    us_rigid = std::min(us_rigid, us);
+    const Timing f = rtfOnS2(model, s2, false, rtf_sim_s, &steps_full);
+    full = Timing{std::min(full.wall_s, f.wall_s), std::min(full.cpu_s, f.cpu_s)};
+    const Timing r = rtfOnS2(model, s2, true, rtf_sim_s, &steps_rigid);
+    rigid = Timing{std::min(rigid.wall_s, r.wall_s), std::min(rigid.cpu_s, r.cpu_s)};
   }
+  const double rtf_full = rtf_sim_s / full.cpu_s, rtf_full_wall = rtf_sim_s / full.wall_s;
+  const double rtf_rigid = rtf_sim_s / rigid.cpu_s, rtf_rigid_wall = rtf_sim_s / rigid.wall_s;
+  const double us_full = full.cpu_s / static_cast<double>(steps_full) * 1e6;
+  const double us_rigid = rigid.cpu_s / static_cast<double>(steps_rigid) * 1e6;
   std::printf(
-      "S2, best of 3 x 40 s: full multibody rtf %.1f (%.1f us/step), rigid base rtf %.1f (%.1f "
-      "us/step)\n",
-      rtf_full, us_full, rtf_rigid, us_rigid);
+      "S2, best of 3 x %.0f s: full multibody rtf %.1f CPU / %.1f wall (%.1f us/step CPU), rigid "
+      "base rtf %.1f CPU / %.1f wall (%.1f us/step CPU)\n",
+      rtf_sim_s, rtf_full, rtf_full_wall, us_full, rtf_rigid, rtf_rigid_wall, us_rigid);
+  if (rtf_only) {
+    return 0;
+  }
 
   // Velocity tracking at 0.5 m/s on flat ground: error of the gait-cycle mean velocity
   // (0.4 s window) and of the instantaneous velocity, sampled every 10 ms for 20 s.
@@ -163,16 +206,12 @@ int main(int argc, char** argv) {
       vel_rms, vel_rms_inst);
 
   // Falls under random commands: flat ground, then a 24 x 24 m field of <= 5 cm rubble.
+  // Seed k (k = 0..N-1) uses command sequences 101 + k (flat) and 303 + k (rubble).
   const double fall_s = fall_minutes * 60.0;
-  std::uint32_t falls_flat = 0, falls_rubble = 0;
-  double wall_flat = 0.0, wall_rubble = 0.0;
+  std::uint32_t falls_flat = 0, falls_rubble = 0, worst_rubble = 0;
+  Timing t_flat, t_rubble;
+  World rubble;
   {
-    Simulator sim(model, World(), SimulatorConfig());
-    wall_flat = runRandom(sim, fall_s, 101, 0.0, 0.0, 0.0);
-    falls_flat = sim.fallCount();
-  }
-  {
-    World w;
     std::mt19937 rng(202);
     std::uniform_real_distribution<double> ux(-12.0, 12.0), us(0.06, 0.20), uh(0.01, 0.05),
         uyaw(0.0, M_PI);
@@ -183,17 +222,35 @@ int main(int argc, char** argv) {
       o.size_m = Eigen::Vector3d(us(rng), us(rng), h);
       o.centre_m = Eigen::Vector3d(ux(rng), ux(rng), 0.5 * h);
       o.yaw_rad = uyaw(rng);
-      w.objects.push_back(o);
+      rubble.objects.push_back(o);
     }
-    Simulator sim(model, w, SimulatorConfig());
-    wall_rubble = runRandom(sim, fall_s, 303, 0.0, 0.0, 10.0);
-    falls_rubble = sim.fallCount();
   }
-  const double hours = fall_s / 3600.0;
+  for (int k = 0; k < fall_seeds; ++k) {
+    {
+      Simulator sim(model, World(), SimulatorConfig());
+      const Timing t = runRandom(sim, fall_s, 101 + k, 0.0, 0.0, 0.0);
+      t_flat.wall_s += t.wall_s;
+      t_flat.cpu_s += t.cpu_s;
+      falls_flat += sim.fallCount();
+    }
+    {
+      Simulator sim(model, rubble, SimulatorConfig());
+      const Timing t = runRandom(sim, fall_s, 303 + k, 0.0, 0.0, 10.0);
+      t_rubble.wall_s += t.wall_s;
+      t_rubble.cpu_s += t.cpu_s;
+      falls_rubble += sim.fallCount();
+      worst_rubble = std::max(worst_rubble, sim.fallCount());
+      std::printf("  rubble seed %d: %u falls in %.0f min\n", 303 + k, sim.fallCount(),
+                  fall_minutes);
+    }
+  }
+  const double hours = fall_seeds * fall_s / 3600.0;
+  const double total_s = fall_seeds * fall_s;
   std::printf(
-      "random commands, %.0f simulated min each: %u falls on flat (rtf %.1f), %u on rubble (rtf "
-      "%.1f)\n",
-      fall_minutes, falls_flat, fall_s / wall_flat, falls_rubble, fall_s / wall_rubble);
+      "random commands, %d x %.0f simulated min: %u falls on flat (rtf %.1f CPU), %u on rubble "
+      "(rtf %.1f CPU, worst seed %u)\n",
+      fall_seeds, fall_minutes, falls_flat, total_s / t_flat.cpu_s, falls_rubble,
+      total_s / t_rubble.cpu_s, worst_rubble);
 
   const char* dir_env = std::getenv("GO2_BENCH_DIR");
   const std::string dir = dir_env && *dir_env ? dir_env : "build/bench";
@@ -202,16 +259,22 @@ int main(int argc, char** argv) {
   std::ofstream out(path);
   out << "{\n"
       << "  \"rtf_physics\": " << rtf_full << ",\n"
+      << "  \"rtf_physics_wall\": " << rtf_full_wall << ",\n"
       << "  \"rtf_rigid_base\": " << rtf_rigid << ",\n"
+      << "  \"rtf_rigid_base_wall\": " << rtf_rigid_wall << ",\n"
       << "  \"us_per_step_physics\": " << us_full << ",\n"
       << "  \"us_per_step_rigid_base\": " << us_rigid << ",\n"
       << "  \"vel_rms_error_mps\": " << vel_rms << ",\n"
       << "  \"vel_rms_error_instant_mps\": " << vel_rms_inst << ",\n"
       << "  \"falls_flat_per_hour\": " << falls_flat / hours << ",\n"
       << "  \"falls_rubble_per_hour\": " << falls_rubble / hours << ",\n"
+      << "  \"falls_rubble_worst_seed_per_hour\": " << worst_rubble / (fall_s / 3600.0) << ",\n"
       << "  \"fall_test_sim_minutes\": " << fall_minutes << ",\n"
-      << "  \"rtf_flat_random\": " << fall_s / wall_flat << ",\n"
-      << "  \"rtf_rubble_random\": " << fall_s / wall_rubble << ",\n"
+      << "  \"fall_test_seeds\": " << fall_seeds << ",\n"
+      << "  \"rtf_flat_random\": " << total_s / t_flat.cpu_s << ",\n"
+      << "  \"rtf_rubble_random\": " << total_s / t_rubble.cpu_s << ",\n"
+      << "  \"rtf_flat_random_wall\": " << total_s / t_flat.wall_s << ",\n"
+      << "  \"rtf_rubble_random_wall\": " << total_s / t_rubble.wall_s << ",\n"
       << "  \"targets\": {\"rtf_physics\": \">= 50\", \"vel_rms_error_mps\": \"<= 0.1\", "
          "\"falls_flat_per_hour\": \"<= 0\", \"falls_rubble_per_hour\": \"<= 2\"}\n"
       << "}\n";

@@ -51,6 +51,13 @@ Eigen::VectorXd MultibodyRobot::jointVelocities() const {
   return qd;
 }
 
+void MultibodyRobot::jointState(Eigen::VectorXd* q, Eigen::VectorXd* qd) const {
+  for (int i = 0; i < numJoints(); ++i) {
+    (*q)[i] = mb_->getJointPos(joint_to_mb_link_[i]);
+    (*qd)[i] = mb_->getJointVel(joint_to_mb_link_[i]);
+  }
+}
+
 void MultibodyRobot::addJointTorques(const Eigen::VectorXd& tau_nm) {
   for (int i = 0; i < numJoints(); ++i) {
     mb_->addJointTorque(joint_to_mb_link_[i], tau_nm[i]);

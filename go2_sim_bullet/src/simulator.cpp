@@ -5,7 +5,9 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <cmath>
+#include <map>
 #include <stdexcept>
+#include <utility>
 
 namespace go2_sim_bullet {
 
@@ -22,6 +24,7 @@ namespace {
 constexpr int kStaticGroup = btBroadphaseProxy::StaticFilter;
 constexpr int kStaticMask = btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter;
 constexpr double kFootRadiusM = 0.022;
+constexpr double kRubbleTileM = 2.0;
 
 btTransform objectTransform(const WorldObject& o) {
   btTransform t;
@@ -65,8 +68,12 @@ Simulator::Simulator(const RobotModel& model, const World& world, const Simulato
   btContactSolverInfo& si = w.getSolverInfo();
   si.m_numIterations = config_.solver_iterations;
   si.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
+  // Stop iterating once the largest squared velocity correction of an iteration is below
+  // this (m^2/s^2): most steps converge in a few of the solver_iterations.
+  si.m_leastSquaresResidualThreshold = static_cast<btScalar>(config_.solver_residual_threshold);
   buildWorld();
   last_tau_ = Eigen::VectorXd::Zero(model_.numActuated());
+  q_scratch_ = qd_scratch_ = last_tau_;
   for (size_t i = 0; i < model_.links().size(); ++i) {
     bool fixed_chain = true;
     for (int l = static_cast<int>(i); l >= 0 && model_.links()[l].parent_joint >= 0;) {
@@ -127,6 +134,11 @@ void Simulator::buildWorld() {
   ground_like_.push_back(ground.get());
   shapes_.push_back(std::move(plane));
   statics_.push_back(std::move(ground));
+  // Static rubble is merged into one compound object per kRubbleTileM tile: Bullet walks
+  // every collision object several times per step (AABB, activation and island passes),
+  // so a field of a thousand blocks as separate objects costs more than the robot's
+  // contacts; a compound's AABB tree finds the blocks under a foot.
+  std::map<std::pair<int, int>, btCompoundShape*> rubble_tiles;
   for (const WorldObject& o : world_.objects) {
     std::unique_ptr<btCollisionShape> shape;
     if (o.shape == Shape::Box) {
@@ -137,6 +149,19 @@ void Simulator::buildWorld() {
           btVector3(o.size_m.x() * 0.5, o.size_m.x() * 0.5, o.size_m.z() * 0.5));
     }
     shape->setMargin(std::min(0.004, 0.2 * o.size_m.minCoeff()));
+    if (o.is_static && o.kind == ObjectKind::Rubble) {
+      const std::pair<int, int> tile(static_cast<int>(std::floor(o.centre_m.x() / kRubbleTileM)),
+                                     static_cast<int>(std::floor(o.centre_m.y() / kRubbleTileM)));
+      btCompoundShape*& compound = rubble_tiles[tile];
+      if (!compound) {
+        auto c = std::make_unique<btCompoundShape>(true);
+        compound = c.get();
+        shapes_.push_back(std::move(c));
+      }
+      compound->addChildShape(objectTransform(o), shape.get());
+      shapes_.push_back(std::move(shape));
+      continue;
+    }
     if (o.is_static) {
       auto obj = std::make_unique<btCollisionObject>();
       obj->setCollisionShape(shape.get());
@@ -163,6 +188,18 @@ void Simulator::buildWorld() {
       dynamics_.push_back(std::move(body));
     }
     shapes_.push_back(std::move(shape));
+  }
+  for (const auto& [tile, compound] : rubble_tiles) {
+    compound->recalculateLocalAabb();
+    auto obj = std::make_unique<btCollisionObject>();
+    obj->setCollisionShape(compound);
+    obj->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+    obj->setActivationState(ISLAND_SLEEPING);
+    obj->setFriction(config_.ground_friction);
+    obj->setRestitution(0.0);
+    w.addCollisionObject(obj.get(), kStaticGroup, kStaticMask);
+    ground_like_.push_back(obj.get());
+    statics_.push_back(std::move(obj));
   }
 }
 
@@ -321,11 +358,11 @@ void Simulator::step() {
     if (steps_ % static_cast<std::uint64_t>(config_.control_decimation) == 0) {
       controlUpdate();
     }
-    const Eigen::VectorXd qd = robot_->jointVelocities();
+    robot_->jointState(&q_scratch_, &qd_scratch_);
     if (state_ == LocomotionState::Fallen) {
-      last_tau_ = -0.5 * qd;  // limp with a little damping
+      last_tau_ = -0.5 * qd_scratch_;  // limp with a little damping
     } else {
-      last_tau_ = controller_.torques(robot_->jointPositions(), qd);
+      controller_.torques(q_scratch_, qd_scratch_, &last_tau_);
     }
     robot_->addJointTorques(last_tau_);
   }

@@ -102,6 +102,8 @@ void TrotController::requestSit(bool sit) {
 void TrotController::reset(double height_m) {
   mode_ = sit_requested_ ? Mode::Sit : Mode::Stand;
   cmd_smooth_.setZero();
+  cmd_limited_.setZero();
+  rough_time_s_ = 0.0;
   zero_cmd_time_s_ = 0.0;
   phase_ = 0.0;
   height_m_ = height_m;
@@ -113,10 +115,22 @@ void TrotController::reset(double height_m) {
 
 void TrotController::update(const RobotStateView& s, double dt) {
   const TrotParams& P = params_;
+  // Turn limiter: |v| |wz| <= a_max, v and wz scaled together (curvature kept).
+  bool rough_now = false;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    rough_now = rough_now || (stance_[leg] && ground_m_[leg] >= P.rough_height_m);
+  }
+  rough_time_s_ = rough_now ? P.rough_hold_s : std::max(0.0, rough_time_s_ - dt);
+  cmd_limited_ = cmd_;
+  const double a_max = onRoughGround() ? P.max_turn_accel_rough_mps2 : P.max_turn_accel_flat_mps2;
+  const double a_cmd = cmd_.head<2>().norm() * std::abs(cmd_[2]);
+  if (a_max > 0.0 && a_cmd > a_max) {
+    cmd_limited_ *= std::sqrt(a_max / a_cmd);
+  }
   // Command smoothing and mode logic.
-  cmd_smooth_[0] = rateLimit(cmd_smooth_[0], cmd_[0], P.max_lin_accel_mps2 * dt);
-  cmd_smooth_[1] = rateLimit(cmd_smooth_[1], cmd_[1], P.max_lin_accel_mps2 * dt);
-  cmd_smooth_[2] = rateLimit(cmd_smooth_[2], cmd_[2], P.max_yaw_accel_radps2 * dt);
+  cmd_smooth_[0] = rateLimit(cmd_smooth_[0], cmd_limited_[0], P.max_lin_accel_mps2 * dt);
+  cmd_smooth_[1] = rateLimit(cmd_smooth_[1], cmd_limited_[1], P.max_lin_accel_mps2 * dt);
+  cmd_smooth_[2] = rateLimit(cmd_smooth_[2], cmd_limited_[2], P.max_yaw_accel_radps2 * dt);
   const bool cmd_zero = cmd_.cwiseAbs().maxCoeff() < 1e-3;
   zero_cmd_time_s_ = cmd_zero ? zero_cmd_time_s_ + dt : 0.0;
   const double target_h = mode_ == Mode::Sit ? P.sit_height_m : P.body_height_m;
@@ -265,8 +279,16 @@ void TrotController::update(const RobotStateView& s, double dt) {
 }
 
 Eigen::VectorXd TrotController::torques(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
-  Eigen::VectorXd tau = kp_.cwiseProduct(q_des_ - q) + kd_.cwiseProduct(qd_des_ - qd) + tau_ff_;
-  return tau.cwiseMax(-effort_nm_).cwiseMin(effort_nm_);
+  Eigen::VectorXd tau(q.size());
+  torques(q, qd, &tau);
+  return tau;
+}
+
+void TrotController::torques(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                             Eigen::VectorXd* tau) const {
+  *tau = (kp_.cwiseProduct(q_des_ - q) + kd_.cwiseProduct(qd_des_ - qd) + tau_ff_)
+             .cwiseMax(-effort_nm_)
+             .cwiseMin(effort_nm_);
 }
 
 }  // namespace go2_sim_bullet

@@ -175,7 +175,11 @@ std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel& model,
       }
       return s;
     };
-    if (b.shapes.empty()) {
+    bool no_collision = b.shapes.empty();
+    for (const auto& suffix : options.no_collision_suffixes) {
+      no_collision = no_collision || endsWith(links[b.link].name, suffix);
+    }
+    if (no_collision) {
       keep(std::make_unique<btSphereShape>(0.01));
       mask = 0;  // a collider only so that Bullet solves this link's limit constraint
     } else if (b.shapes.size() == 1 &&

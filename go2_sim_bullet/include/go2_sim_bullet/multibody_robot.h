@@ -43,6 +43,8 @@ class MultibodyRobot {
 
   Eigen::VectorXd jointPositions() const;
   Eigen::VectorXd jointVelocities() const;
+  // Both into caller-owned vectors of size numJoints() (no allocation per physics step).
+  void jointState(Eigen::VectorXd* q, Eigen::VectorXd* qd) const;
   // Adds torques for the next stepSimulation() call (cleared by Bullet after it).
   void addJointTorques(const Eigen::VectorXd& tau_nm);
 

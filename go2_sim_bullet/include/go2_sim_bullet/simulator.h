@@ -30,6 +30,9 @@ struct SimulatorConfig {
   double physics_dt_s = 0.001;
   int control_decimation = 2;  // gait/IK update every N physics steps (2 -> 500 Hz)
   int solver_iterations = 10;
+  // Early exit of the solver iterations: squared velocity residual [m^2/s^2]; 0 = always
+  // run solver_iterations.
+  double solver_residual_threshold = 1e-6;
   double ground_friction = 1.0;
   double object_friction = 0.6;
   bool rigid_base = false;
@@ -110,6 +113,7 @@ class Simulator {
   std::vector<std::pair<bool, Eigen::Isometry3d>> rigid_link_in_root_;
   std::uint64_t steps_ = 0;
   Eigen::VectorXd last_tau_;
+  Eigen::VectorXd q_scratch_, qd_scratch_;  // joint state read every physics step
   LocomotionState state_ = LocomotionState::Standing;
   std::uint32_t fall_count_ = 0;
   double fallen_since_s_ = 0.0;

@@ -33,6 +33,15 @@ struct TrotParams {
   double kp_swing = 60.0, kd_swing = 1.5;
   double max_vx_mps = 0.8, max_vy_mps = 0.4, max_wz_radps = 1.5;
   double max_lin_accel_mps2 = 1.5, max_yaw_accel_radps2 = 4.0;
+  // Turn limiter (sport-mode-like command shaping): the centripetal acceleration
+  // |v_xy| * |wz| of the command is kept <= this by scaling v and wz by the same factor
+  // (the path curvature wz/|v| is kept, the robot only goes slower). Applied on rough
+  // ground (a stance foot stood >= rough_height_m above the floor within rough_hold_s);
+  // max_turn_accel_flat_mps2 on flat ground. 0 = no limit.
+  double max_turn_accel_rough_mps2 = 0.45;
+  double max_turn_accel_flat_mps2 = 0.0;
+  double rough_height_m = 0.01;
+  double rough_hold_s = 3.0;
   bool terrain_following = true;  // stance legs keep the ground height they touched
   double foot_radius_m = 0.022;
   double max_ground_height_m = 0.10;  // clamp of the ground estimate above the floor
@@ -63,6 +72,10 @@ class TrotController {
   void setCommand(double vx_mps, double vy_mps, double wz_radps);
   Eigen::Vector3d command() const { return cmd_; }
   Eigen::Vector3d smoothedCommand() const { return cmd_smooth_; }
+  // The command after the turn limiter (what the gait follows, before rate limiting).
+  Eigen::Vector3d limitedCommand() const { return cmd_limited_; }
+  // True while the ground is considered rough (see TrotParams::rough_height_m).
+  bool onRoughGround() const { return rough_time_s_ > 0.0; }
   // Sit or Stand request; Walk is entered by a non-zero command while standing.
   void requestSit(bool sit);
   Mode mode() const { return mode_; }
@@ -77,6 +90,8 @@ class TrotController {
   void update(const RobotStateView& state, double dt_s);
   // Physics-rate joint torques (PD + feed-forward), clamped to the URDF effort limits.
   Eigen::VectorXd torques(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
+  // The same into a caller-owned vector of the right size (no allocation).
+  void torques(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::VectorXd* tau) const;
 
   bool inStance(int leg) const { return stance_[leg]; }
   const Eigen::VectorXd& targetPositions() const { return q_des_; }
@@ -96,6 +111,8 @@ class TrotController {
   bool sit_requested_ = false;
   Eigen::Vector3d cmd_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d cmd_smooth_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d cmd_limited_ = Eigen::Vector3d::Zero();
+  double rough_time_s_ = 0.0;  // > 0: rough ground seen within the last rough_hold_s
   double zero_cmd_time_s_ = 0.0;
   double phase_ = 0.0;  // gait clock in [0, 1)
   double height_m_ = 0.30;

@@ -32,6 +32,10 @@ struct MultibodyBuildOptions {
   // Links (by name suffix) that never touch the ground in normal walking: they keep
   // colliding with walls and objects but skip the ground plane pair.
   std::vector<std::string> no_ground_suffixes{"_hip", "_thigh"};
+  // Links that collide with nothing (a tiny sphere collider only so that Bullet solves
+  // their joint-limit rows): the hips sit inside the trunk's footprint, the trunk box and
+  // the thighs meet walls first.
+  std::vector<std::string> no_collision_suffixes{"_hip"};
 };
 
 std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel& model,
