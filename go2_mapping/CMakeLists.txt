@@ -51,6 +51,15 @@ target_include_directories(bench_mapping SYSTEM PRIVATE ${go2_sim_bullet_INCLUDE
 target_link_libraries(bench_mapping go2_mapping_core ${go2_sim_bullet_LIBRARIES})
 target_compile_definitions(bench_mapping PRIVATE
   GO2_S2_SCENARIO="${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios/s2.yaml")
+if(CATKIN_ENABLE_TESTING)
+  # The bench's S2 input: walk in free space, deterministic, misses, exact insertion.
+  catkin_add_gtest(test_s2_recording bench/test_s2_recording.cpp bench/s2_recording.cpp)
+  target_include_directories(test_s2_recording SYSTEM PRIVATE ${go2_sim_bullet_INCLUDE_DIRS})
+  target_link_libraries(test_s2_recording go2_mapping_core ${go2_sim_bullet_LIBRARIES}
+    ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_s2_recording PRIVATE
+    GO2_S2_SCENARIO="${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios/s2.yaml")
+endif()
 
 install(TARGETS go2_mapping_core go2_mapping_nodelet octomap_server_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

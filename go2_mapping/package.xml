@@ -21,8 +21,10 @@
   <depend>go2_msgs</depend>
   <depend>octomap</depend>
   <depend>eigen</depend>
-  <!-- bench_mapping only (S2 scans from the simulator's lidar); not the core or the nodelet -->
+  <!-- bench_mapping and its test_s2_recording only (S2 scans from the simulator's lidar);
+       not the core, the nodelet or the node -->
   <build_depend>go2_sim_bullet</build_depend>
+  <test_depend>go2_sim_bullet</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rosunit</test_depend>
