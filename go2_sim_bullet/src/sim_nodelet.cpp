@@ -233,6 +233,16 @@ SimNodeParams SimNodelet::readParams(ros::NodeHandle& pnh) const {
 }
 
 void SimNodelet::onInit() {
+  // The nodelet loader does not print why a nodelet failed to load: say it here.
+  try {
+    init();
+  } catch (const std::exception& e) {
+    NODELET_FATAL("go2 sim: %s", e.what());
+    throw;
+  }
+}
+
+void SimNodelet::init() {
   ros::NodeHandle& nh = getNodeHandle();
   ros::NodeHandle& pnh = getPrivateNodeHandle();
   params_ = readParams(pnh);

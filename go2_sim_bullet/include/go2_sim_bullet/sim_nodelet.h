@@ -76,6 +76,7 @@ class SimNodelet : public nodelet::Nodelet {
 
  private:
   void onInit() override;
+  void init();
   SimNodeParams readParams(ros::NodeHandle& pnh) const;
   void loop();
   void runLoop();
