@@ -2,12 +2,13 @@
 answers every odom (the boundary of step k) with a TwistStamped on sim/lockstep_cmd_vel
 stamped with that odom's stamp and frame_id = its consumer name, and (as 'mapper')
 acknowledges every points message with a std_msgs/Header on sim/lockstep_ack."""
+import hashlib
 import threading
 
 import rospy
 from geometry_msgs.msg import TwistStamped
 from nav_msgs.msg import Odometry
-from sensor_msgs.msg import PointCloud2
+from sensor_msgs.msg import Image, PointCloud2
 from std_msgs.msg import Header
 
 
@@ -21,13 +22,15 @@ def scripted_cmd(k):
 
 
 class ScriptedConsumer:
-    def __init__(self, ns, steps, name="controller", mapper=None, period_s=0.02):
+    def __init__(self, ns, steps, name="controller", mapper=None, period_s=0.02, victims=None):
         self.ns = ns.rstrip("/") + "/" if ns else ""
         self.steps = steps
         self.name = name
         self.period_s = period_s
         self.odoms = []
         self.scans = []
+        self.frames = []  # (stamp, sha1 of the depth image)
+        self.victims = victims
         self.done = threading.Event()
         self.cmd_pub = rospy.Publisher(self.ns + "sim/lockstep_cmd_vel", TwistStamped,
                                        queue_size=10, tcp_nodelay=True)
@@ -38,19 +41,26 @@ class ScriptedConsumer:
         # before the connection exists is lost, and the sim would wait for it.
         deadline = rospy.get_time() + 30.0
         while self.cmd_pub.get_num_connections() == 0 or (
-                mapper and self.ack_pub.get_num_connections() == 0):
+                (mapper or victims) and self.ack_pub.get_num_connections() == 0):
             if rospy.get_time() > deadline:
                 raise RuntimeError(self.ns + ": the sim did not subscribe to our answers")
             rospy.sleep(0.05)
         if mapper:
             self.points_sub = rospy.Subscriber(self.ns + "points", PointCloud2, self.on_points,
                                                queue_size=100, tcp_nodelay=True)
+        if victims:
+            self.depth_sub = rospy.Subscriber(self.ns + "camera/depth/image_raw", Image,
+                                              self.on_depth, queue_size=100, tcp_nodelay=True)
         self.odom_sub = rospy.Subscriber(self.ns + "odom", Odometry, self.on_odom,
                                          queue_size=100, tcp_nodelay=True)
 
     def on_points(self, msg):
         self.scans.append(msg.header.stamp.to_sec())
         self.ack_pub.publish(Header(stamp=msg.header.stamp, frame_id=self.mapper))
+
+    def on_depth(self, msg):
+        self.frames.append((msg.header.stamp.to_nsec(), hashlib.sha1(msg.data).hexdigest()))
+        self.ack_pub.publish(Header(stamp=msg.header.stamp, frame_id=self.victims))
 
     def on_odom(self, msg):
         if self.done.is_set():

@@ -1,5 +1,5 @@
-# Lockstep sim for the rostests: controller every step, mapper on every scan; lidar noise
-# on (seeded), camera off to keep the test short.
+# Lockstep sim for the rostests: controller every step, mapper on every scan, victims on
+# every camera frame; lidar noise on (seeded), a small camera (async, default latency).
 real_time_factor: 0.0
 lockstep:
   enabled: true
@@ -9,6 +9,8 @@ lockstep:
   required_consumers:
     - {name: controller, period_s: 0.02}
     - {name: mapper, trigger: points}
+    - {name: victims, trigger: camera}
 camera:
-  enabled: false
+  width: 80
+  height: 60
 seed: 7

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """rostest: two lockstep sims (namespaces run_a, run_b; same scenario and seed) driven by
 the same scripted consumer give bit-identical odom sequences, one per step, no step
-skipped; the mapper (triggered by points) acknowledges every scan."""
+skipped; the mapper (triggered by points) acknowledges every scan and the victim node
+(triggered by the camera: async render, 0.08 s latency) every frame, identical in both."""
 import math
 import unittest
 
@@ -19,7 +20,7 @@ class LockstepDeterminismTest(unittest.TestCase):
         rospy.init_node("test_lockstep_determinism")
 
     def test_identical_runs(self):
-        runs = [ScriptedConsumer(ns, STEPS, mapper="mapper") for ns in ("run_a", "run_b")]
+        runs = [ScriptedConsumer(ns, STEPS, mapper="mapper", victims="victims") for ns in ("run_a", "run_b")]
         for r in runs:
             self.assertTrue(r.done.wait(50.0), "%s: only %d odom messages" % (r.ns, len(r.odoms)))
         a, b = runs[0].odoms, runs[1].odoms
@@ -37,6 +38,11 @@ class LockstepDeterminismTest(unittest.TestCase):
         for r in runs:
             self.assertGreaterEqual(len(r.scans), 25, r.ns)
             self.assertEqual(r.scans[:25], [round(0.1 * i, 6) for i in range(25)], r.ns)
+            # camera frames stamped 0, 0.1, ... each delivered 0.08 s later
+            self.assertGreaterEqual(len(r.frames), 25, r.ns)
+            self.assertEqual([f[0] for f in r.frames[:25]], [i * 100000000 for i in range(25)])
+        self.assertEqual(runs[0].frames[:25], runs[1].frames[:25])
+        self.assertGreater(len(set(f[1] for f in runs[0].frames[:25])), 5)  # the view changes
 
 
 if __name__ == "__main__":
