@@ -357,7 +357,8 @@ int main(int argc, char** argv) {
   const std::string backend = makeRayCaster(World())->name();
   f << "  \"default_backend\": \"" << backend << "\",\n";
   f << "  \"targets\": {\"lidar_mrays_per_s_embree\": \">= 5\", "
-       "\"embree_speedup_vs_bullet\": \">= 5\", \"rtf_full\": \">= 30\"}\n}\n";
+       "\"embree_speedup_vs_bullet\": \">= 5\", \"rtf_full\": \">= 30\", \"rtf_full_one_core\": "
+       "\">= 30\"}\n}\n";
   std::printf("default backend: %s\nwrote %s\n", backend.c_str(), path.c_str());
   return f.good() ? 0 : 1;
 }
