@@ -318,6 +318,42 @@ void benchFull(const World& world, std::map<std::string, double>& out) {
   out["rtf_full_imu_per_sim_s"] = static_cast<double>(def.imus) / def.sim_s;
 }
 
+// Quick camera/lidar timing only (--camera-only): the default camera and every tile
+// mode, and the default lidar, on `world`; for profiling, writes no JSON.
+void benchCameraQuick(const World& world, int repeats, bool modes,
+                      std::map<std::string, double>& out) {
+  const auto poses = freeSensorPoses(world, 40, kLidarHeightM);
+  LidarModel lidar{LidarConfig()};
+  auto caster = makeRayCaster(world);
+  LidarScan scan;
+  const double t_lidar = bestOf(repeats, [&] {
+    for (const auto& T : poses)
+      lidar.scan(*caster, T, scan);
+  });
+  out["lidar_ms_per_scan"] = 1e3 * t_lidar / poses.size();
+  auto render_all = [&](const CameraModel& camera, const RayCaster& c) {
+    CameraFrame frame;
+    for (const auto& pose : poses) {
+      Eigen::Isometry3d T = pose;
+      T.translation().z() = kCameraHeightM;
+      T.linear() = T.linear() * CameraModel::linkToOptical();
+      camera.render(c, T, frame);
+    }
+  };
+  const CameraModel camera(CameraConfig(), world);
+  out["camera_ms_per_frame"] =
+      1e3 * bestOf(repeats, [&] { render_all(camera, *caster); }) / poses.size();
+  for (const auto& [mode, label] : kModes) {
+    if (!modes)
+      break;
+    RayCasterOptions opt;
+    opt.embree_tile_mode = mode;
+    EmbreeRayCaster embree(world, opt);
+    out[std::string("camera_ms_per_frame_embree_") + label] =
+        1e3 * bestOf(repeats, [&] { render_all(camera, embree); }) / poses.size();
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -334,6 +370,13 @@ int main(int argc, char** argv) {
     real_s2 = false;
   }
   out["world_is_real_s2"] = real_s2 ? 1.0 : 0.0;
+  if (argc > 2 && std::string(argv[2]) == "--camera-only") {
+    benchCameraQuick(s2, argc > 3 ? std::atoi(argv[3]) : 5,
+                     argc > 4 && std::string(argv[4]) == "modes", out);
+    for (const auto& [k, v] : out)
+      std::printf("%-40s %10.3f\n", k.c_str(), v);
+    return 0;
+  }
   benchFull(s2, out);
   if (argc > 2 && std::string(argv[2]) == "--full-only") {
     for (const auto& [k, v] : out)

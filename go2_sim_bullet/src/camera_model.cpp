@@ -38,13 +38,15 @@ CameraModel::CameraModel(const CameraConfig& config, const World& world) : confi
   intrinsics_.fy = intrinsics_.fx;
   intrinsics_.cx = 0.5 * (config_.width - 1);
   intrinsics_.cy = 0.5 * (config_.height - 1);
+  albedo_.push_back(world.ground_colour);
+  albedo_.push_back(config_.background);
   for (const WorldObject& o : world.objects)
-    colours_.push_back(o.colour);
-  ground_colour_ = world.ground_colour;
+    albedo_.push_back(o.colour);
 
-  constexpr int kTile = 8;
+  constexpr int kTile = 4;  // 4 x 4 = one 16-wide packet
   float min_z = 1.f;
   for (int ty = 0; ty < config_.height; ty += kTile) {
+    band_begin_.push_back(pixel_.size());
     for (int tx = 0; tx < config_.width; tx += kTile) {
       for (int v = ty; v < std::min(ty + kTile, config_.height); ++v) {
         for (int u = tx; u < std::min(tx + kTile, config_.width); ++u) {
@@ -53,24 +55,36 @@ CameraModel::CameraModel(const CameraConfig& config, const World& world) : confi
                                         .normalized()
                                         .cast<float>();
           min_z = std::min(min_z, d.z());
-          directions_.push_back(d);
+          dir_x_.push_back(d.x());
+          dir_y_.push_back(d.y());
+          dir_z_.push_back(d.z());
           pixel_.push_back(static_cast<std::uint32_t>(v * config_.width + u));
         }
       }
     }
+    max_band_rays_ = std::max(max_band_rays_, pixel_.size() - band_begin_.back());
+  }
+  band_begin_.push_back(pixel_.size());
+  ray_of_pixel_.resize(pixel_.size());
+  for (std::size_t band = 0; band + 1 < band_begin_.size(); ++band) {
+    for (std::size_t i = band_begin_[band]; i < band_begin_[band + 1]; ++i)
+      ray_of_pixel_[pixel_[i]] = static_cast<std::uint32_t>(i - band_begin_[band]);
   }
   // Cast far enough for the colour range and for the depth range in the corners.
   cast_range_m_ = std::max(static_cast<float>(config_.color_max_range_m),
                            static_cast<float>(config_.max_depth_m) / min_z);
-  // Split on a tile boundary (64 rays) so each thread keeps whole coherent tiles.
-  const std::size_t n = directions_.size(),
+  // Split on a band boundary so each thread keeps whole coherent tiles.
+  const std::size_t bands = band_begin_.size() - 1,
                     threads = static_cast<std::size_t>(config_.render_threads);
-  const std::size_t tiles = (n + 63) / 64;
   for (std::size_t t = 0; t <= threads; ++t) {
-    chunk_begin_.push_back(std::min(n, 64 * ((tiles * t) / threads)));
+    chunk_begin_.push_back((bands * t) / threads);
   }
-  rays_.resize(threads);
-  hits_.resize(threads);
+  scratch_.resize(threads);
+  for (Scratch& sc : scratch_) {
+    for (auto* v : {&sc.dir_x, &sc.dir_y, &sc.dir_z, &sc.range_m, &sc.abs_cos})
+      v->resize(max_band_rays_);
+    sc.object.resize(max_band_rays_);
+  }
 }
 
 void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map_optical,
@@ -87,69 +101,75 @@ void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map
   const float min_depth = static_cast<float>(config_.min_depth_m);
   const float max_depth = static_cast<float>(config_.max_depth_m);
   const float color_range = static_cast<float>(config_.color_max_range_m);
+  const float cast_range = cast_range_m_;
   const float inf = std::numeric_limits<float>::infinity();
   // Round half up; c >= 0 after the clamp (std::lround costs a libm call per channel).
   auto to_byte = [](float c) {
     return static_cast<std::uint8_t>(255.f * std::clamp(c, 0.f, 1.f) + 0.5f);
   };
-  // Blocks of kBlock rays (whole tiles): generate, cast and shade while the rays
-  // and hits are still in cache. Threads write disjoint pixels.
-  constexpr std::size_t kBlock = 1024;
+  // One band (4 image rows) at a time: rotate the directions, cast the fan, shade
+  // while the band's arrays are in cache. Threads write disjoint pixels.
   // Raw pointers and local copies: stores through uint8_t* may alias anything, so
   // members and vector data pointers would otherwise be reloaded per pixel.
   std::uint8_t* const rgb_out = out.rgb.data();
   float* const depth_out = out.depth_m.data();
   std::int32_t* const object_out = out.object.data();
-  const Rgb* const colours = colours_.data();
-  const Rgb ground = ground_colour_, background = config_.background;
-  const std::uint32_t* const pixel = pixel_.data();
-  const Eigen::Vector3f* const dirs = directions_.data();
+  const Rgb* const albedos = albedo_.data();
+  const std::uint32_t* const ray_of_pixel = ray_of_pixel_.data();
+  const float* const ox = dir_x_.data();
+  const float* const oy = dir_y_.data();
+  const float* const oz = dir_z_.data();
+  const float r00 = rot(0, 0), r01 = rot(0, 1), r02 = rot(0, 2), r10 = rot(1, 0), r11 = rot(1, 1),
+              r12 = rot(1, 2), r20 = rot(2, 0), r21 = rot(2, 1), r22 = rot(2, 2);
   auto render_range = [=, &caster](std::size_t t) {
-    std::vector<Ray>& rays = rays_[t];
-    std::vector<RayHit>& hits = hits_[t];
-    for (std::size_t b = chunk_begin_[t]; b < chunk_begin_[t + 1]; b += kBlock) {
-      const std::size_t count = std::min(kBlock, chunk_begin_[t + 1] - b);
-      rays.resize(count);
-      for (std::size_t k = 0; k < count; ++k) {
-        rays[k].origin_m = origin;
-        rays[k].direction = rot * dirs[b + k];
+    Scratch& sc = scratch_[t];
+    float* const mx = sc.dir_x.data();
+    float* const my = sc.dir_y.data();
+    float* const mz = sc.dir_z.data();
+    float* const range = sc.range_m.data();
+    float* const abs_cos = sc.abs_cos.data();
+    std::int32_t* const object = sc.object.data();
+    for (std::size_t band = chunk_begin_[t]; band < chunk_begin_[t + 1]; ++band) {
+      const std::size_t b = band_begin_[band], count = band_begin_[band + 1] - b;
+      for (std::size_t k = 0; k < count; ++k) {  // rot * d, vectorisable
+        const float x = ox[b + k], y = oy[b + k], z = oz[b + k];
+        mx[k] = r00 * x + r01 * y + r02 * z;
+        my[k] = r10 * x + r11 * y + r12 * z;
+        mz[k] = r20 * x + r21 * y + r22 * z;
       }
-      caster.cast(rays, 0.f, cast_range_m_, hits, RayPattern::Tiles);
-      const Ray* const ray = rays.data();
-      const RayHit* const hit = hits.data();
-      for (std::size_t k = 0; k < count; ++k) {
-        const RayHit& h = hit[k];
-        const std::uint32_t p = pixel[b + k];
-        Rgb c = background;
-        float depth = inf;
-        std::int32_t object = RayHit::kMissIndex;
-        if (h.hit) {
-          depth = h.range_m * dirs[b + k].z();
-          if (depth > max_depth) {
-            depth = inf;
-          } else if (depth < min_depth) {
-            depth = -inf;
-          }
-          if (h.range_m <= color_range) {
-            object = h.object_index;
-            const Rgb albedo =
-                h.object_index >= 0 ? colours[static_cast<std::size_t>(h.object_index)] : ground;
-            const float shade =
-                ambient + (1.f - ambient) * std::abs(h.normal.dot(ray[k].direction));
-            c = Rgb{albedo.r * shade, albedo.g * shade, albedo.b * shade};
-          }
-        }
+      RayFan fan;
+      fan.origin_m = origin;
+      fan.dir_x = mx;
+      fan.dir_y = my;
+      fan.dir_z = mz;
+      fan.count = count;
+      FanHits hits;
+      hits.range_m = range;
+      hits.object = object;
+      hits.abs_cos = abs_cos;
+      caster.castFan(fan, 0.f, cast_range, hits, RayPattern::Tiles);
+      // Shade in row-major pixel order (the band's rows are pixels b .. b + count):
+      // contiguous stores, gathers from the band's arrays in L1; branch-free.
+      for (std::size_t p = b; p < b + count; ++p) {
+        const std::uint32_t k = ray_of_pixel[p];
+        const std::int32_t obj = object[k];
+        const float r = range[k];
+        const bool coloured = obj != RayHit::kMissIndex && r <= color_range;
+        float depth = r * oz[b + k];  // +inf on a miss
+        depth = depth > max_depth ? inf : (depth < min_depth ? -inf : depth);
+        const Rgb& albedo = albedos[coloured ? obj + 2 : 1];
+        const float shade = coloured ? ambient + (1.f - ambient) * abs_cos[k] : 1.f;
         depth_out[p] = depth;
-        object_out[p] = object;
-        std::uint8_t* px = rgb_out + 3 * static_cast<std::size_t>(p);
-        px[0] = to_byte(c.r);
-        px[1] = to_byte(c.g);
-        px[2] = to_byte(c.b);
+        object_out[p] = coloured ? obj : RayHit::kMissIndex;
+        std::uint8_t* px = rgb_out + 3 * p;
+        px[0] = to_byte(albedo.r * shade);
+        px[1] = to_byte(albedo.g * shade);
+        px[2] = to_byte(albedo.b * shade);
       }
     }
   };
-  if (rays_.size() == 1 || !caster.threadSafe()) {
-    for (std::size_t t = 0; t < rays_.size(); ++t) {
+  if (scratch_.size() == 1 || !caster.threadSafe()) {
+    for (std::size_t t = 0; t < scratch_.size(); ++t) {
       render_range(t);
     }
   } else {

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace go2_sim_bullet {
@@ -39,6 +40,10 @@ struct EmbreeRayCaster::Impl {
   EmbreeRayMode tile_mode = EmbreeRayMode::Stream;
   std::vector<int> triangle_object;
   std::vector<HitShape> shapes;  // for exact cylinder normals
+  // Per triangle (primID), for castFan: unit normal (x, y, z, 0) and whether its
+  // object is a cylinder (normal then computed exactly at the hit point).
+  std::vector<Eigen::Vector4f> triangle_normal;
+  std::vector<unsigned char> triangle_cylinder;
 
   ~Impl() {
     if (scene)
@@ -144,6 +149,81 @@ struct EmbreeRayCaster::Impl {
     }
   }
 
+  template <int N, typename RayHitN>
+  void castFanPackets(const RayFan& fan, float min_r, float max_r, const FanHits& out,
+                      void (*intersect)(const int*, RTCScene, RTCIntersectContext*,
+                                        RayHitN*)) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) RayHitN rh;
+    alignas(64) int valid[N];
+    bool ground[N];
+    const float ox = fan.origin_m.x(), oy = fan.origin_m.y(), oz = fan.origin_m.z();
+    const float inf = std::numeric_limits<float>::infinity();
+    for (int k = 0; k < N; ++k) {  // constant over the fan; Embree does not write them
+      rh.ray.org_x[k] = ox;
+      rh.ray.org_y[k] = oy;
+      rh.ray.org_z[k] = oz;
+      rh.ray.tnear[k] = min_r;
+      rh.ray.time[k] = 0.f;
+      rh.ray.mask[k] = 0xFFFFFFFFu;
+      rh.ray.id[k] = static_cast<unsigned>(k);
+      rh.ray.flags[k] = 0;
+    }
+    const float* const dx = fan.dir_x;
+    const float* const dy = fan.dir_y;
+    const float* const dz = fan.dir_z;
+    const int* const tri_object = triangle_object.data();
+    const Eigen::Vector4f* const tri_normal = triangle_normal.data();
+    const unsigned char* const tri_cyl = triangle_cylinder.data();
+    for (std::size_t start = 0; start < fan.count; start += N) {
+      const int count = static_cast<int>(std::min<std::size_t>(N, fan.count - start));
+      for (int k = 0; k < N; ++k) {
+        const std::size_t i = start + static_cast<std::size_t>(k < count ? k : 0);
+        valid[k] = k < count ? -1 : 0;
+        const float z = dz[i];
+        rh.ray.dir_x[k] = dx[i];
+        rh.ray.dir_y[k] = dy[i];
+        rh.ray.dir_z[k] = z;
+        // groundRange(), inlined on the arrays.
+        const float g = (z >= -1e-9f || oz < 0.f) ? inf : -oz / z;
+        ground[k] = g >= min_r && g <= max_r;
+        rh.ray.tfar[k] = ground[k] ? g : max_r;
+        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+      }
+      intersect(valid, scene, &ctx, &rh);
+      for (int k = 0; k < count; ++k) {
+        const std::size_t i = start + static_cast<std::size_t>(k);
+        const float t = rh.ray.tfar[k];
+        if (rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID) {
+          const unsigned prim = rh.hit.primID[k];
+          const int object = tri_object[prim];
+          const Eigen::Vector3f d(dx[i], dy[i], dz[i]);
+          float c;
+          if (tri_cyl[prim]) {
+            c = cylinderNormal(shapes[static_cast<std::size_t>(object)], fan.origin_m + t * d)
+                    .dot(d);
+          } else {
+            c = tri_normal[prim].head<3>().dot(d);
+          }
+          out.range_m[i] = t;
+          out.object[i] = object;
+          out.abs_cos[i] = std::abs(c);
+        } else if (ground[k]) {
+          out.range_m[i] = t;
+          out.object[i] = RayHit::kGroundIndex;
+          out.abs_cos[i] = std::abs(dz[i]);
+        } else {
+          out.range_m[i] = inf;
+          out.object[i] = RayHit::kMissIndex;
+          out.abs_cos[i] = 0.f;
+        }
+      }
+    }
+  }
+
   void castStream(const std::vector<Ray>& rays, float min_r, float max_r,
                   std::vector<RayHit>& hits) const {
     constexpr std::size_t kChunk = 64;
@@ -194,6 +274,22 @@ EmbreeRayCaster::EmbreeRayCaster(const World& world, const RayCasterOptions& opt
 
   const WorldMesh mesh = buildWorldMesh(world, options.cylinder_segments);
   impl_->triangle_object = mesh.triangle_object;
+  const std::size_t n_tri = mesh.triangle_object.size();
+  impl_->triangle_normal.resize(n_tri, Eigen::Vector4f::Zero());
+  impl_->triangle_cylinder.resize(n_tri, 0);
+  for (std::size_t i = 0; i < n_tri; ++i) {
+    Eigen::Vector3d v[3];
+    for (int j = 0; j < 3; ++j) {
+      const std::size_t vi = mesh.triangles[3 * i + static_cast<std::size_t>(j)];
+      v[j] = Eigen::Vector3d(mesh.vertices[3 * vi], mesh.vertices[3 * vi + 1],
+                             mesh.vertices[3 * vi + 2]);
+    }
+    const Eigen::Vector3d n = (v[1] - v[0]).cross(v[2] - v[0]);
+    if (n.norm() > 0.0)
+      impl_->triangle_normal[i].head<3>() = n.normalized().cast<float>();
+    impl_->triangle_cylinder[i] =
+        impl_->shapes[static_cast<std::size_t>(mesh.triangle_object[i])].cylinder ? 1 : 0;
+  }
 
   const std::string config =
       "threads=" + std::to_string(options.embree_threads) + ",set_affinity=0,verbose=0";
@@ -265,6 +361,23 @@ void EmbreeRayCaster::cast(const std::vector<Ray>& rays, float min_range_m, floa
       break;
     case EmbreeRayMode::Stream:
       impl_->castStream(rays, min_range_m, max_range_m, hits);
+      break;
+  }
+}
+
+void EmbreeRayCaster::castFan(const RayFan& fan, float min_range_m, float max_range_m,
+                              const FanHits& out, RayPattern pattern) const {
+  FlushToZeroScope ftz;
+  switch (pattern == RayPattern::Tiles ? impl_->tile_mode : impl_->mode) {
+    case EmbreeRayMode::Packet8:
+      impl_->castFanPackets<8, RTCRayHit8>(fan, min_range_m, max_range_m, out, &rtcIntersect8);
+      break;
+    case EmbreeRayMode::Packet16:
+      impl_->castFanPackets<16, RTCRayHit16>(fan, min_range_m, max_range_m, out, &rtcIntersect16);
+      break;
+    case EmbreeRayMode::Single:
+    case EmbreeRayMode::Stream:
+      RayCaster::castFan(fan, min_range_m, max_range_m, out, pattern);
       break;
   }
 }

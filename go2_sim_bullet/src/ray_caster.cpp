@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace go2_sim_bullet {
@@ -135,6 +136,23 @@ std::vector<HitShape> hitShapes(const World& world) {
     out[i].half_height_m = 0.5f * static_cast<float>(o.size_m.z());
   }
   return out;
+}
+
+void RayCaster::castFan(const RayFan& fan, float min_range_m, float max_range_m, const FanHits& out,
+                        RayPattern pattern) const {
+  std::vector<Ray> rays(fan.count);
+  for (std::size_t i = 0; i < fan.count; ++i) {
+    rays[i].origin_m = fan.origin_m;
+    rays[i].direction = Eigen::Vector3f(fan.dir_x[i], fan.dir_y[i], fan.dir_z[i]);
+  }
+  std::vector<RayHit> hits;
+  cast(rays, min_range_m, max_range_m, hits, pattern);
+  for (std::size_t i = 0; i < fan.count; ++i) {
+    const RayHit& h = hits[i];
+    out.range_m[i] = h.hit ? h.range_m : std::numeric_limits<float>::infinity();
+    out.object[i] = h.hit ? h.object_index : RayHit::kMissIndex;
+    out.abs_cos[i] = h.hit ? std::abs(h.normal.dot(rays[i].direction)) : 0.f;
+  }
 }
 
 std::unique_ptr<RayCaster> makeRayCaster(const World& world, const RayCasterOptions& options) {

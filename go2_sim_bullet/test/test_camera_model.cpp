@@ -1,10 +1,15 @@
 // RGB-D camera: a known world gives the expected colour and depth at chosen
 // pixels (plane facing the camera, ground, sky, a victim cylinder), both backends.
 #include <go2_sim_bullet/camera_model.h>
+#include <go2_sim_bullet/sensor_bench_world.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "sensor_test_worlds.h"
 
@@ -170,6 +175,101 @@ INSTANTIATE_TEST_SUITE_P(Backends, CameraModelTest,
                          [](const ::testing::TestParamInfo<RayBackend>& info) {
                            return info.param == RayBackend::Embree ? "embree" : "bullet";
                          });
+
+// The optimised render (16-wide packets in 4 x 4 tiles, compact fan hits, a per-triangle
+// normal table, row-major shading) against a straightforward reference: every pixel
+// cast on its own with rtcIntersect1 (Embree single mode, RayCaster::cast) and shaded
+// by the documented formulas. Same image within float rounding.
+TEST(CameraModel, OptimisedRenderMatchesPerPixelSingleRayReference) {
+  const World w = makeS2LikeWorld();
+  const auto poses = freeSensorPoses(w, 6, 0.35);
+  ASSERT_EQ(poses.size(), 6u);
+  RayCasterOptions single_opt;
+  single_opt.embree_mode = EmbreeRayMode::Single;
+  single_opt.embree_tile_mode = EmbreeRayMode::Single;
+  auto reference_caster = makeRayCaster(w, single_opt);
+  for (const EmbreeRayMode mode : {EmbreeRayMode::Packet16, EmbreeRayMode::Packet8}) {
+    RayCasterOptions opt;
+    opt.embree_tile_mode = mode;
+    auto caster = makeRayCaster(w, opt);
+    const CameraConfig cfg;
+    const CameraModel cam(cfg, w);
+    const CameraIntrinsics& k = cam.intrinsics();
+    std::size_t object_mismatch = 0, pixels = 0, hits = 0;
+    int max_rgb_diff = 0;
+    double max_depth_rel = 0.0;
+    for (Eigen::Isometry3d T : poses) {
+      T.linear() = T.linear() * CameraModel::linkToOptical();
+      CameraFrame f;
+      cam.render(*caster, T, f);
+      const Eigen::Matrix3f rot = T.rotation().cast<float>();
+      std::vector<Ray> ray(1);
+      std::vector<RayHit> hit;
+      for (int v = 0; v < cfg.height; ++v) {
+        for (int u = 0; u < cfg.width; ++u) {
+          const Eigen::Vector3f d =
+              Eigen::Vector3d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0).normalized().cast<float>();
+          ray[0].origin_m = T.translation().cast<float>();
+          ray[0].direction = rot * d;
+          const float max_range = std::max(static_cast<float>(cfg.color_max_range_m),
+                                           static_cast<float>(cfg.max_depth_m) / 0.5f);
+          reference_caster->cast(ray, 0.f, max_range, hit);
+          const RayHit& h = hit[0];
+          Rgb c = cfg.background;
+          float depth = std::numeric_limits<float>::infinity();
+          int object = RayHit::kMissIndex;
+          if (h.hit) {
+            depth = h.range_m * d.z();
+            if (depth > cfg.max_depth_m)
+              depth = std::numeric_limits<float>::infinity();
+            else if (depth < cfg.min_depth_m)
+              depth = -std::numeric_limits<float>::infinity();
+            if (h.range_m <= cfg.color_max_range_m) {
+              object = h.object_index;
+              const Rgb a = object >= 0 ? w.objects[static_cast<std::size_t>(object)].colour
+                                        : w.ground_colour;
+              const float shade =
+                  static_cast<float>(cfg.ambient) + (1.f - static_cast<float>(cfg.ambient)) *
+                                                        std::abs(h.normal.dot(ray[0].direction));
+              c = Rgb{a.r * shade, a.g * shade, a.b * shade};
+            }
+          }
+          const std::size_t p = static_cast<std::size_t>(v * cfg.width + u);
+          ++pixels;
+          if (f.object[p] != object) {
+            ++object_mismatch;
+            continue;
+          }
+          hits += object != RayHit::kMissIndex;
+          const float rgb_ref[3] = {c.r, c.g, c.b};
+          for (int ch = 0; ch < 3; ++ch) {
+            const int ref =
+                static_cast<int>(std::lround(255.f * std::clamp(rgb_ref[ch], 0.f, 1.f)));
+            max_rgb_diff =
+                std::max(max_rgb_diff, std::abs(ref - static_cast<int>(f.rgb[3 * p + ch])));
+          }
+          if (std::isfinite(depth)) {
+            ASSERT_TRUE(std::isfinite(f.depth_m[p])) << "pixel " << u << ", " << v;
+            max_depth_rel = std::max(max_depth_rel,
+                                     std::abs(static_cast<double>(f.depth_m[p]) - depth) / depth);
+          } else {
+            ASSERT_EQ(f.depth_m[p], depth) << "pixel " << u << ", " << v;
+          }
+        }
+      }
+    }
+    // Only pixels whose ray grazes a triangle edge within float rounding may see a
+    // different object; colour within one grey level, depth within 1e-5 relative.
+    EXPECT_LE(object_mismatch, pixels / 20000) << "mode " << static_cast<int>(mode);
+    EXPECT_GT(hits, pixels / 2);
+    EXPECT_LE(max_rgb_diff, 1);
+    EXPECT_LT(max_depth_rel, 1e-5);
+    std::printf(
+        "mode %d: %zu of %zu pixels with another object, max rgb diff %d, max depth "
+        "rel %.2g\n",
+        static_cast<int>(mode), object_mismatch, pixels, max_rgb_diff, max_depth_rel);
+  }
+}
 
 TEST(CameraModel, ValidationNamesTheParameter) {
   CameraConfig c;

@@ -64,16 +64,25 @@ class CameraModel {
  private:
   CameraConfig config_;
   CameraIntrinsics intrinsics_;
-  std::vector<Rgb> colours_;
-  Rgb ground_colour_;
-  // Rays in 8 x 8 tiles (coherent packets); pixel_[i] is the pixel of ray i.
-  std::vector<Eigen::Vector3f> directions_;  // optical frame, unit
+  // Albedo by object index + 2: [0] ground, [1] background (miss or beyond the
+  // colour range, drawn unshaded), [2 + i] World::objects[i].
+  std::vector<Rgb> albedo_;
+  // Rays in 4 x 4 tiles (one 16-wide coherent packet each), grouped in bands of 4
+  // image rows; ray i sees pixel_[i] along the optical-frame unit direction
+  // (dir_x_[i], dir_y_[i], dir_z_[i]).
+  std::vector<float> dir_x_, dir_y_, dir_z_;
   std::vector<std::uint32_t> pixel_;
+  std::vector<std::uint32_t> ray_of_pixel_;  // row-major pixel -> ray index within its band
+  std::vector<std::size_t> band_begin_;  // first ray (= first row-major pixel) of each band, + n
+  std::size_t max_band_rays_ = 0;
   float cast_range_m_ = 0.f;
-  // Per render thread: a contiguous run of whole tiles and its block buffers.
-  std::vector<std::size_t> chunk_begin_;  // render_threads + 1 entries
-  mutable std::vector<std::vector<Ray>> rays_;
-  mutable std::vector<std::vector<RayHit>> hits_;
+  // Per render thread: a contiguous run of whole bands and its scratch arrays.
+  std::vector<std::size_t> chunk_begin_;  // band index; render_threads + 1 entries
+  struct Scratch {
+    std::vector<float> dir_x, dir_y, dir_z, range_m, abs_cos;
+    std::vector<std::int32_t> object;
+  };
+  mutable std::vector<Scratch> scratch_;
 };
 
 }  // namespace go2_sim_bullet

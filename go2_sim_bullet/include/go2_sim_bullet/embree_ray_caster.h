@@ -19,6 +19,11 @@ class EmbreeRayCaster : public RayCaster {
 
   void cast(const std::vector<Ray>& rays, float min_range_m, float max_range_m,
             std::vector<RayHit>& hits, RayPattern pattern = RayPattern::Scan) const override;
+  // Packet8/Packet16 modes: COHERENT packets filled straight from the fan's arrays
+  // (origin and constant fields set once), |cos| from a per-triangle unit-normal
+  // table (exact radial/cap normals on cylinders). Single/Stream: via cast().
+  void castFan(const RayFan& fan, float min_range_m, float max_range_m, const FanHits& out,
+               RayPattern pattern = RayPattern::Tiles) const override;
   std::string name() const override;
   bool threadSafe() const override { return true; }  // rtcIntersect* on a committed scene
 

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -37,6 +38,25 @@ struct RayHit {
 // Scan = lidar fans in column order; Tiles = camera pixels in 8 x 8 tiles.
 enum class RayPattern { Scan, Tiles };
 
+// A fan of rays from one origin (a camera or lidar centre): unit directions in the
+// map frame as structure-of-arrays (x[i], y[i], z[i]), `count` rays.
+struct RayFan {
+  Eigen::Vector3f origin_m = Eigen::Vector3f::Zero();
+  const float* dir_x = nullptr;
+  const float* dir_y = nullptr;
+  const float* dir_z = nullptr;
+  std::size_t count = 0;
+};
+
+// Compact per-ray results of RayCaster::castFan, written into caller arrays of
+// fan.count entries: range along the ray (+inf on a miss), object index (as
+// RayHit::object_index) and |cos(incidence)| = |normal . direction| (0 on a miss).
+struct FanHits {
+  float* range_m = nullptr;
+  std::int32_t* object = nullptr;
+  float* abs_cos = nullptr;
+};
+
 class RayCaster {
  public:
   virtual ~RayCaster() = default;
@@ -46,6 +66,12 @@ class RayCaster {
   // If threadSafe(), several threads may cast into their own `hits` concurrently.
   virtual void cast(const std::vector<Ray>& rays, float min_range_m, float max_range_m,
                     std::vector<RayHit>& hits, RayPattern pattern = RayPattern::Scan) const = 0;
+
+  // The same hits as cast() for a fan (within float rounding: the |cos| may come from
+  // a precomputed unit normal), in compact form, without per-ray RayHit structs. The
+  // default converts through cast(); Embree overrides it with SIMD packets.
+  virtual void castFan(const RayFan& fan, float min_range_m, float max_range_m, const FanHits& out,
+                       RayPattern pattern = RayPattern::Tiles) const;
 
   virtual bool threadSafe() const = 0;
 
@@ -61,8 +87,8 @@ enum class EmbreeRayMode { Single, Packet8, Packet16, Stream };
 
 struct RayCasterOptions {
   RayBackend backend = RayBackend::Embree;
-  EmbreeRayMode embree_mode = EmbreeRayMode::Packet8;      // for RayPattern::Scan
-  EmbreeRayMode embree_tile_mode = EmbreeRayMode::Stream;  // for RayPattern::Tiles
+  EmbreeRayMode embree_mode = EmbreeRayMode::Packet8;        // for RayPattern::Scan
+  EmbreeRayMode embree_tile_mode = EmbreeRayMode::Packet16;  // for RayPattern::Tiles
   int cylinder_segments = 32;  // tessellation of cylinders in triangle meshes
   // Bullet: true = one static btBvhTriangleMeshShape of the same mesh as Embree
   // (exact triangle ray tests); false = one btBoxShape / btCylinderShapeZ per object
