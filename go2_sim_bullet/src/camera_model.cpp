@@ -123,9 +123,9 @@ void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map
               r12 = rot(1, 2), r20 = rot(2, 0), r21 = rot(2, 1), r22 = rot(2, 2);
   auto render_range = [=, &caster](std::size_t t) {
     Scratch& sc = scratch_[t];
-    float* const mx = sc.dir_x.data();
-    float* const my = sc.dir_y.data();
-    float* const mz = sc.dir_z.data();
+    float* __restrict const mx = sc.dir_x.data();
+    float* __restrict const my = sc.dir_y.data();
+    float* __restrict const mz = sc.dir_z.data();
     float* const range = sc.range_m.data();
     float* const abs_cos = sc.abs_cos.data();
     std::int32_t* const object = sc.object.data();

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -179,19 +180,32 @@ struct EmbreeRayCaster::Impl {
     const unsigned char* const tri_cyl = triangle_cylinder.data();
     for (std::size_t start = 0; start < fan.count; start += N) {
       const int count = static_cast<int>(std::min<std::size_t>(N, fan.count - start));
+      if (count == N) {  // full packet: branch-free loops over contiguous arrays
+        std::memcpy(rh.ray.dir_x, dx + start, sizeof(float) * N);
+        std::memcpy(rh.ray.dir_y, dy + start, sizeof(float) * N);
+        std::memcpy(rh.ray.dir_z, dz + start, sizeof(float) * N);
+        for (int k = 0; k < N; ++k) {
+          valid[k] = -1;
+          rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+          rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        }
+      } else {  // the last packet: unused lanes repeat a valid ray, masked off
+        for (int k = 0; k < N; ++k) {
+          const std::size_t i = start + static_cast<std::size_t>(k < count ? k : 0);
+          valid[k] = k < count ? -1 : 0;
+          rh.ray.dir_x[k] = dx[i];
+          rh.ray.dir_y[k] = dy[i];
+          rh.ray.dir_z[k] = dz[i];
+          rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+          rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        }
+      }
       for (int k = 0; k < N; ++k) {
-        const std::size_t i = start + static_cast<std::size_t>(k < count ? k : 0);
-        valid[k] = k < count ? -1 : 0;
-        const float z = dz[i];
-        rh.ray.dir_x[k] = dx[i];
-        rh.ray.dir_y[k] = dy[i];
-        rh.ray.dir_z[k] = z;
         // groundRange(), inlined on the arrays.
+        const float z = rh.ray.dir_z[k];
         const float g = (z >= -1e-9f || oz < 0.f) ? inf : -oz / z;
         ground[k] = g >= min_r && g <= max_r;
         rh.ray.tfar[k] = ground[k] ? g : max_r;
-        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
       }
       intersect(valid, scene, &ctx, &rh);
       for (int k = 0; k < count; ++k) {

@@ -76,7 +76,9 @@ LidarModel::LidarModel(const LidarConfig& config) : config_(config), rng_(config
   } else {
     buildHemisphere(0);
   }
-  rays_.resize(directions_.size());
+  for (auto* v : {&dir_x_, &dir_y_, &dir_z_, &range_m_, &abs_cos_})
+    v->resize(directions_.size());
+  object_.resize(directions_.size());
 }
 
 int LidarModel::ringCount() const {
@@ -117,37 +119,52 @@ void LidarModel::scan(const RayCaster& caster, const Eigen::Isometry3d& T_map_se
   ++scan_index_;
   const Eigen::Matrix3f rot = T_map_sensor.rotation().cast<float>();
   const Eigen::Vector3f origin = T_map_sensor.translation().cast<float>();
-  for (std::size_t i = 0; i < directions_.size(); ++i) {
-    rays_[i].origin_m = origin;
-    rays_[i].direction = rot * directions_[i];
+  const std::size_t n = directions_.size();
+  for (auto* v : {&dir_x_, &dir_y_, &dir_z_, &range_m_, &abs_cos_})
+    v->resize(n);  // the hemispherical pattern may change the beam count
+  object_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f d = rot * directions_[i];
+    dir_x_[i] = d.x();
+    dir_y_[i] = d.y();
+    dir_z_[i] = d.z();
   }
   const float max_range = static_cast<float>(config_.max_range_m);
   const float min_range = static_cast<float>(config_.min_range_m);
-  caster.cast(rays_, 0.f, max_range, hits_);
+  RayFan fan;
+  fan.origin_m = origin;
+  fan.dir_x = dir_x_.data();
+  fan.dir_y = dir_y_.data();
+  fan.dir_z = dir_z_.data();
+  fan.count = n;
+  FanHits hits;
+  hits.range_m = range_m_.data();
+  hits.object = object_.data();
+  hits.abs_cos = abs_cos_.data();
+  caster.castFan(fan, 0.f, max_range, hits, RayPattern::Scan);
 
   out.points.clear();
   out.points.reserve(directions_.size());
   out.hits = out.misses = out.too_close = 0;
   std::normal_distribution<float> noise(0.f, static_cast<float>(config_.range_noise_stddev_m));
   const bool noisy = config_.range_noise_stddev_m > 0.0;
-  for (std::size_t i = 0; i < directions_.size(); ++i) {
-    const RayHit& h = hits_[i];
+  for (std::size_t i = 0; i < n; ++i) {
     LidarPoint p;
     p.ring = rings_[i];
     float range;
-    if (!h.hit) {
+    if (object_[i] == RayHit::kMissIndex) {
       range = missRange();
       p.intensity = 0.f;
       ++out.misses;
-    } else if (h.range_m < min_range) {
+    } else if (range_m_[i] < min_range) {
       ++out.too_close;
       continue;
     } else {
       // Noise is drawn for every hit (not only some), so the RNG stream and
       // hence every later scan depend only on the seed and the hit pattern.
-      range = h.range_m + (noisy ? noise(rng_) : 0.f);
+      range = range_m_[i] + (noisy ? noise(rng_) : 0.f);
       range = std::clamp(range, min_range, max_range);
-      p.intensity = std::clamp(std::abs(h.normal.dot(rays_[i].direction)), 0.01f, 1.f);
+      p.intensity = std::clamp(abs_cos_[i], 0.01f, 1.f);
       ++out.hits;
     }
     p.x = directions_[i].x() * range;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace go2_sim_bullet {
@@ -320,6 +321,73 @@ TEST(RayCasterS2, BackendsAgreeWithExactReference) {
     EXPECT_LE(wrong[c], cases[c].max_wrong_fraction * total)
         << casters[c]->name() << ": " << wrong[c] << " of " << total << " beams wrong";
   }
+}
+
+// castFan (compact SoA hits; Embree: packets straight from the arrays, per-triangle
+// normal table) gives the same hits as cast() for every mode, backend and pattern,
+// including a partial last packet (5759 beams).
+TEST(RayCasterS2, CastFanMatchesCast) {
+  const World w = makeS2LikeWorld();
+  LidarModel lidar{LidarConfig()};
+  const auto poses = freeSensorPoses(w, 4, 0.45);
+  ASSERT_EQ(poses.size(), 4u);
+  std::vector<RayCasterOptions> opts;
+  for (const EmbreeRayMode m : {EmbreeRayMode::Single, EmbreeRayMode::Packet8,
+                                EmbreeRayMode::Packet16, EmbreeRayMode::Stream}) {
+    RayCasterOptions o;
+    o.embree_mode = o.embree_tile_mode = m;
+    opts.push_back(o);
+  }
+  opts.emplace_back();
+  opts.back().backend = RayBackend::Bullet;
+  const std::size_t n = lidar.beamsPerScan() - 1;
+  std::vector<Ray> rays(n);
+  std::vector<float> x(n), y(n), z(n), range(n), abs_cos(n);
+  std::vector<std::int32_t> object(n);
+  std::vector<RayHit> ref;
+  int compared = 0, hits = 0;
+  for (const RayCasterOptions& o : opts) {
+    auto caster = makeRayCaster(w, o);
+    for (const RayPattern pattern : {RayPattern::Scan, RayPattern::Tiles}) {
+      for (const auto& T : poses) {
+        for (std::size_t i = 0; i < n; ++i) {
+          rays[i].origin_m = T.translation().cast<float>();
+          rays[i].direction = T.linear().cast<float>() * lidar.directions()[i];
+          x[i] = rays[i].direction.x();
+          y[i] = rays[i].direction.y();
+          z[i] = rays[i].direction.z();
+        }
+        caster->cast(rays, 0.05f, 12.f, ref, pattern);
+        RayFan fan;
+        fan.origin_m = rays[0].origin_m;
+        fan.dir_x = x.data();
+        fan.dir_y = y.data();
+        fan.dir_z = z.data();
+        fan.count = n;
+        FanHits out;
+        out.range_m = range.data();
+        out.object = object.data();
+        out.abs_cos = abs_cos.data();
+        caster->castFan(fan, 0.05f, 12.f, out, pattern);
+        for (std::size_t i = 0; i < n; ++i) {
+          const RayHit& h = ref[i];
+          ++compared;
+          hits += h.hit;
+          ASSERT_EQ(object[i], h.hit ? h.object_index : RayHit::kMissIndex)
+              << caster->name() << " beam " << i;
+          if (h.hit) {
+            ASSERT_EQ(range[i], h.range_m) << caster->name() << " beam " << i;
+            ASSERT_NEAR(abs_cos[i], std::abs(h.normal.dot(rays[i].direction)), 1e-5f)
+                << caster->name() << " beam " << i;
+          } else {
+            ASSERT_EQ(range[i], std::numeric_limits<float>::infinity());
+            ASSERT_EQ(abs_cos[i], 0.f);
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(hits, compared / 2);
 }
 
 TEST(RayCasterValidation, BadGeometryNamesTheObject) {
