@@ -7,7 +7,7 @@
 // Writes $GO2_BENCH_DIR/sim_physics.json (default build/bench). Usage:
 //   bench_sim_physics [--fall-minutes M] [--fall-seeds N] [--rtf-only] [--rtf-sim-s S]
 //   M: simulated minutes per fall test and seed (default 30); N: command seeds per fall
-//   test (default 1); --rtf-only: speed only; S: simulated seconds per speed run (40).
+//   test (default 3); --rtf-only: speed only; S: simulated seconds per speed run (40).
 #include "go2_sim_bullet/scenario_loader.h"
 #include "go2_sim_bullet/simulator.h"
 
@@ -118,7 +118,7 @@ Timing rtfOnS2(const RobotModel& model, const Scenario& s2, bool rigid, double s
 
 int main(int argc, char** argv) {
   double fall_minutes = 30.0, rtf_sim_s = 40.0;
-  int fall_seeds = 1;
+  int fall_seeds = 3;
   bool rtf_only = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--fall-minutes") == 0 && i + 1 < argc) {

@@ -244,7 +244,9 @@ void TrotController::update(const RobotStateView& s, double dt) {
       const Eigen::Vector3d old = p;
       Eigen::Vector3d np = liftoff_h_[leg] + (td - liftoff_h_[leg]) * a;
       const double z_td = -height_m_ - mean_ground;  // aim at the floor, stop on what is hit
-      np.z() = liftoff_h_[leg].z() + (z_td - liftoff_h_[leg].z()) * a + P.swing_height_m * lift;
+      // Higher steps on rough ground (blocks up to 5 cm under a 2.2 cm foot).
+      const double swing_h = onRoughGround() ? P.swing_height_rough_m : P.swing_height_m;
+      np.z() = liftoff_h_[leg].z() + (z_td - liftoff_h_[leg].z()) * a + swing_h * lift;
       const Eigen::Vector3d v_traj = (td - liftoff_h_[leg]) * da;
       p = np;
       vel_h[leg] = Eigen::Vector3d(v_traj.x(), v_traj.y(), (np.z() - old.z()) / dt);

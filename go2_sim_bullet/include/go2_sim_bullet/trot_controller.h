@@ -24,12 +24,13 @@ struct TrotParams {
   double period_s = 0.40;        // full trot cycle
   double duty = 0.5;             // stance fraction of the cycle
   double swing_height_m = 0.08;
-  double swing_lift_fraction = 0.4;  // share of the swing spent rising (and descending)
-  double swing_xy_start = 0.1;       // the foot starts moving forward after this share
-  double raibert_gain_s = 0.17;      // touchdown shift per m/s of velocity error (~sqrt(h/g))
-  double max_foot_offset_m = 0.15;   // clamp of the touchdown shift from the neutral point
-  double foot_x_offset_m = 0.0;      // neutral feet relative to the hips, forward
-  double kp_stance = 80.0, kd_stance = 2.0;  // N m/rad, N m s/rad
+  double swing_height_rough_m = 0.10;  // on rough ground (see rough_height_m)
+  double swing_lift_fraction = 0.4;    // share of the swing spent rising (and descending)
+  double swing_xy_start = 0.1;         // the foot starts moving forward after this share
+  double raibert_gain_s = 0.17;        // touchdown shift per m/s of velocity error (~sqrt(h/g))
+  double max_foot_offset_m = 0.15;     // clamp of the touchdown shift from the neutral point
+  double foot_x_offset_m = 0.0;        // neutral feet relative to the hips, forward
+  double kp_stance = 80.0, kd_stance = 6.0;  // N m/rad, N m s/rad
   double kp_swing = 60.0, kd_swing = 1.5;
   double max_vx_mps = 0.8, max_vy_mps = 0.4, max_wz_radps = 1.5;
   double max_lin_accel_mps2 = 1.5, max_yaw_accel_radps2 = 4.0;
