@@ -81,7 +81,7 @@ CameraModel::CameraModel(const CameraConfig& config, const World& world) : confi
   }
   scratch_.resize(threads);
   for (Scratch& sc : scratch_) {
-    for (auto* v : {&sc.dir_x, &sc.dir_y, &sc.dir_z, &sc.range_m, &sc.abs_cos})
+    for (auto* v : {&sc.range_m, &sc.abs_cos})
       v->resize(max_band_rays_);
     sc.object.resize(max_band_rays_);
   }
@@ -105,7 +105,7 @@ void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map
   const float inf = std::numeric_limits<float>::infinity();
   // Round half up; c >= 0 after the clamp (std::lround costs a libm call per channel).
   auto to_byte = [](float c) {
-    return static_cast<std::uint8_t>(255.f * std::clamp(c, 0.f, 1.f) + 0.5f);
+    return static_cast<std::uint8_t>(255.f * std::min(std::max(c, 0.f), 1.f) + 0.5f);
   };
   // One band (4 image rows) at a time: rotate the directions, cast the fan, shade
   // while the band's arrays are in cache. Threads write disjoint pixels.
@@ -119,29 +119,19 @@ void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map
   const float* const ox = dir_x_.data();
   const float* const oy = dir_y_.data();
   const float* const oz = dir_z_.data();
-  const float r00 = rot(0, 0), r01 = rot(0, 1), r02 = rot(0, 2), r10 = rot(1, 0), r11 = rot(1, 1),
-              r12 = rot(1, 2), r20 = rot(2, 0), r21 = rot(2, 1), r22 = rot(2, 2);
   auto render_range = [=, &caster](std::size_t t) {
     Scratch& sc = scratch_[t];
-    float* __restrict const mx = sc.dir_x.data();
-    float* __restrict const my = sc.dir_y.data();
-    float* __restrict const mz = sc.dir_z.data();
     float* const range = sc.range_m.data();
     float* const abs_cos = sc.abs_cos.data();
     std::int32_t* const object = sc.object.data();
     for (std::size_t band = chunk_begin_[t]; band < chunk_begin_[t + 1]; ++band) {
       const std::size_t b = band_begin_[band], count = band_begin_[band + 1] - b;
-      for (std::size_t k = 0; k < count; ++k) {  // rot * d, vectorisable
-        const float x = ox[b + k], y = oy[b + k], z = oz[b + k];
-        mx[k] = r00 * x + r01 * y + r02 * z;
-        my[k] = r10 * x + r11 * y + r12 * z;
-        mz[k] = r20 * x + r21 * y + r22 * z;
-      }
       RayFan fan;
       fan.origin_m = origin;
-      fan.dir_x = mx;
-      fan.dir_y = my;
-      fan.dir_z = mz;
+      fan.rotation = rot;
+      fan.dir_x = ox + b;
+      fan.dir_y = oy + b;
+      fan.dir_z = oz + b;
       fan.count = count;
       FanHits hits;
       hits.range_m = range;

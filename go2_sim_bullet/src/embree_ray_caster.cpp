@@ -172,6 +172,9 @@ struct EmbreeRayCaster::Impl {
       rh.ray.id[k] = static_cast<unsigned>(k);
       rh.ray.flags[k] = 0;
     }
+    const Eigen::Matrix3f& rot = fan.rotation;
+    const float r00 = rot(0, 0), r01 = rot(0, 1), r02 = rot(0, 2), r10 = rot(1, 0), r11 = rot(1, 1),
+                r12 = rot(1, 2), r20 = rot(2, 0), r21 = rot(2, 1), r22 = rot(2, 2);
     const float* const dx = fan.dir_x;
     const float* const dy = fan.dir_y;
     const float* const dz = fan.dir_z;
@@ -180,25 +183,34 @@ struct EmbreeRayCaster::Impl {
     const unsigned char* const tri_cyl = triangle_cylinder.data();
     for (std::size_t start = 0; start < fan.count; start += N) {
       const int count = static_cast<int>(std::min<std::size_t>(N, fan.count - start));
-      if (count == N) {  // full packet: branch-free loops over contiguous arrays
-        std::memcpy(rh.ray.dir_x, dx + start, sizeof(float) * N);
-        std::memcpy(rh.ray.dir_y, dy + start, sizeof(float) * N);
-        std::memcpy(rh.ray.dir_z, dz + start, sizeof(float) * N);
+      // Rotate into the packet (the same formula as RayFan::direction); unused
+      // lanes of the last packet repeat ray 0 of the packet and are masked off.
+      if (count == N) {
+        const float* __restrict const x = dx + start;
+        const float* __restrict const y = dy + start;
+        const float* __restrict const z = dz + start;
+        float* __restrict const px = rh.ray.dir_x;
+        float* __restrict const py = rh.ray.dir_y;
+        float* __restrict const pz = rh.ray.dir_z;
         for (int k = 0; k < N; ++k) {
+          px[k] = r00 * x[k] + r01 * y[k] + r02 * z[k];
+          py[k] = r10 * x[k] + r11 * y[k] + r12 * z[k];
+          pz[k] = r20 * x[k] + r21 * y[k] + r22 * z[k];
           valid[k] = -1;
-          rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-          rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
         }
-      } else {  // the last packet: unused lanes repeat a valid ray, masked off
+      } else {
         for (int k = 0; k < N; ++k) {
-          const std::size_t i = start + static_cast<std::size_t>(k < count ? k : 0);
+          const Eigen::Vector3f d =
+              fan.direction(start + static_cast<std::size_t>(k < count ? k : 0));
+          rh.ray.dir_x[k] = d.x();
+          rh.ray.dir_y[k] = d.y();
+          rh.ray.dir_z[k] = d.z();
           valid[k] = k < count ? -1 : 0;
-          rh.ray.dir_x[k] = dx[i];
-          rh.ray.dir_y[k] = dy[i];
-          rh.ray.dir_z[k] = dz[i];
-          rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-          rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
         }
+      }
+      for (int k = 0; k < N; ++k) {
+        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
       }
       for (int k = 0; k < N; ++k) {
         // groundRange(), inlined on the arrays.
@@ -214,7 +226,7 @@ struct EmbreeRayCaster::Impl {
         if (rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID) {
           const unsigned prim = rh.hit.primID[k];
           const int object = tri_object[prim];
-          const Eigen::Vector3f d(dx[i], dy[i], dz[i]);
+          const Eigen::Vector3f d(rh.ray.dir_x[k], rh.ray.dir_y[k], rh.ray.dir_z[k]);
           float c;
           if (tri_cyl[prim]) {
             c = cylinderNormal(shapes[static_cast<std::size_t>(object)], fan.origin_m + t * d)
@@ -228,7 +240,7 @@ struct EmbreeRayCaster::Impl {
         } else if (ground[k]) {
           out.range_m[i] = t;
           out.object[i] = RayHit::kGroundIndex;
-          out.abs_cos[i] = std::abs(dz[i]);
+          out.abs_cos[i] = std::abs(rh.ray.dir_z[k]);
         } else {
           out.range_m[i] = inf;
           out.object[i] = RayHit::kMissIndex;

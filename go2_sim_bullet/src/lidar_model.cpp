@@ -123,16 +123,16 @@ void LidarModel::scan(const RayCaster& caster, const Eigen::Isometry3d& T_map_se
   for (auto* v : {&dir_x_, &dir_y_, &dir_z_, &range_m_, &abs_cos_})
     v->resize(n);  // the hemispherical pattern may change the beam count
   object_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3f d = rot * directions_[i];
-    dir_x_[i] = d.x();
-    dir_y_[i] = d.y();
-    dir_z_[i] = d.z();
+  for (std::size_t i = 0; i < n; ++i) {  // sensor frame; castFan rotates
+    dir_x_[i] = directions_[i].x();
+    dir_y_[i] = directions_[i].y();
+    dir_z_[i] = directions_[i].z();
   }
   const float max_range = static_cast<float>(config_.max_range_m);
   const float min_range = static_cast<float>(config_.min_range_m);
   RayFan fan;
   fan.origin_m = origin;
+  fan.rotation = rot;
   fan.dir_x = dir_x_.data();
   fan.dir_y = dir_y_.data();
   fan.dir_z = dir_z_.data();

@@ -143,7 +143,7 @@ void RayCaster::castFan(const RayFan& fan, float min_range_m, float max_range_m,
   std::vector<Ray> rays(fan.count);
   for (std::size_t i = 0; i < fan.count; ++i) {
     rays[i].origin_m = fan.origin_m;
-    rays[i].direction = Eigen::Vector3f(fan.dir_x[i], fan.dir_y[i], fan.dir_z[i]);
+    rays[i].direction = fan.direction(i);
   }
   std::vector<RayHit> hits;
   cast(rays, min_range_m, max_range_m, hits, pattern);

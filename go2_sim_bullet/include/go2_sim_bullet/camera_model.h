@@ -79,7 +79,7 @@ class CameraModel {
   // Per render thread: a contiguous run of whole bands and its scratch arrays.
   std::vector<std::size_t> chunk_begin_;  // band index; render_threads + 1 entries
   struct Scratch {
-    std::vector<float> dir_x, dir_y, dir_z, range_m, abs_cos;
+    std::vector<float> range_m, abs_cos;
     std::vector<std::int32_t> object;
   };
   mutable std::vector<Scratch> scratch_;

@@ -91,7 +91,7 @@ class LidarModel {
   LidarConfig config_;
   std::vector<Eigen::Vector3f> directions_;
   std::vector<std::uint16_t> rings_;
-  // Scratch of one scan (castFan): map-frame directions and compact hits.
+  // Scratch of one scan (castFan): sensor-frame directions (SoA) and compact hits.
   std::vector<float> dir_x_, dir_y_, dir_z_, range_m_, abs_cos_;
   std::vector<std::int32_t> object_;
   std::mt19937 rng_;

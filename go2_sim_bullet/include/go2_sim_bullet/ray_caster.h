@@ -38,14 +38,25 @@ struct RayHit {
 // Scan = lidar fans in column order; Tiles = camera pixels in 8 x 8 tiles.
 enum class RayPattern { Scan, Tiles };
 
-// A fan of rays from one origin (a camera or lidar centre): unit directions in the
-// map frame as structure-of-arrays (x[i], y[i], z[i]), `count` rays.
+// A fan of rays from one origin (a camera or lidar centre): ray i has the unit
+// direction rotation * (dir_x[i], dir_y[i], dir_z[i]) in the map frame (the arrays
+// are in the sensor frame, structure-of-arrays), `count` rays. direction(i) is the
+// one formula every backend uses, so they all see bit-identical rays.
 struct RayFan {
   Eigen::Vector3f origin_m = Eigen::Vector3f::Zero();
+  Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();  // sensor -> map
   const float* dir_x = nullptr;
   const float* dir_y = nullptr;
   const float* dir_z = nullptr;
   std::size_t count = 0;
+
+  Eigen::Vector3f direction(std::size_t i) const {
+    const Eigen::Matrix3f& r = rotation;
+    const float x = dir_x[i], y = dir_y[i], z = dir_z[i];
+    return Eigen::Vector3f(r(0, 0) * x + r(0, 1) * y + r(0, 2) * z,
+                           r(1, 0) * x + r(1, 1) * y + r(1, 2) * z,
+                           r(2, 0) * x + r(2, 1) * y + r(2, 2) * z);
+  }
 };
 
 // Compact per-ray results of RayCaster::castFan, written into caller arrays of
