@@ -343,6 +343,16 @@ void benchCameraQuick(const World& world, int repeats, bool modes,
   const CameraModel camera(CameraConfig(), world);
   out["camera_ms_per_frame"] =
       1e3 * bestOf(repeats, [&] { render_all(camera, *caster); }) / poses.size();
+  for (int i = 0; i < repeats; ++i) {  // robust vs not, interleaved (load changes)
+    for (const bool robust : {true, false}) {
+      RayCasterOptions opt;
+      opt.embree_robust = robust;
+      EmbreeRayCaster embree(world, opt);
+      double& best = out[robust ? "camera_ms_per_frame_robust" : "camera_ms_per_frame_not_robust"];
+      const double t = 1e3 * bestOf(1, [&] { render_all(camera, embree); }) / poses.size();
+      best = i == 0 ? t : std::min(best, t);
+    }
+  }
   for (const auto& [mode, label] : kModes) {
     if (!modes)
       break;

@@ -187,6 +187,7 @@ TEST(CameraModel, OptimisedRenderMatchesPerPixelSingleRayReference) {
   RayCasterOptions single_opt;
   single_opt.embree_mode = EmbreeRayMode::Single;
   single_opt.embree_tile_mode = EmbreeRayMode::Single;
+  single_opt.embree_robust = true;
   auto reference_caster = makeRayCaster(w, single_opt);
   for (const EmbreeRayMode mode : {EmbreeRayMode::Packet16, EmbreeRayMode::Packet8}) {
     RayCasterOptions opt;

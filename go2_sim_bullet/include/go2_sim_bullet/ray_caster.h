@@ -106,6 +106,8 @@ struct RayCasterOptions {
   // (the physics' shapes; GJK ray cast, misses about 0.4% of beams on S2).
   bool bullet_triangle_mesh = true;
   int embree_threads = 1;  // threads Embree may use for BVH builds
+  // RTC_SCENE_FLAG_ROBUST (watertight traversal, no fast approximations at edges).
+  bool embree_robust = false;
 };
 
 // Parses "embree" / "bullet" (throws std::invalid_argument naming `param`).
