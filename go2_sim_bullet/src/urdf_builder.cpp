@@ -230,6 +230,7 @@ std::unique_ptr<MultibodyRobot> buildMultiBody(const RobotModel& model,
     col->setCollisionShape(shape);
     col->setFriction(b.has_foot ? options.foot_friction : options.link_friction);
     col->setRestitution(0.0);
+    col->setContactProcessingThreshold(0.001);
     if (b.has_foot && options.foot_friction_anchors) {
       col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     }
