@@ -159,9 +159,10 @@ struct EmbreeRayCaster::Impl {
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) RayHitN rh;
     alignas(64) int valid[N];
-    bool ground[N];
+    alignas(64) int ground[N];  // -1: the ground plane is within range
     const float ox = fan.origin_m.x(), oy = fan.origin_m.y(), oz = fan.origin_m.z();
     const float inf = std::numeric_limits<float>::infinity();
+    const bool origin_below = oz < 0.f;
     for (int k = 0; k < N; ++k) {  // constant over the fan; Embree does not write them
       rh.ray.org_x[k] = ox;
       rh.ray.org_y[k] = oy;
@@ -213,11 +214,13 @@ struct EmbreeRayCaster::Impl {
         rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
       }
       for (int k = 0; k < N; ++k) {
-        // groundRange(), inlined on the arrays.
+        // groundRange(), inlined and branch-free (vectorises): the divisor is
+        // clamped only where the ray does not go down and the result is unused.
         const float z = rh.ray.dir_z[k];
-        const float g = (z >= -1e-9f || oz < 0.f) ? inf : -oz / z;
-        ground[k] = g >= min_r && g <= max_r;
-        rh.ray.tfar[k] = ground[k] ? g : max_r;
+        const float g = z < -1e-9f && !origin_below ? -oz / std::min(z, -1e-9f) : inf;
+        const bool on_ground = g >= min_r && g <= max_r;
+        ground[k] = on_ground ? -1 : 0;
+        rh.ray.tfar[k] = on_ground ? g : max_r;
       }
       intersect(valid, scene, &ctx, &rh);
       for (int k = 0; k < count; ++k) {
