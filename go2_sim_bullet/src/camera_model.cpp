@@ -3,8 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <thread>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace go2_sim_bullet {
 
@@ -38,10 +42,11 @@ CameraModel::CameraModel(const CameraConfig& config, const World& world) : confi
   intrinsics_.fy = intrinsics_.fx;
   intrinsics_.cx = 0.5 * (config_.width - 1);
   intrinsics_.cy = 0.5 * (config_.height - 1);
-  albedo_.push_back(world.ground_colour);
-  albedo_.push_back(config_.background);
+  auto add_albedo = [this](const Rgb& c) { albedo_.insert(albedo_.end(), {c.r, c.g, c.b, 0.f}); };
+  add_albedo(world.ground_colour);
+  add_albedo(config_.background);
   for (const WorldObject& o : world.objects)
-    albedo_.push_back(o.colour);
+    add_albedo(o.colour);
 
   constexpr int kTile = 4;  // 4 x 4 = one 16-wide packet
   float min_z = 1.f;
@@ -114,7 +119,7 @@ void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map
   std::uint8_t* const rgb_out = out.rgb.data();
   float* const depth_out = out.depth_m.data();
   std::int32_t* const object_out = out.object.data();
-  const Rgb* const albedos = albedo_.data();
+  const float* const albedos = albedo_.data();
   const std::uint32_t* const ray_of_pixel = ray_of_pixel_.data();
   const float* const ox = dir_x_.data();
   const float* const oy = dir_y_.data();
@@ -147,14 +152,26 @@ void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map
         const bool coloured = obj != RayHit::kMissIndex && r <= color_range;
         float depth = r * oz[b + k];  // +inf on a miss
         depth = depth > max_depth ? inf : (depth < min_depth ? -inf : depth);
-        const Rgb& albedo = albedos[coloured ? obj + 2 : 1];
+        const float* const albedo = albedos + 4 * (coloured ? obj + 2 : 1);
         const float shade = coloured ? ambient + (1.f - ambient) * abs_cos[k] : 1.f;
         depth_out[p] = depth;
         object_out[p] = coloured ? obj : RayHit::kMissIndex;
         std::uint8_t* px = rgb_out + 3 * p;
-        px[0] = to_byte(albedo.r * shade);
-        px[1] = to_byte(albedo.g * shade);
-        px[2] = to_byte(albedo.b * shade);
+#ifdef __SSE2__
+        if (p + 1 < n) {  // 4 lanes, 4 bytes stored (the 4th is the next pixel's, rewritten)
+          const __m128 c = _mm_mul_ps(_mm_loadu_ps(albedo), _mm_set1_ps(shade));
+          const __m128 clamped = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.f));
+          const __m128i v = _mm_cvttps_epi32(
+              _mm_add_ps(_mm_mul_ps(clamped, _mm_set1_ps(255.f)), _mm_set1_ps(0.5f)));
+          const __m128i bytes = _mm_packus_epi16(_mm_packs_epi32(v, v), _mm_setzero_si128());
+          const int word = _mm_cvtsi128_si32(bytes);
+          std::memcpy(px, &word, 4);
+          continue;
+        }
+#endif
+        px[0] = to_byte(albedo[0] * shade);
+        px[1] = to_byte(albedo[1] * shade);
+        px[2] = to_byte(albedo[2] * shade);
       }
     }
   };

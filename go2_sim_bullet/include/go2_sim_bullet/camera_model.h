@@ -65,8 +65,9 @@ class CameraModel {
   CameraConfig config_;
   CameraIntrinsics intrinsics_;
   // Albedo by object index + 2: [0] ground, [1] background (miss or beyond the
-  // colour range, drawn unshaded), [2 + i] World::objects[i].
-  std::vector<Rgb> albedo_;
+  // colour range, drawn unshaded), [2 + i] World::objects[i]; r, g, b, 0 (4 floats
+  // per entry for 4-lane shading).
+  std::vector<float> albedo_;
   // Rays in 4 x 4 tiles (one 16-wide coherent packet each), grouped in bands of 4
   // image rows; ray i sees pixel_[i] along the optical-frame unit direction
   // (dir_x_[i], dir_y_[i], dir_z_[i]).
