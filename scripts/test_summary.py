@@ -20,6 +20,10 @@ def main():
             problems.append(f"{name}: unreadable result ({exc})")
             failed += 1
             continue
+        # rostest-*.xml only says whether the launched test produced results; its
+        # test cases are counted from their own rosunit-*.xml, so count the
+        # wrapper only when it failed.
+        wrapper = os.path.basename(path).startswith("rostest-")
         suites = [root] if root.tag == "testsuite" else root.findall("testsuite")
         if root.tag == "testsuites" and not suites:
             suites = [root]
@@ -28,6 +32,8 @@ def main():
                 if case.find("failure") is not None or case.find("error") is not None:
                     failed += 1
                     problems.append(f"{name}: {case.get('classname', '')}.{case.get('name', '')} FAILED")
+                elif wrapper:
+                    continue
                 elif case.find("skipped") is not None:
                     skipped += 1
                 else:
