@@ -14,6 +14,7 @@
 #include <go2_sim_bullet/sensor_sim_inputs.h>
 #include <go2_sim_bullet/sensor_suite.h>
 #include <go2_sim_bullet/simulator.h>
+#include <sched.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -125,6 +126,15 @@ void benchWorld(const World& world, const std::string& prefix, bool full,
     if (mode != default_opt.embree_mode)
       continue;
     key("lidar_mrays_per_s_embree") = mrays;
+    const double wall_s = bestOf(
+        5,
+        [&] {
+          std::vector<RayHit> h;
+          for (const auto& scan : scans)
+            embree.cast(scan, 0.f, 12.f, h);
+        },
+        true);
+    key("lidar_mrays_per_s_embree_wall") = rays_total / wall_s / 1e6;
     key("embree_build_ms") = build_ms;
     key("embree_triangles") = static_cast<double>(embree.triangleCount());
     // Agreement with the Bullet mesh on the same beams (same triangles).
@@ -167,6 +177,11 @@ void benchWorld(const World& world, const std::string& prefix, bool full,
   const CameraModel camera(cam_cfg, world);
   const double t_cam = bestOf(3, [&] { render_all(camera, *caster, poses.size()); });
   key("camera_ms_per_frame") = 1e3 * t_cam / poses.size();
+  key("camera_ms_per_frame_wall") =
+      1e3 *
+      bestOf(
+          3, [&] { render_all(camera, *caster, poses.size()); }, true) /
+      poses.size();
   key("camera_mrays_per_s") =
       static_cast<double>(poses.size()) * cam_cfg.width * cam_cfg.height / t_cam / 1e6;
   if (!full)
@@ -316,6 +331,21 @@ void benchFull(const World& world, std::map<std::string, double>& out) {
   out["rtf_full_scans_per_sim_s"] = static_cast<double>(def.scans) / def.sim_s;
   out["rtf_full_frames_per_sim_s"] = static_cast<double>(def.frames) / def.sim_s;
   out["rtf_full_imu_per_sim_s"] = static_cast<double>(def.imus) / def.sim_s;
+  out["rtf_full_wall"] = def.sim_s / def.wall_s;
+  // The default configuration pinned to ONE cpu (the camera worker inherits the
+  // mask): its wall clock is the real one-core speed, including the other
+  // processes of this shared machine; process CPU as above.
+  cpu_set_t saved, one;
+  if (sched_getaffinity(0, sizeof(saved), &saved) == 0) {
+    CPU_ZERO(&one);
+    CPU_SET(sched_getcpu(), &one);
+    if (sched_setaffinity(0, sizeof(one), &one) == 0) {
+      const FullTiming pinned = best(&def_cfg);
+      out["rtf_full_pinned_one_core_wall"] = pinned.sim_s / pinned.wall_s;
+      out["rtf_full_pinned_one_core_process_cpu"] = pinned.sim_s / pinned.process_cpu_s;
+      sched_setaffinity(0, sizeof(saved), &saved);
+    }
+  }
 }
 
 // Quick camera/lidar timing only (--camera-only): the default camera and every tile
