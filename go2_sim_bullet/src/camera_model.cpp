@@ -158,7 +158,9 @@ void CameraModel::render(const RayCaster& caster, const Eigen::Isometry3d& T_map
         object_out[p] = coloured ? obj : RayHit::kMissIndex;
         std::uint8_t* px = rgb_out + 3 * p;
 #ifdef __SSE2__
-        if (p + 1 < n) {  // 4 lanes, 4 bytes stored (the 4th is the next pixel's, rewritten)
+        // 4 lanes, 4 bytes stored: the 4th is the next pixel of the same band (rewritten
+        // next, by this thread); the band's last pixel (another thread's next) is scalar.
+        if (p + 1 < b + count) {
           const __m128 c = _mm_mul_ps(_mm_loadu_ps(albedo), _mm_set1_ps(shade));
           const __m128 clamped = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.f));
           const __m128i v = _mm_cvttps_epi32(
