@@ -324,7 +324,7 @@ void benchFull(const World& world, std::map<std::string, double>& out) {
   const FullTiming nocam = best(&nocam_cfg);
   out["rtf_full_no_camera"] = nocam.sim_s / nocam.thread_cpu_s;
   const SensorSuiteConfig def_cfg;  // the shipped defaults
-  const FullTiming def = def_cfg.camera_async ? async : sync;
+  const FullTiming def = def_cfg.camera_async ? async : best(&def_cfg);
   out["rtf_full"] = def.sim_s / def.thread_cpu_s;
   out["rtf_full_one_core"] = def.sim_s / def.process_cpu_s;
   out["rtf_full_falls"] = static_cast<double>(def.falls);

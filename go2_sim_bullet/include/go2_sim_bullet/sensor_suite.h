@@ -32,10 +32,11 @@ struct SensorSuiteConfig {
   // (and a thread-safe ray caster) the frame renders on a second thread meanwhile,
   // overlapping the physics; the result and the step it is delivered at are the
   // same either way (deterministic).
-  // Default: async with 0.08 s latency, so the render overlaps ~80 physics steps and the
-  // simulation thread does not wait (measured in docs/sim_sensors.md, rtf_full).
+  // Default: synchronous, 0.08 s latency. Async moves the render to a second core
+  // but costs 33-49 % more CPU in total (docs/sim_sensors.md); the study runs one
+  // mission per core, so total CPU per simulated second is what counts.
   double camera_latency_s = 0.08;
-  bool camera_async = true;
+  bool camera_async = false;
 };
 
 // What the simulator knows at a step (all in map unless said).
