@@ -14,6 +14,18 @@ namespace {
 constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
+// Calls f(ni) for the index ni of every in-bounds 8-neighbour of cell index c.
+template <typename Grid, typename F>
+void forEachNeighbour8(const Grid& map, int w, int c, F&& f) {
+  for (int k = 0; k < 8; ++k) {
+    const int nx = c % w + kDx[k];
+    const int ny = c / w + kDy[k];
+    if (map.inBounds(nx, ny)) {
+      f(ny * w + nx);
+    }
+  }
+}
+
 void requireNonNegative(const char* name, double v) {
   if (!std::isfinite(v) || v < 0.0) {
     throw std::invalid_argument(std::string(name) + " must be finite and >= 0, got " +
@@ -246,18 +258,12 @@ std::vector<FrontierCluster> FrontierExtractor::extractIncremental(const Occupan
       const int c = queue.front();
       queue.pop_front();
       comp.cells.push_back(c);
-      for (int k = 0; k < 8; ++k) {
-        const int nx = c % w + kDx[k];
-        const int ny = c / w + kDy[k];
-        if (!map.inBounds(nx, ny)) {
-          continue;
-        }
-        const int ni = ny * w + nx;
+      forEachNeighbour8(map, w, c, [&](int ni) {
         if (flags_[ni] && comp_of_[ni] < 0) {
           comp_of_[ni] = id;
           queue.push_back(ni);
         }
-      }
+      });
     }
     std::sort(comp.cells.begin(), comp.cells.end());
     if (comp.cells.size() * map.resolution_m() + 1e-9 >= params_.min_frontier_size_m) {
@@ -303,19 +309,13 @@ void FrontierExtractor::splitCluster(const OccupancyGrid& map, const std::vector
       if (geo_[c] > geo_[farthest]) {
         farthest = c;
       }
-      for (int k = 0; k < 8; ++k) {
-        const int nx = c % w + kDx[k];
-        const int ny = c / w + kDy[k];
-        if (!map.inBounds(nx, ny)) {
-          continue;
-        }
-        const int ni = ny * w + nx;
+      forEachNeighbour8(map, w, c, [&](int ni) {
         if (band_[ni] == member && search_[ni] != visited) {
           search_[ni] = visited;
           geo_[ni] = geo_[c] + 1;
           queue.push_back(ni);
         }
-      }
+      });
     }
     return farthest;
   };
@@ -348,18 +348,12 @@ void FrontierExtractor::splitCluster(const OccupancyGrid& map, const std::vector
       const int c = queue.front();
       queue.pop_front();
       piece.push_back(c);
-      for (int k = 0; k < 8; ++k) {
-        const int nx = c % w + kDx[k];
-        const int ny = c / w + kDy[k];
-        if (!map.inBounds(nx, ny)) {
-          continue;
-        }
-        const int ni = ny * w + nx;
+      forEachNeighbour8(map, w, c, [&](int ni) {
         if (band_[ni] == b && search_[ni] != done) {
           search_[ni] = done;
           queue.push_back(ni);
         }
-      }
+      });
     }
     std::sort(piece.begin(), piece.end());
     emit(std::move(piece));
@@ -402,19 +396,13 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
       if (geo_[c] >= max_steps) {
         continue;
       }
-      for (int k = 0; k < 8; ++k) {
-        const int nx = c % w + kDx[k];
-        const int ny = c / w + kDy[k];
-        if (!map.inBounds(nx, ny)) {
-          continue;
-        }
-        const int ni = ny * w + nx;
+      forEachNeighbour8(map, w, c, [&](int ni) {
         if (search_[ni] != visited && isFree(map, ni)) {
           search_[ni] = visited;
           geo_[ni] = geo_[c] + 1;
           queue.push_back(ni);
         }
-      }
+      });
     }
     if (best < 0) {
       ++removed;
