@@ -253,26 +253,56 @@ void FastScanInserter::sortAndMergeCodes() {
   codes_.resize(out);
 }
 
+inline bool FastScanInserter::updateLeaf(octomap::OcTreeNode* node, bool node_is_new,
+                                         uint64_t code) {
+  const bool occ = code & 1;
+  const float update = occ ? hit_log_ : miss_log_;
+  VoxelClass before = VoxelClass::kUnknown;
+  float v = 0.0f;  // a new node starts at log-odds 0
+  if (!node_is_new) {
+    v = node->getLogOdds();
+    if (isNoOp(v, update, clamp_min_, clamp_max_))
+      return false;
+    before = v >= occ_thres_ ? VoxelClass::kOccupied : VoxelClass::kFree;
+  }
+  // OccupancyOcTreeBase::updateNodeLogOdds inlined: add, then clamp.
+  v += update;
+  if (v < clamp_min_)
+    v = clamp_min_;
+  else if (v > clamp_max_)
+    v = clamp_max_;
+  node->setLogOdds(v);
+  const VoxelClass after = v >= occ_thres_ ? VoxelClass::kOccupied : VoxelClass::kFree;
+  if (changes_ && before != after)
+    changes_->push_back(VoxelChange{mortonDecode(code >> 1), before, after});
+  return true;
+}
+
+bool FastScanInserter::applyLeaves(octomap::OcTree& tree, octomap::OcTreeNode* node, size_t begin,
+                                   size_t end) {
+  // The parent of voxels: each code is one child (unique, sorted), no
+  // partitioning or recursion needed.
+  for (size_t i = begin; i < end; ++i) {
+    const unsigned pos = unsigned(codes_[i] >> 1) & 7;
+    if (tree.nodeChildExists(node, pos))
+      __builtin_prefetch(tree.getNodeChild(node, pos));
+  }
+  bool changed = false;
+  for (size_t i = begin; i < end; ++i) {
+    const unsigned pos = unsigned(codes_[i] >> 1) & 7;
+    if (tree.nodeChildExists(node, pos)) {
+      changed |= updateLeaf(tree.getNodeChild(node, pos), false, codes_[i]);
+    } else {
+      changed |= updateLeaf(tree.createNodeChild(node, pos), true, codes_[i]);
+    }
+  }
+  return changed;
+}
+
 bool FastScanInserter::applyRecursive(octomap::OcTree& tree, octomap::OcTreeNode* node,
                                       unsigned depth, bool node_is_new, size_t begin, size_t end) {
-  if (depth == kTreeDepth) {  // voxel: exactly one (unique) code
-    const bool occ = codes_[begin] & 1;
-    const float update = occ ? hit_log_ : miss_log_;
-    VoxelClass before = VoxelClass::kUnknown;
-    if (!node_is_new) {
-      const float v = node->getLogOdds();
-      if (isNoOp(v, update, clamp_min_, clamp_max_))
-        return false;
-      before = v >= occ_thres_ ? VoxelClass::kOccupied : VoxelClass::kFree;
-    }
-    tree.updateNodeLogOdds(node, update);
-    const VoxelClass after =
-        node->getLogOdds() >= occ_thres_ ? VoxelClass::kOccupied : VoxelClass::kFree;
-    if (changes_ && before != after) {
-      changes_->push_back(VoxelChange{mortonDecode(codes_[begin] >> 1), before, after});
-    }
-    return true;
-  }
+  if (depth == kTreeDepth)  // voxel: exactly one (unique) code
+    return updateLeaf(node, node_is_new, codes_[begin]);
   bool changed = false;
   if (!node_is_new && !tree.nodeHasChildren(node)) {
     // A pruned node: skip it when every update below it is a no-op (OctoMap
@@ -286,6 +316,12 @@ bool FastScanInserter::applyRecursive(octomap::OcTree& tree, octomap::OcTreeNode
       return false;
     tree.expandNode(node);
     changed = true;
+  }
+  if (depth == kTreeDepth - 1) {
+    changed |= applyLeaves(tree, node, begin, end);
+    if (changed && !tree.pruneNode(node))
+      node->updateOccupancyChildren();
+    return changed;
   }
   // Split [begin, end) into the (at most 8) child ranges first, so that the
   // existing children can be prefetched before descending (memory-bound pass).

@@ -57,6 +57,8 @@ class FastScanInserter {
                const octomap::point3d& end);
   void extractSortedCodes();
   void sortAndMergeCodes();
+  bool updateLeaf(octomap::OcTreeNode* node, bool node_is_new, uint64_t code);
+  bool applyLeaves(octomap::OcTree& tree, octomap::OcTreeNode* node, size_t begin, size_t end);
   bool applyRecursive(octomap::OcTree& tree, octomap::OcTreeNode* node, unsigned depth,
                       bool node_is_new, size_t begin, size_t end);
 
