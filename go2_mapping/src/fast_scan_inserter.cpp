@@ -67,7 +67,6 @@ void FastScanInserter::setupBlocks(const octomap::OcTree& tree, const octomap::p
   const size_t cells = size_t(nx_) * size_t(ny_) * size_t(nz_);
   use_blocks_ = cells <= kMaxBlockTable;
   blocks_.clear();
-  last_block_ = -1;
   if (use_blocks_)
     block_index_.assign(cells, -1);
 }
@@ -93,24 +92,6 @@ inline unsigned localMorton(const octomap::OcTreeKey& k) {
 }
 }  // namespace
 
-inline void FastScanInserter::markFree(const octomap::OcTreeKey& k) {
-  // Consecutive keys of a ray mostly fall into the same block: cache it.
-  const int bx = int(k[0]) >> 3, by = int(k[1]) >> 3, bz = int(k[2]) >> 3;
-  if (bx != last_bx_ || by != last_by_ || bz != last_bz_ || last_block_ < 0) {
-    Block* b = blockOf(k);
-    if (b == nullptr) {
-      overflow_codes_.push_back(mortonEncode(k) << 1);
-      return;
-    }
-    last_bx_ = bx;
-    last_by_ = by;
-    last_bz_ = bz;
-    last_block_ = int32_t(b - blocks_.data());
-  }
-  const unsigned l = localMorton(k);
-  blocks_[size_t(last_block_)].free[l >> 6] |= uint64_t(1) << (l & 63);
-}
-
 // OcTreeBaseImpl::computeRayKeys (OctoMap 1.9, Amanatides & Woo DDA) with the
 // same arithmetic, marking keys directly instead of filling a KeyRay: the
 // keys are identical, so is the map.
@@ -122,7 +103,16 @@ void FastScanInserter::castRay(const octomap::OcTree& tree, const octomap::point
   }
   if (key_origin == key_end)
     return;
-  markFree(key_origin);
+  // Free bit words of the block of the last marked key (blocks_ only grows
+  // inside blockOf(), so the pointer stays valid until the next lookup).
+  uint64_t* bits = nullptr;
+  if (Block* b = blockOf(key_origin)) {
+    bits = b->free;
+    const unsigned l = localMorton(key_origin);
+    bits[l >> 6] |= uint64_t(1) << (l & 63);
+  } else {
+    overflow_codes_.push_back(mortonEncode(key_origin) << 1);
+  }
   octomap::point3d direction = (end - origin);
   const float length = float(direction.norm());
   direction /= length;
@@ -150,33 +140,54 @@ void FastScanInserter::castRay(const octomap::OcTree& tree, const octomap::point
     }
   }
   // Scalars instead of indexed arrays keep the loop in registers; the
-  // operations and their order are those of computeRayKeys.
+  // operations and their order are those of computeRayKeys. The ray's current
+  // block (its free bit words) is looked up again only after a step crosses a
+  // block face, and only when a key in the new block is marked.
   double tx = t_max[0], ty = t_max[1], tz = t_max[2];
   const double dx = t_delta[0], dy = t_delta[1], dz = t_delta[2];
   int kx = current_key[0], ky = current_key[1], kz = current_key[2];
   const int ex = key_end[0], ey = key_end[1], ez = key_end[2];
+  const int wrap_x = step[0] > 0 ? 0 : 7, wrap_y = step[1] > 0 ? 0 : 7,
+            wrap_z = step[2] > 0 ? 0 : 7;  // local coordinate after crossing a face
+  bool block_changed = false;
   while (true) {
     if (tx < ty) {
       if (tx < tz) {
         kx = uint16_t(kx + step[0]);
         tx += dx;
+        block_changed |= (kx & 7) == wrap_x;
       } else {
         kz = uint16_t(kz + step[2]);
         tz += dz;
+        block_changed |= (kz & 7) == wrap_z;
       }
     } else if (ty < tz) {
       ky = uint16_t(ky + step[1]);
       ty += dy;
+      block_changed |= (ky & 7) == wrap_y;
     } else {
       kz = uint16_t(kz + step[2]);
       tz += dz;
+      block_changed |= (kz & 7) == wrap_z;
     }
     if (kx == ex && ky == ey && kz == ez)
       break;
     const double dist_from_origin = std::min(std::min(tx, ty), tz);
     if (dist_from_origin > length)
       break;
-    markFree(octomap::OcTreeKey(uint16_t(kx), uint16_t(ky), uint16_t(kz)));
+    const octomap::OcTreeKey k(static_cast<uint16_t>(kx), static_cast<uint16_t>(ky),
+                               static_cast<uint16_t>(kz));
+    if (block_changed || bits == nullptr) {
+      Block* b = blockOf(k);
+      bits = b != nullptr ? b->free : nullptr;
+      block_changed = false;
+    }
+    if (bits == nullptr) {
+      overflow_codes_.push_back(mortonEncode(k) << 1);
+    } else {
+      const unsigned l = localMorton(k);
+      bits[l >> 6] |= uint64_t(1) << (l & 63);
+    }
   }
 }
 

@@ -52,7 +52,6 @@ class FastScanInserter {
   };
   void setupBlocks(const octomap::OcTree& tree, const octomap::point3d& origin);
   Block* blockOf(const octomap::OcTreeKey& k);
-  void markFree(const octomap::OcTreeKey& k);
   void castRay(const octomap::OcTree& tree, const octomap::point3d& origin,
                const octomap::point3d& end);
   void extractSortedCodes();
@@ -72,8 +71,6 @@ class FastScanInserter {
   bool use_blocks_ = false;
   int bx0_ = 0, by0_ = 0, bz0_ = 0;  // block table base (block coordinates)
   int nx_ = 0, ny_ = 0, nz_ = 0;
-  int last_bx_ = 0, last_by_ = 0, last_bz_ = 0;  // block cache of markFree()
-  int32_t last_block_ = -1;
   size_t overflow_ = 0;
   // Per-insert context for the tree pass.
   float hit_log_ = 0, miss_log_ = 0, clamp_min_ = 0, clamp_max_ = 0, occ_thres_ = 0;
