@@ -1,4 +1,5 @@
 #include "go2_frontier/feature_computer.h"
+#include "go2_frontier/param_checks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,19 +12,6 @@ namespace go2_frontier {
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-void requirePositive(const char* name, double v) {
-  if (!std::isfinite(v) || v <= 0.0) {
-    throw std::invalid_argument(std::string(name) + " must be finite and > 0, got " +
-                                std::to_string(v));
-  }
-}
-void requireNonNegative(const char* name, double v) {
-  if (!std::isfinite(v) || v < 0.0) {
-    throw std::invalid_argument(std::string(name) + " must be finite and >= 0, got " +
-                                std::to_string(v));
-  }
-}
 
 // Integral of min(1, r / r1) dr over [a, b] (sector width in cells along a ray).
 double sectorCells(double a, double b, double r1) {

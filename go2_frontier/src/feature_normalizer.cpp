@@ -1,4 +1,5 @@
 #include "go2_frontier/feature_normalizer.h"
+#include "go2_frontier/param_checks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,15 +7,6 @@
 #include <string>
 
 namespace go2_frontier {
-
-namespace {
-void requirePositive(const char* name, double v) {
-  if (!std::isfinite(v) || v <= 0.0) {
-    throw std::invalid_argument(std::string(name) + " must be finite and > 0, got " +
-                                std::to_string(v));
-  }
-}
-}  // namespace
 
 FeatureNormalizer::FeatureNormalizer(const NormalizerParams& params) : params_(params) {
   requirePositive("info_gain_ref_cells", params.info_gain_ref_cells);

@@ -1,4 +1,5 @@
 #include "go2_frontier/frontier_extractor.h"
+#include "go2_frontier/param_checks.h"
 
 #include <algorithm>
 #include <array>
@@ -26,12 +27,6 @@ void forEachNeighbour8(const Grid& map, int w, int c, F&& f) {
   }
 }
 
-void requireNonNegative(const char* name, double v) {
-  if (!std::isfinite(v) || v < 0.0) {
-    throw std::invalid_argument(std::string(name) + " must be finite and >= 0, got " +
-                                std::to_string(v));
-  }
-}
 }  // namespace
 
 FrontierExtractor::FrontierExtractor(const FrontierExtractorParams& params) : params_(params) {

@@ -1,4 +1,5 @@
 #include "go2_frontier/goal_selector.h"
+#include "go2_frontier/param_checks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,15 +8,6 @@
 #include <string>
 
 namespace go2_frontier {
-
-namespace {
-void requireNonNegative(const char* name, double v) {
-  if (!std::isfinite(v) || v < 0.0) {
-    throw std::invalid_argument(std::string(name) + " must be finite and >= 0, got " +
-                                std::to_string(v));
-  }
-}
-}  // namespace
 
 GoalSelector::GoalSelector(const GoalSelectorParams& params) : params_(params) {
   requireNonNegative("hysteresis_abs", params.hysteresis_abs);
