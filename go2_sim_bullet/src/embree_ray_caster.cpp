@@ -60,6 +60,25 @@ struct EmbreeRayCaster::Impl {
     return ground ? g : max_range_m;
   }
 
+  // One ray of the single-ray and stream paths, limited to [min_r, far limit].
+  static void initRayHit(const Ray& r, float min_r, float max_r, unsigned id, RTCRayHit& h,
+                         bool& ground) {
+    h.ray.org_x = r.origin_m.x();
+    h.ray.org_y = r.origin_m.y();
+    h.ray.org_z = r.origin_m.z();
+    h.ray.dir_x = r.direction.x();
+    h.ray.dir_y = r.direction.y();
+    h.ray.dir_z = r.direction.z();
+    h.ray.tnear = min_r;
+    h.ray.tfar = farLimit(r, min_r, max_r, ground);
+    h.ray.time = 0.f;
+    h.ray.mask = 0xFFFFFFFFu;
+    h.ray.id = id;
+    h.ray.flags = 0;
+    h.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    h.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  }
+
   void finish(const Ray& r, float tfar, unsigned geom_id, unsigned prim_id, float ng_x, float ng_y,
               float ng_z, bool ground, RayHit& out) const {
     if (geom_id != RTC_INVALID_GEOMETRY_ID) {
@@ -88,20 +107,7 @@ struct EmbreeRayCaster::Impl {
       const Ray& r = rays[i];
       bool ground = false;
       RTCRayHit rh;
-      rh.ray.org_x = r.origin_m.x();
-      rh.ray.org_y = r.origin_m.y();
-      rh.ray.org_z = r.origin_m.z();
-      rh.ray.dir_x = r.direction.x();
-      rh.ray.dir_y = r.direction.y();
-      rh.ray.dir_z = r.direction.z();
-      rh.ray.tnear = min_r;
-      rh.ray.tfar = farLimit(r, min_r, max_r, ground);
-      rh.ray.time = 0.f;
-      rh.ray.mask = 0xFFFFFFFFu;
-      rh.ray.id = 0;
-      rh.ray.flags = 0;
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      initRayHit(r, min_r, max_r, 0, rh, ground);
       rtcIntersect1(scene, &ctx, &rh);
       finish(r, rh.ray.tfar, rh.hit.geomID, rh.hit.primID, rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z,
              ground, hits[i]);
@@ -264,22 +270,7 @@ struct EmbreeRayCaster::Impl {
     for (std::size_t start = 0; start < rays.size(); start += kChunk) {
       const std::size_t count = std::min(kChunk, rays.size() - start);
       for (std::size_t k = 0; k < count; ++k) {
-        const Ray& r = rays[start + k];
-        RTCRayHit& h = rh[k];
-        h.ray.org_x = r.origin_m.x();
-        h.ray.org_y = r.origin_m.y();
-        h.ray.org_z = r.origin_m.z();
-        h.ray.dir_x = r.direction.x();
-        h.ray.dir_y = r.direction.y();
-        h.ray.dir_z = r.direction.z();
-        h.ray.tnear = min_r;
-        h.ray.tfar = farLimit(r, min_r, max_r, ground[k]);
-        h.ray.time = 0.f;
-        h.ray.mask = 0xFFFFFFFFu;
-        h.ray.id = static_cast<unsigned>(k);
-        h.ray.flags = 0;
-        h.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        h.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        initRayHit(rays[start + k], min_r, max_r, static_cast<unsigned>(k), rh[k], ground[k]);
       }
       rtcIntersect1M(scene, &ctx, rh, static_cast<unsigned>(count), sizeof(RTCRayHit));
       for (std::size_t k = 0; k < count; ++k) {
