@@ -9,6 +9,8 @@ export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
 export ROS_HOME ?= $(CURDIR)/build/ros_home
 export ROS_LOG_DIR ?= $(CURDIR)/build/ros_home/log
 export CCACHE_DIR ?= $(HOME)/.cache/ccache
+# Paths inside the checkout hash relative, so clones and worktrees share the cache.
+export CCACHE_BASEDIR ?= $(CURDIR)
 
 BUILD   := $(CURDIR)/build
 DEVEL   := $(CURDIR)/devel
