@@ -72,3 +72,8 @@ TEST(YamlParamSource, MergeOverrides) {
 TEST(YamlParamSource, MissingFileNamesIt) {
   EXPECT_THROW(YamlParamSource::fromFile("/nonexistent/x.yaml"), std::invalid_argument);
 }
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
