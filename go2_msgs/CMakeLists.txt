@@ -7,6 +7,8 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msg
 add_message_files(FILES
   VictimCue.msg VictimCueArray.msg Victim.msg VictimArray.msg
   Frontier.msg FrontierArray.msg ControllerStatus.msg MissionStatus.msg SimStatus.msg)
+# Lockstep watermark protocol (go2_sim_bullet/README.md, "Lockstep protocol").
+add_message_files(FILES TopicStamp.msg LockstepAck.msg LockstepWatermark.msg)
 add_service_files(FILES Reset.srv SaveMap.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 

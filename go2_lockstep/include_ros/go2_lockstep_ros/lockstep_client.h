@@ -1,0 +1,52 @@
+// A lockstep consumer's ROS side (go2_sim_bullet/README.md, "Lockstep protocol"):
+// subscribes `sim/lockstep_watermark`, keeps the ledger of its own outputs and publishes
+// its acknowledgements (go2_msgs/LockstepAck) on `sim/lockstep_ack`. Library
+// go2_lockstep_ros. Use from one callback queue (a nodelet's single-threaded one).
+#pragma once
+
+#include <go2_lockstep/watermark.h>
+#include <go2_msgs/LockstepWatermark.h>
+#include <ros/ros.h>
+
+#include <functional>
+#include <string>
+
+namespace go2_lockstep {
+
+inline std::int64_t toNs(const ros::Time& t) {
+  return static_cast<std::int64_t>(t.toNSec());
+}
+Watermark fromMsg(const go2_msgs::LockstepWatermark& msg);
+
+class LockstepClient {
+ public:
+  using WatermarkCallback = std::function<void(const Watermark&)>;
+  // `name`: the consumer name registered with the simulator (~lockstep/required_consumers).
+  // `on_watermark` may be empty (triggered consumers that read only the simulator's data).
+  LockstepClient(ros::NodeHandle& nh, std::string name, WatermarkCallback on_watermark = {});
+
+  const std::string& name() const { return name_; }
+  // Call right after publishing a message on an output topic that other consumers read.
+  void published(const std::string& topic, const ros::Time& stamp) {
+    ledger_.published(topic, toNs(stamp));
+  }
+  // "Everything up to `stamp` is done": LockstepAck with the newest stamp of every output.
+  void acknowledge(const ros::Time& stamp);
+  // True once the simulator subscribes to our acknowledgements (an ack published before
+  // the connection exists would be lost and the simulator would time out).
+  bool connected() const { return ack_pub_.getNumSubscribers() > 0; }
+  // Blocks up to `timeout_s` wall seconds for connected(); false on timeout.
+  bool waitConnected(double timeout_s) const;
+
+ private:
+  void onWatermark(const go2_msgs::LockstepWatermark::ConstPtr& msg);
+
+  std::string name_;
+  OutputLedger ledger_;
+  WatermarkCallback on_watermark_;
+  ros::Publisher ack_pub_;
+  ros::Subscriber watermark_sub_;
+  std::uint32_t acks_ = 0;
+};
+
+}  // namespace go2_lockstep

@@ -1,0 +1,55 @@
+#include <go2_lockstep_ros/lockstep_client.h>
+#include <go2_msgs/LockstepAck.h>
+
+#include <chrono>
+#include <thread>
+
+namespace go2_lockstep {
+
+Watermark fromMsg(const go2_msgs::LockstepWatermark& msg) {
+  Watermark w;
+  w.step = msg.step;
+  w.stamp_ns = toNs(msg.header.stamp);
+  for (const auto& t : msg.topics)
+    w.topics[t.topic] = toNs(t.stamp);
+  return w;
+}
+
+LockstepClient::LockstepClient(ros::NodeHandle& nh, std::string name, WatermarkCallback cb)
+    : name_(std::move(name)), on_watermark_(std::move(cb)) {
+  ack_pub_ = nh.advertise<go2_msgs::LockstepAck>("sim/lockstep_ack", 100);
+  if (on_watermark_) {
+    watermark_sub_ = nh.subscribe("sim/lockstep_watermark", 100, &LockstepClient::onWatermark, this,
+                                  ros::TransportHints().tcpNoDelay());
+  }
+}
+
+void LockstepClient::onWatermark(const go2_msgs::LockstepWatermark::ConstPtr& msg) {
+  on_watermark_(fromMsg(*msg));
+}
+
+void LockstepClient::acknowledge(const ros::Time& stamp) {
+  auto ack = boost::make_shared<go2_msgs::LockstepAck>();
+  ack->header.stamp = stamp;
+  ack->header.frame_id = name_;
+  ack->header.seq = ++acks_;
+  for (const auto& kv : ledger_.outputs()) {
+    go2_msgs::TopicStamp t;
+    t.topic = kv.first;
+    t.stamp.fromNSec(static_cast<std::uint64_t>(kv.second));
+    ack->outputs.push_back(t);
+  }
+  ack_pub_.publish(ack);
+}
+
+bool LockstepClient::waitConnected(double timeout_s) const {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!connected()) {
+    if (std::chrono::steady_clock::now() > until || !ros::ok())
+      return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+}  // namespace go2_lockstep
