@@ -12,7 +12,10 @@
   <depend>pluginlib</depend>
   <depend>go2_msgs</depend>
   <depend>std_msgs</depend>
-  <exec_depend>go2_sim_bullet</exec_depend>
+  <depend>go2_sim_bullet</depend>
+  <build_depend>nlohmann-json3-dev</build_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>go2_mapping</exec_depend>
   <exec_depend>go2_frontier</exec_depend>
   <exec_depend>go2_victims</exec_depend>

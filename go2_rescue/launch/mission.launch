@@ -1,0 +1,91 @@
+<!-- One rescue mission: the Go2 simulator, OctoMap server, frontier planner (one scorer per
+     method), victim node and the shared controller as nodelets of ONE manager (clouds and
+     images are never serialised), the mission supervisor, and optionally rviz and a bag.
+       roslaunch go2_rescue mission.launch scenario:=FILE method:=sa|ig|nf|ra seed:=N
+     s1.launch / s2.launch are thin includes of this file. Parameters: the package defaults
+     of each component (its own config/), then go2_rescue/config/mission.yaml (the same file
+     the in-process runner reads), then methods.yaml for the scorer weights. -->
+<launch>
+  <arg name="scenario" doc="scenario YAML (any file, generated ones included)"/>
+  <arg name="method" default="sa" doc="sa | ig | nf | ra (or a scorer plugin name)"/>
+  <arg name="seed" default="1" doc="mission seed: sensor noise and faults"/>
+  <arg name="spawn_seed" default="-1" doc="start perturbation seed; -1 = the scenario's seed"/>
+  <arg name="headless" default="false" doc="true: no rviz, no robot_state_publisher"/>
+  <arg name="rviz" default="$(eval not headless)"/>
+  <arg name="lockstep" default="true" doc="deterministic lockstep (every consumer acks)"/>
+  <arg name="rtf" default="0" doc="real-time factor; 0 = as fast as possible"/>
+  <arg name="record" default="false" doc="rosbag of the mission's low-rate topics"/>
+  <arg name="output_dir" default="$(env ROS_HOME)/go2_rescue/last_mission"/>
+  <arg name="budget_s" default="-1" doc="time budget [s of sim time]; -1 = the scenario's"/>
+  <arg name="config" default="$(find go2_rescue)/config/mission.yaml"/>
+  <arg name="methods" default="$(find go2_rescue)/config/methods.yaml"/>
+  <arg name="manager" default="mission_manager"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <param name="robot_description" textfile="$(find go2_sim_bullet)/urdf/go2.urdf"/>
+  <!-- Every component's private parameters (sections named after the nodes). -->
+  <rosparam command="load" file="$(arg config)"/>
+
+  <!-- Checks scenario, method and parameters before anything starts; one line and exit 2
+       otherwise (required: the launch ends). -->
+  <node pkg="go2_rescue" type="check_mission" name="check_mission" output="screen"
+        args="--scenario $(arg scenario) --method $(arg method)"/>
+
+  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
+        required="true">
+    <param name="num_worker_threads" value="4"/>
+  </node>
+
+  <node pkg="nodelet" type="nodelet" name="go2_sim" output="screen" required="true"
+        args="load go2_sim_bullet/SimNodelet $(arg manager)">
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="real_time_factor" value="$(arg rtf)"/>
+    <param name="spawn_seed" value="$(arg spawn_seed)"/>
+    <param name="seed" value="$(arg seed)" type="int"/>
+    <param name="lockstep/enabled" value="$(arg lockstep)"/>
+  </node>
+
+  <node pkg="nodelet" type="nodelet" name="octomap_server" output="screen" required="true"
+        args="load go2_mapping/OctomapServerNodelet $(arg manager)">
+    <param name="lockstep" value="$(arg lockstep)"/>
+  </node>
+
+  <node pkg="nodelet" type="nodelet" name="frontier_planner" output="screen" required="true"
+        args="load go2_frontier/FrontierPlannerNodelet $(arg manager)">
+    <rosparam command="load" file="$(arg methods)"/>
+    <param name="scorer" value="$(eval {'sa': 'go2_frontier/SituationAwareScorer', 'ig': 'go2_frontier/InformationGainScorer', 'nf': 'go2_frontier/NearestFrontierScorer', 'ra': 'go2_frontier/RiskAwareScorer'}.get(method, method))"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+  </node>
+
+  <node pkg="nodelet" type="nodelet" name="victims" output="screen" required="true"
+        args="load go2_victims/VictimNodelet $(arg manager)">
+    <param name="lockstep" value="$(arg lockstep)"/>
+  </node>
+
+  <node pkg="nodelet" type="nodelet" name="controller" output="screen" required="true"
+        args="load go2_control/ControllerNodelet $(arg manager)">
+    <param name="lockstep" value="$(arg lockstep)"/>
+  </node>
+
+  <node pkg="go2_rescue" type="mission_supervisor_node" name="mission_supervisor"
+        output="screen" required="true">
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="method" value="$(arg method)"/>
+    <param name="seed" value="$(arg seed)" type="int"/>
+    <param name="spawn_seed" value="$(arg spawn_seed)" type="int"/>
+    <param name="budget_s" value="$(arg budget_s)" type="double"/>
+    <param name="output_dir" value="$(arg output_dir)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="rtf" value="$(arg rtf)" type="double"/>
+  </node>
+
+  <group if="$(arg rviz)">
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+      <param name="publish_frequency" value="20.0"/>
+    </node>
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find go2_rescue)/rviz/mission.rviz"/>
+  </group>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="mission_bag"
+        args="-O $(arg output_dir)/mission.bag odom plan frontiers controller/status mission/status victims/tracks victims/cues sim/status tf tf_static"/>
+</launch>
