@@ -6,7 +6,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib tf2 tf2_ros sensor_msgs
+find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib tf2 tf2_ros sensor_msgs go2_lockstep
   nav_msgs visualization_msgs diagnostic_msgs std_srvs geometry_msgs go2_msgs)
 find_package(octomap REQUIRED)
 find_package(Eigen3 REQUIRED)

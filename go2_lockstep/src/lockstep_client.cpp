@@ -28,10 +28,10 @@ void LockstepClient::onWatermark(const go2_msgs::LockstepWatermark::ConstPtr& ms
   on_watermark_(fromMsg(*msg));
 }
 
-void LockstepClient::acknowledge(const ros::Time& stamp) {
+void LockstepClient::acknowledge(const ros::Time& stamp, const std::string& consumer) {
   auto ack = boost::make_shared<go2_msgs::LockstepAck>();
   ack->header.stamp = stamp;
-  ack->header.frame_id = name_;
+  ack->header.frame_id = consumer;
   ack->header.seq = ++acks_;
   for (const auto& kv : ledger_.outputs()) {
     go2_msgs::TopicStamp t;

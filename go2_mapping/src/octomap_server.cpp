@@ -95,6 +95,9 @@ ServerParams OctomapServer::readParams(const ros::NodeHandle& pnh) {
   readParam(pnh, "tf_timeout_s", &p.tf_timeout_s);
   readParam(pnh, "publish_markers_period_s", &p.marker_period_s);
   readParam(pnh, "coverage/publish_period_s", &p.coverage_publish_period_s);
+  readParam(pnh, "lockstep/enabled", &p.lockstep);
+  readParam(pnh, "lockstep/points_consumer", &p.lockstep_points_consumer);
+  readParam(pnh, "lockstep/camera_consumer", &p.lockstep_camera_consumer);
   OccupancyConfig& o = p.mapper.occupancy;
   readParam(pnh, "resolution", &o.resolution_m);
   readParam(pnh, "sensor_model/hit", &o.prob_hit);
@@ -157,6 +160,10 @@ OctomapServer::OctomapServer(ros::NodeHandle nh, ros::NodeHandle pnh)
   points_sub_ = nh_.subscribe("points", 2, &OctomapServer::onPoints, this);
   depth_sub_ = nh_.subscribe("camera/depth/image_raw", 2, &OctomapServer::onDepth, this);
   info_sub_ = nh_.subscribe("camera/color/camera_info", 1, &OctomapServer::onCameraInfo, this);
+  if (params_.lockstep) {
+    lockstep_ =
+        std::make_unique<go2_lockstep::LockstepClient>(nh_, params_.lockstep_points_consumer);
+  }
   publishStats();
   ROS_INFO("octomap_server: resolution %.3f m, frame '%s', max range %.1f m",
            params_.mapper.occupancy.resolution_m, params_.frame_id.c_str(),
@@ -165,9 +172,13 @@ OctomapServer::OctomapServer(ros::NodeHandle nh, ros::NodeHandle pnh)
 
 bool OctomapServer::lookup(const std::string& target, const std::string& source,
                            const ros::Time& stamp, Eigen::Isometry3d* out) {
+  // Lockstep: the simulator publishes the transform of a scan's stamp right after the scan
+  // and waits for us, so wait longer rather than drop (a drop would depend on the load).
+  const double tf_timeout_s =
+      params_.lockstep ? std::max(params_.tf_timeout_s, 5.0) : params_.tf_timeout_s;
   try {
     const geometry_msgs::TransformStamped t =
-        tf_buffer_.lookupTransform(target, source, stamp, ros::Duration(params_.tf_timeout_s));
+        tf_buffer_.lookupTransform(target, source, stamp, ros::Duration(tf_timeout_s));
     *out = toEigen(t.transform);
     return true;
   } catch (const tf2::TransformException& e) {
@@ -177,7 +188,18 @@ bool OctomapServer::lookup(const std::string& target, const std::string& source,
   }
 }
 
+void OctomapServer::acknowledge(const std::string& consumer, const ros::Time& stamp) {
+  if (lockstep_)
+    lockstep_->acknowledge(stamp, consumer);
+}
+
 void OctomapServer::onPoints(const sensor_msgs::PointCloud2ConstPtr& msg) {
+  // Lockstep: every scan is acknowledged once handled, inserted or dropped.
+  struct AckOnExit {
+    OctomapServer* self;
+    ros::Time stamp;
+    ~AckOnExit() { self->acknowledge(self->params_.lockstep_points_consumer, stamp); }
+  } ack_on_exit{this, msg->header.stamp};
   Eigen::Isometry3d T_map_sensor, T_base_sensor;
   const bool have_tf =
       lookup(params_.frame_id, msg->header.frame_id, msg->header.stamp, &T_map_sensor) &&
@@ -236,17 +258,46 @@ void OctomapServer::onPoints(const sensor_msgs::PointCloud2ConstPtr& msg) {
   counters_.last_insert_ms = (t1 - t0).toSec() * 1e3;
   counters_.last_layers_ms = (ros::WallTime::now() - t1).toSec() * 1e3;
   ++counters_.clouds_inserted;
-  publishMaps(msg->header.stamp, true, true);
+  // Lockstep: coverage_map goes out with depth frames only, so that every map topic has
+  // strictly increasing stamps (the watermark selects messages by stamp).
+  publishMaps(msg->header.stamp, true, !params_.lockstep);
   publishMarkers(msg->header.stamp);
   publishStats();
 }
 
 void OctomapServer::onCameraInfo(const sensor_msgs::CameraInfoConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  camera_info_ = msg;
+  std::deque<sensor_msgs::ImageConstPtr> ready;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    camera_info_ = msg;
+    while (!pending_depth_.empty() && pending_depth_.front()->header.stamp <= msg->header.stamp) {
+      ready.push_back(pending_depth_.front());
+      pending_depth_.pop_front();
+    }
+  }
+  for (const auto& d : ready)
+    processDepth(d);
 }
 
 void OctomapServer::onDepth(const sensor_msgs::ImageConstPtr& msg) {
+  if (params_.lockstep) {
+    // The frame's camera_info travels on another connection: wait for it, so that whether a
+    // frame is used never depends on the delivery order.
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!camera_info_ || camera_info_->header.stamp < msg->header.stamp) {
+      pending_depth_.push_back(msg);
+      return;
+    }
+  }
+  processDepth(msg);
+}
+
+void OctomapServer::processDepth(const sensor_msgs::ImageConstPtr& msg) {
+  struct AckOnExit {
+    OctomapServer* self;
+    ros::Time stamp;
+    ~AckOnExit() { self->acknowledge(self->params_.lockstep_camera_consumer, stamp); }
+  } ack_on_exit{this, msg->header.stamp};
   Eigen::Isometry3d T_map_camera;
   const bool have_tf =
       lookup(params_.frame_id, msg->header.frame_id, msg->header.stamp, &T_map_camera);
@@ -282,6 +333,10 @@ void OctomapServer::onDepth(const sensor_msgs::ImageConstPtr& msg) {
   mapper_->integrateDepth(reinterpret_cast<const float*>(msg->data.data()), int(msg->step / 4), k,
                           T_map_camera);
   ++counters_.depth_used;
+  if (params_.lockstep) {  // every frame, stamped with it (sim time only)
+    publishMaps(msg->header.stamp, false, true);
+    return;
+  }
   const ros::WallTime now = ros::WallTime::now();
   if ((now - last_coverage_).toSec() >= params_.coverage_publish_period_s) {
     last_coverage_ = now;
@@ -319,6 +374,8 @@ void OctomapServer::publishMaps(const ros::Time& stamp, bool projection_and_terr
     m->header.stamp = stamp;
     m->info.map_load_time = stamp;
     pub.publish(boost::make_shared<nav_msgs::OccupancyGrid>(*m));
+    if (lockstep_)
+      lockstep_->published(pub.getTopic(), stamp);
   };
   if (projection_and_terrain) {
     fillGrid(&projected_msg_, grid, region, [&](int x, int y) { return mapper_->projected(x, y); });

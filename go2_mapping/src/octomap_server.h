@@ -20,6 +20,10 @@
 
 #include "go2_mapping/occupancy_mapper.h"
 
+#include <go2_lockstep_ros/lockstep_client.h>
+
+#include <deque>
+
 namespace go2_mapping {
 
 struct ServerParams {
@@ -32,6 +36,12 @@ struct ServerParams {
   double marker_period_s = 1.0;            // publish_markers_period_s
   double coverage_publish_period_s = 0.5;  // coverage/publish_period_s (after depth frames)
   MapperConfig mapper;
+  // Lockstep (go2_sim_bullet/README.md, "Lockstep protocol"): the mapper acknowledges every
+  // scan as consumer `lockstep/points_consumer` and every depth frame as
+  // `lockstep/camera_consumer`, after publishing what it produced from it.
+  bool lockstep = false;
+  std::string lockstep_points_consumer = "mapper";
+  std::string lockstep_camera_consumer = "mapper_coverage";
 };
 
 struct ServerCounters {
@@ -58,6 +68,8 @@ class OctomapServer {
   void publishCleared(const ros::Time& stamp);
   void publishMarkers(const ros::Time& stamp);
   void publishStats();
+  void processDepth(const sensor_msgs::ImageConstPtr& msg);
+  void acknowledge(const std::string& consumer, const ros::Time& stamp);
 
   ros::NodeHandle nh_, pnh_;
   ServerParams params_;
@@ -75,6 +87,10 @@ class OctomapServer {
   ros::WallTime last_markers_, last_coverage_;
   std::vector<octomap::point3d> points_;
   std::vector<uint8_t> ground_;
+  std::unique_ptr<go2_lockstep::LockstepClient> lockstep_;
+  // Lockstep: depth frames whose camera_info (same stamp, another connection) has not
+  // arrived yet; processed in stamp order when it does.
+  std::deque<sensor_msgs::ImageConstPtr> pending_depth_;
 };
 
 }  // namespace go2_mapping

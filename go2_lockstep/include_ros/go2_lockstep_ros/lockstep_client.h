@@ -26,12 +26,16 @@ class LockstepClient {
   LockstepClient(ros::NodeHandle& nh, std::string name, WatermarkCallback on_watermark = {});
 
   const std::string& name() const { return name_; }
-  // Call right after publishing a message on an output topic that other consumers read.
+  // Call right after publishing a message on an output topic that other consumers read;
+  // `topic` is the resolved name (ros::Publisher::getTopic()), as in the watermark.
   void published(const std::string& topic, const ros::Time& stamp) {
     ledger_.published(topic, toNs(stamp));
   }
   // "Everything up to `stamp` is done": LockstepAck with the newest stamp of every output.
-  void acknowledge(const ros::Time& stamp);
+  void acknowledge(const ros::Time& stamp) { acknowledge(stamp, name_); }
+  // The same under another registered consumer name (one node acknowledging two inputs,
+  // e.g. the mapper's scans and depth frames).
+  void acknowledge(const ros::Time& stamp, const std::string& consumer);
   // True once the simulator subscribes to our acknowledgements (an ack published before
   // the connection exists would be lost and the simulator would time out).
   bool connected() const { return ack_pub_.getNumSubscribers() > 0; }
