@@ -3,7 +3,36 @@ project(go2_rescue)
 
 add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib go2_msgs std_msgs)
-catkin_package()
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES go2_rescue_core)
+
+# ---- mission core (supervisor, result file) and in-process mission runner -------------
+# (h-runner; the ROS supervisor node links go2_rescue_core)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+find_package(nlohmann_json 3 REQUIRED)
+
+# ROS-free: MissionSupervisor (outcome rules, metrics), the result file writer.
+add_library(go2_rescue_core src/mission_supervisor.cpp src/mission_result.cpp)
+target_include_directories(go2_rescue_core PUBLIC include)
+target_link_libraries(go2_rescue_core PUBLIC go2_params PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(go2_rescue_core PRIVATE
+  GO2_RESCUE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")
+set_target_properties(go2_rescue_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+install(TARGETS go2_rescue_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_mission_supervisor test/test_mission_supervisor.cpp test/gtest_main.cpp)
+  target_link_libraries(test_mission_supervisor go2_rescue_core nlohmann_json::nlohmann_json)
+endif()
+# ---- end of the mission core block ------------------------------------------------------
 
 catkin_install_python(PROGRAMS scripts/generate_scenario
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

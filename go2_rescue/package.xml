@@ -12,6 +12,9 @@
   <depend>pluginlib</depend>
   <depend>go2_msgs</depend>
   <depend>std_msgs</depend>
+  <!-- mission core and in-process runner (h-runner) -->
+  <depend>go2_params</depend>
+  <build_depend>nlohmann-json3-dev</build_depend>
   <exec_depend>go2_sim_bullet</exec_depend>
   <exec_depend>go2_mapping</exec_depend>
   <exec_depend>go2_frontier</exec_depend>

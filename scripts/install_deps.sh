@@ -18,6 +18,7 @@ PKGS=(
   python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-visualization-msgs
   python3-rosgraph-msgs python3-std-srvs python3-tf2-ros python3-rosbag python3-rosservice
   python3-rosparam python3-cv-bridge librosbag-dev libdiagnostic-msgs-dev python3-diagnostic-msgs
+  nlohmann-json3-dev
   xvfb python3-numpy python3-scipy python3-matplotlib python3-yaml
 )
 

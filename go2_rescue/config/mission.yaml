@@ -1,0 +1,14 @@
+# Mission parameters shared by the bring-up launch files and the in-process
+# mission runner (rosrun go2_rescue mission_runner). One section per component;
+# each section holds that component's private parameters (names as in the
+# package READMEs). Scorer weights are in methods.yaml.
+
+supervisor:
+  silence_timeout_s: 10.0     # a watched component silent this long (sim s) fails the mission
+  explored_confirm_s: 5.0     # exploration_finished must hold this long for EXPLORED
+  match_radius_m: 1.0         # a CONFIRMED track within this of a ground-truth victim matches it
+  fall_timeout_s: 10.0        # fallen/recovering this long counts as a fall without recovery
+  sample_period_s: 1.0        # trajectory and curves
+  flip_flop_window: 5         # decisions: a return to a goal abandoned within them is a flip-flop
+  same_goal_radius_m: 0.5     # goals closer than this are the same goal (flip-flops)
+  standstill_min_move_m: 0.1  # per sample period with an ACTIVE goal, else standstill
