@@ -12,8 +12,10 @@
   <depend>pluginlib</depend>
   <depend>go2_msgs</depend>
   <depend>std_msgs</depend>
-  <depend>go2_sim_bullet</depend>
+  <!-- mission core and in-process runner (h-runner) -->
+  <depend>go2_params</depend>
   <build_depend>nlohmann-json3-dev</build_depend>
+  <depend>go2_sim_bullet</depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>go2_mapping</exec_depend>
