@@ -3,7 +3,7 @@ project(go2_rescue)
 
 add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib go2_msgs std_msgs go2_params
-  go2_sim_bullet)
+  go2_sim_bullet go2_lockstep nav_msgs)
 find_package(Eigen3 REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
@@ -45,6 +45,21 @@ install(TARGETS scenario_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATI
 catkin_install_python(PROGRAMS scripts/check_scenario scripts/mission_summary
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# The mission supervisor's ROS shell around go2_rescue_core: nodelet + node.
+add_library(go2_rescue_supervisor src/supervisor/supervisor_ros.cpp
+  src/supervisor/supervisor_nodelet.cpp)
+target_include_directories(go2_rescue_supervisor PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(go2_rescue_supervisor go2_rescue_core ${catkin_LIBRARIES})
+add_dependencies(go2_rescue_supervisor ${catkin_EXPORTED_TARGETS})
+add_executable(mission_supervisor_node src/supervisor/supervisor_node.cpp)
+target_include_directories(mission_supervisor_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(mission_supervisor_node go2_rescue_supervisor ${catkin_LIBRARIES})
+install(TARGETS go2_rescue_supervisor mission_supervisor_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # --- end bring-up tools ------------------------------------------------------------------
 
 catkin_install_python(PROGRAMS scripts/generate_scenario

@@ -16,6 +16,8 @@
   <depend>go2_params</depend>
   <build_depend>nlohmann-json3-dev</build_depend>
   <depend>go2_sim_bullet</depend>
+  <depend>go2_lockstep</depend>
+  <depend>nav_msgs</depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>go2_mapping</exec_depend>
@@ -27,6 +29,7 @@
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
     <nodelet plugin="${prefix}/test/test_nodelets.xml"/>
   </export>
 </package>

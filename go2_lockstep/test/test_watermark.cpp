@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <vector>
 
 using go2_lockstep::StampedInbox;
 using go2_lockstep::Watermark;
@@ -31,6 +32,20 @@ TEST(StampedInbox, NotReadyUntilTheAnnouncedMessageArrives) {
   EXPECT_FALSE(in.ready(20));
   in.push(20, std::make_shared<int>(2));
   EXPECT_TRUE(in.ready(20));
+}
+
+TEST(StampedInbox, DrainVisitsEveryMessageUpToLimitInOrder) {
+  StampedInbox<int> in;
+  in.push(10, 1);
+  in.push(20, 2);
+  in.push(30, 3);
+  std::vector<int> seen;
+  in.drain(20, [&](std::int64_t, int v) { seen.push_back(v); });
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0], 1);
+  EXPECT_EQ(seen[1], 2);
+  EXPECT_EQ(in.currentStamp(), 20);
+  EXPECT_EQ(in.queued(), 1u);
 }
 
 TEST(WatermarkBook, FrozenAcknowledgementsOnlyPlusOwnTopics) {

@@ -49,6 +49,18 @@ class StampedInbox {
     }
     return has_current_ ? &current_.second : nullptr;
   }
+  // Calls f(stamp_ns, value) for every queued message with stamp <= limit_ns, in arrival
+  // order, and keeps the last one as the current message (consumers that need every
+  // message, e.g. the supervisor counting decisions).
+  template <class F>
+  void drain(std::int64_t limit_ns, F&& f) {
+    while (!queue_.empty() && queue_.front().first <= limit_ns) {
+      current_ = std::move(queue_.front());
+      has_current_ = true;
+      queue_.pop_front();
+      f(current_.first, current_.second);
+    }
+  }
   // Stamp of the message take() returned last, -1 when none.
   std::int64_t currentStamp() const { return has_current_ ? current_.first : -1; }
   std::size_t queued() const { return queue_.size(); }

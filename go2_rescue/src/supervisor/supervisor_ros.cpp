@@ -1,0 +1,358 @@
+#include "supervisor_ros.h"
+
+#include <go2_params_ros/ros_param_source.h>
+#include <go2_sim_bullet/scenario_loader.h>
+
+#include <sys/stat.h>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace go2_rescue {
+namespace {
+
+constexpr std::int64_t kAll = std::numeric_limits<std::int64_t>::max();
+
+std::int64_t ns(const ros::Time& t) {
+  return static_cast<std::int64_t>(t.toNSec());
+}
+
+std::string scorerOf(const std::string& method) {
+  if (method == "sa")
+    return "go2_frontier/SituationAwareScorer";
+  if (method == "ig")
+    return "go2_frontier/InformationGainScorer";
+  if (method == "nf")
+    return "go2_frontier/NearestFrontierScorer";
+  if (method == "ra")
+    return "go2_frontier/RiskAwareScorer";
+  return method;  // a plugin name
+}
+
+void makeDirs(const std::string& dir) {
+  std::string cur;
+  for (std::size_t i = 0; i < dir.size(); ++i) {
+    cur += dir[i];
+    if ((dir[i] == '/' && i > 0) || i + 1 == dir.size())
+      ::mkdir(cur.c_str(), 0755);
+  }
+}
+
+double yawOf(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+}  // namespace
+
+SupervisorRos::SupervisorRos(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh), pnh_(pnh), wall_start_(ros::WallTime::now()) {
+  const go2_params::RosParamSource p(pnh_);
+  std::string scenario_file;
+  go2_params::readNonEmpty(p, "scenario", scenario_file);
+  go2_params::readNonEmpty(p, "output_dir", output_dir_);
+  info_.method = "sa";
+  p.getString("method", info_.method);
+  int seed = 1, spawn_seed = -1;
+  p.getInt("seed", seed);
+  p.getInt("spawn_seed", spawn_seed);
+  if (spawn_seed < -1)
+    go2_params::fail(p, "spawn_seed", std::to_string(spawn_seed), "must be >= -1");
+  double budget_s = -1.0;
+  p.getDouble("budget_s", budget_s);
+  if (!std::isfinite(budget_s) || (budget_s <= 0.0 && budget_s != -1.0))
+    go2_params::fail(p, "budget_s", std::to_string(budget_s), "must be > 0, or -1 (scenario's)");
+  p.getBool("lockstep/enabled", lockstep_);
+  double rtf = 0.0;
+  p.getDouble("rtf", rtf);
+  std::string sim_ns = "sim";
+  p.getString("sim_node", sim_ns);
+
+  go2_sim_bullet::Scenario scenario;
+  try {
+    scenario = go2_sim_bullet::ScenarioLoader::loadFile(scenario_file);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("supervisor: ") + e.what());
+  }
+  info_.scenario = scenario.name;
+  info_.scenario_file = scenario_file;
+  info_.scenario_sha1 = sha1OfFile(scenario_file);
+  info_.scorer = scorerOf(info_.method);
+  info_.seed = seed;
+  info_.spawn_seed = spawn_seed < 0 ? scenario.seed : spawn_seed;
+  const go2_sim_bullet::Pose2D start =
+      go2_sim_bullet::perturbedSpawn(scenario.spawn, static_cast<std::uint32_t>(info_.spawn_seed));
+  info_.start_x_m = start.x_m;
+  info_.start_y_m = start.y_m;
+  info_.start_yaw_rad = start.yaw_rad;
+  info_.runner = "ros";
+  info_.budget_s = budget_s > 0.0 ? budget_s : scenario.time_budget_s;
+  info_.version = codeVersion();
+  info_.sim_mode.lockstep = lockstep_;
+  info_.sim_mode.rtf = rtf;
+  bool flag = false;
+  if (nh_.getParam(sim_ns + "/rigid_base", flag))
+    info_.sim_mode.rigid_base = flag;
+  if (nh_.getParam(sim_ns + "/odom_drift/enabled", flag))
+    info_.sim_mode.odom_drift = flag;
+  for (const char* s : {"lidar", "camera", "imu"}) {
+    double v = 0.0;
+    const std::string f = sim_ns + "/faults/" + s + "/";
+    if ((nh_.getParam(f + "dropout_probability", v) && v > 0.0) ||
+        (nh_.getParam(f + "stall_duration_s", v) && v > 0.0))
+      info_.sim_mode.faults = true;
+  }
+  // The scorer's weights as the planner got them (params.weights of the result).
+  std::string planner_ns = "planner";
+  p.getString("planner_node", planner_ns);
+  const std::string cls = info_.scorer.substr(info_.scorer.find('/') + 1);
+  XmlRpc::XmlRpcValue weights;
+  if (nh_.getParam(planner_ns + "/" + cls, weights) &&
+      weights.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
+    for (auto it = weights.begin(); it != weights.end(); ++it) {
+      if (it->second.getType() == XmlRpc::XmlRpcValue::TypeDouble)
+        info_.scorer_weights[it->first] = static_cast<double>(it->second);
+      else if (it->second.getType() == XmlRpc::XmlRpcValue::TypeInt)
+        info_.scorer_weights[it->first] = static_cast<int>(it->second);
+    }
+  }
+
+  // mission.yaml's `supervisor:` section is this node's private namespace (the node must be
+  // named `supervisor`): its keys read as "supervisor/<key>" from the parent namespace.
+  SupervisorConfig defaults;
+  defaults.budget_s = info_.budget_s;
+  config_ = readSupervisorConfig(
+      go2_params::RosParamSource(ros::NodeHandle(ros::names::parentNamespace(pnh_.getNamespace()))),
+      defaults);
+  makeDirs(output_dir_);
+
+  mission_pub_ = nh_.advertise<go2_msgs::MissionStatus>("mission/status", 10, true);
+  auto sub = [&](auto& inbox, const std::string& topic, std::string& resolved, auto* type_tag) {
+    using Msg = std::remove_pointer_t<decltype(type_tag)>;
+    const boost::function<void(const typename Msg::ConstPtr&)> cb =
+        [this, &inbox](const typename Msg::ConstPtr& m) {
+          inbox.push(ns(m->header.stamp), m);
+          tryProcess();
+        };
+    ros::Subscriber s = nh_.subscribe<Msg>(topic, 1000, cb);
+    resolved = s.getTopic();
+    return s;
+  };
+  odom_sub_ = sub(odom_, "odom", odom_topic_, static_cast<nav_msgs::Odometry*>(nullptr));
+  frontiers_sub_ = sub(frontiers_, "frontiers", frontiers_topic_,
+                       static_cast<go2_msgs::FrontierArray*>(nullptr));
+  status_sub_ = sub(status_, "controller/status", status_topic_,
+                    static_cast<go2_msgs::ControllerStatus*>(nullptr));
+  tracks_sub_ =
+      sub(tracks_, "victims/tracks", tracks_topic_, static_cast<go2_msgs::VictimArray*>(nullptr));
+  map_sub_ = sub(map_, "projected_map", map_topic_, static_cast<nav_msgs::OccupancyGrid*>(nullptr));
+  coverage_sub_ = sub(coverage_, "coverage_map", coverage_topic_,
+                      static_cast<nav_msgs::OccupancyGrid*>(nullptr));
+  sim_status_sub_ = nh_.subscribe("sim/status", 100, &SupervisorRos::onSimStatus, this);
+  sim_status_topic_ = sim_status_sub_.getTopic();
+  gt_sub_ = nh_.subscribe("sim/ground_truth/victims", 1, &SupervisorRos::onGroundTruth, this);
+  if (lockstep_) {
+    lockstep_client_ = std::make_unique<go2_lockstep::LockstepClient>(
+        nh_, "supervisor", [this](const go2_lockstep::Watermark& w) {
+          pending_.push_back(w);
+          tryProcess();
+        });
+  }
+  ROS_INFO("supervisor: %s with %s (%s), seed %d, spawn seed %lld, budget %.0f s -> %s/result.json",
+           info_.scenario.c_str(), info_.method.c_str(), lockstep_ ? "lockstep" : "free-running",
+           seed, static_cast<long long>(info_.spawn_seed), info_.budget_s, output_dir_.c_str());
+}
+
+void SupervisorRos::onGroundTruth(const go2_msgs::VictimArray::ConstPtr& msg) {
+  if (have_ground_truth_)
+    return;
+  std::vector<GroundTruthVictim> victims;
+  for (const auto& v : msg->victims)
+    victims.push_back({v.label, v.position.x, v.position.y});
+  core_ = std::make_unique<MissionSupervisor>(config_, victims);
+  have_ground_truth_ = true;
+  tryProcess();
+}
+
+void SupervisorRos::onSimStatus(const go2_msgs::SimStatus::ConstPtr& msg) {
+  sim_status_.push(ns(msg->header.stamp), msg);
+  if (msg->message.rfind("ERROR", 0) == 0 && core_ && !finished_) {
+    // The simulator has stopped (e.g. a consumer never acknowledged): no watermark will come.
+    sim_status_.drain(kAll, [&](std::int64_t, const go2_msgs::SimStatus::ConstPtr& s) {
+      SimReport r;
+      r.fall_count = s->fall_count;
+      r.collision_count = s->collision_count;
+      r.fallen = s->state == go2_msgs::SimStatus::FALLEN;
+      if (s->message.rfind("ERROR", 0) == 0)
+        r.lockstep_error = s->message.substr(6);
+      core_->onSimStatus(last_t_s_, r);
+    });
+    core_->step(last_t_s_ + 1e-3, 0.0, 0.0, 0.0);
+    finish();
+    return;
+  }
+  tryProcess();
+}
+
+bool SupervisorRos::ready(const go2_lockstep::Watermark& w) const {
+  return odom_.ready(w.stamp_ns) && frontiers_.ready(w.stampOf(frontiers_topic_)) &&
+         status_.ready(w.stampOf(status_topic_)) && tracks_.ready(w.stampOf(tracks_topic_)) &&
+         map_.ready(w.stampOf(map_topic_)) && coverage_.ready(w.stampOf(coverage_topic_)) &&
+         sim_status_.ready(w.stampOf(sim_status_topic_));
+}
+
+void SupervisorRos::tryProcess() {
+  if (!have_ground_truth_ || finished_)
+    return;
+  if (!lockstep_) {
+    if (odom_.queued() > 0)
+      process(kAll, nullptr);
+    return;
+  }
+  while (!pending_.empty() && !finished_ && ready(pending_.front())) {
+    const go2_lockstep::Watermark w = pending_.front();
+    pending_.pop_front();
+    process(w.stamp_ns, &w);
+  }
+}
+
+void SupervisorRos::feedUpTo(std::int64_t lf, std::int64_t ls, std::int64_t lt, std::int64_t lm,
+                             std::int64_t lc, std::int64_t lsim) {
+  frontiers_.drain(lf, [&](std::int64_t t, const go2_msgs::FrontierArray::ConstPtr& m) {
+    PlannerReport r;
+    r.exploration_finished = m->exploration_finished;
+    for (const auto& f : m->frontiers) {
+      if (static_cast<std::int32_t>(f.id) == m->selected_id) {
+        r.has_goal = true;
+        r.goal_x_m = f.goal.position.x;
+        r.goal_y_m = f.goal.position.y;
+      }
+    }
+    r.goal_changed =
+        r.has_goal && (!had_goal_ || std::hypot(r.goal_x_m - goal_x_, r.goal_y_m - goal_y_) > 1e-6);
+    had_goal_ = r.has_goal;
+    goal_x_ = r.goal_x_m;
+    goal_y_ = r.goal_y_m;
+    core_->onPlannerCycle(t * 1e-9, r);
+  });
+  status_.drain(ls, [&](std::int64_t t, const go2_msgs::ControllerStatus::ConstPtr& m) {
+    ControllerReport r;
+    r.state = static_cast<ControllerState>(m->state);
+    r.plan_id = m->plan_stamp.toNSec();
+    core_->onControllerStatus(t * 1e-9, r);
+  });
+  tracks_.drain(lt, [&](std::int64_t t, const go2_msgs::VictimArray::ConstPtr& m) {
+    std::vector<TrackReport> tracks;
+    for (const auto& v : m->victims) {
+      TrackReport r;
+      r.id = static_cast<int>(v.id);
+      r.state = v.state == go2_msgs::Victim::CONFIRMED  ? TrackState::Confirmed
+                : v.state == go2_msgs::Victim::REJECTED ? TrackState::Rejected
+                                                        : TrackState::Tentative;
+      r.x_m = v.position.x;
+      r.y_m = v.position.y;
+      tracks.push_back(r);
+    }
+    core_->onVictimTracks(t * 1e-9, tracks);
+  });
+  bool areas = false;
+  map_.drain(lm, [&](std::int64_t, const nav_msgs::OccupancyGrid::ConstPtr& m) {
+    explored_m2_ = knownAreaM2(m->data.data(), m->data.size(), m->info.resolution);
+    areas = true;
+  });
+  coverage_.drain(lc, [&](std::int64_t, const nav_msgs::OccupancyGrid::ConstPtr& m) {
+    covered_m2_ = cameraCoveredAreaM2(m->data.data(), m->data.size(), m->info.resolution);
+    areas = true;
+  });
+  if (areas)
+    core_->onMapAreas(last_t_s_, explored_m2_, covered_m2_);
+  sim_status_.drain(lsim, [&](std::int64_t t, const go2_msgs::SimStatus::ConstPtr& s) {
+    SimReport r;
+    r.fall_count = s->fall_count;
+    r.collision_count = s->collision_count;
+    r.fallen =
+        s->state == go2_msgs::SimStatus::FALLEN || s->state == go2_msgs::SimStatus::RECOVERING;
+    if (s->message.rfind("ERROR", 0) == 0)
+      r.lockstep_error = s->message.substr(6);
+    core_->onSimStatus(t * 1e-9, r);
+  });
+}
+
+void SupervisorRos::process(std::int64_t t_ns, const go2_lockstep::Watermark* w) {
+  // Step k: the components' reports up to the watermark, then the base pose at t_k.
+  if (w) {
+    feedUpTo(w->stampOf(frontiers_topic_), w->stampOf(status_topic_), w->stampOf(tracks_topic_),
+             w->stampOf(map_topic_), w->stampOf(coverage_topic_), w->stampOf(sim_status_topic_));
+  } else {
+    feedUpTo(kAll, kAll, kAll, kAll, kAll, kAll);
+  }
+  const nav_msgs::Odometry::ConstPtr* odom = odom_.take(t_ns);
+  if (!odom)
+    return;
+  const auto& pose = (*odom)->pose.pose;
+  const double t_s = (*odom)->header.stamp.toSec();
+  last_t_s_ = t_s;
+  core_->step(t_s, pose.position.x, pose.position.y, yawOf(pose.orientation));
+  publishStatus(t_s, false);
+  if (core_->finished())
+    finish();
+}
+
+void SupervisorRos::publishStatus(double t_s, bool force) {
+  const SupervisorStatus s = core_->status();
+  const bool changed = s.outcome != last_outcome_ || s.victims_confirmed != last_victims_;
+  if (!force && !changed && last_status_pub_s_ >= 0.0 && t_s - last_status_pub_s_ < 1.0 - 1e-6)
+    return;
+  last_status_pub_s_ = t_s;
+  last_outcome_ = s.outcome;
+  last_victims_ = s.victims_confirmed;
+  auto m = boost::make_shared<go2_msgs::MissionStatus>();
+  m->header.stamp = ros::Time(t_s);
+  switch (s.outcome) {
+    case Outcome::Running:
+      m->state = go2_msgs::MissionStatus::RUNNING;
+      break;
+    case Outcome::Completed:
+      m->state = go2_msgs::MissionStatus::COMPLETED;
+      break;
+    case Outcome::Explored:
+      m->state = go2_msgs::MissionStatus::EXPLORED;
+      break;
+    case Outcome::TimedOut:
+      m->state = go2_msgs::MissionStatus::TIMED_OUT;
+      break;
+    case Outcome::Failed:
+      m->state = go2_msgs::MissionStatus::FAILED;
+      break;
+  }
+  m->elapsed_s = s.elapsed_s;
+  m->budget_s = info_.budget_s;
+  m->victims_confirmed = static_cast<std::uint32_t>(s.victims_confirmed);
+  m->victims_total = static_cast<std::uint32_t>(s.victims_total);
+  m->first_victim_time_s = s.first_victim_time_s;
+  m->path_length_m = s.path_length_m;
+  m->method = info_.method;
+  m->scenario = info_.scenario;
+  m->seed = static_cast<std::uint32_t>(info_.seed);
+  m->message = s.reason;
+  mission_pub_.publish(m);
+}
+
+void SupervisorRos::finish() {
+  if (finished_)
+    return;
+  finished_ = true;
+  const MissionMetrics metrics = core_->metrics();
+  const std::string path = output_dir_ + "/result.json";
+  publishStatus(last_t_s_, true);
+  try {
+    writeResultJson(path, info_, metrics, (ros::WallTime::now() - wall_start_).toSec());
+    ROS_INFO("supervisor: mission %s (%s) at %.1f s; result %s", toString(metrics.outcome),
+             metrics.reason.c_str(), metrics.mission_time_s, path.c_str());
+  } catch (const std::exception& e) {
+    ROS_FATAL("supervisor: %s", e.what());
+  }
+  // The mission is over: end the launch (the supervisor is required).
+  ros::requestShutdown();
+}
+
+}  // namespace go2_rescue

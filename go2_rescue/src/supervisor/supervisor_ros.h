@@ -1,0 +1,77 @@
+// The mission supervisor's ROS shell: feeds go2_rescue::MissionSupervisor (the ROS-free
+// core the in-process runner drives too) from the mission's topics, publishes
+// mission/status (1 Hz of sim time and on change), writes the result file atomically when
+// the mission ends and then shuts the mission down. In lockstep it follows the simulator's
+// watermark (go2_sim_bullet/README.md, "Lockstep protocol"): step k is evaluated on exactly
+// the messages that sim time fixes, so two runs give the same result file. It is a passive
+// consumer: the simulator never waits for it.
+#pragma once
+
+#include <go2_lockstep_ros/lockstep_client.h>
+#include <go2_msgs/ControllerStatus.h>
+#include <go2_msgs/FrontierArray.h>
+#include <go2_msgs/MissionStatus.h>
+#include <go2_msgs/SimStatus.h>
+#include <go2_msgs/VictimArray.h>
+#include <go2_rescue/mission_supervisor.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+
+#include <deque>
+#include <memory>
+#include <string>
+
+namespace go2_rescue {
+
+class SupervisorRos {
+ public:
+  // Throws std::runtime_error naming the parameter or file on bad input.
+  SupervisorRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  void onWatermark(const go2_lockstep::Watermark& w);
+  void onGroundTruth(const go2_msgs::VictimArray::ConstPtr& msg);
+  void onSimStatus(const go2_msgs::SimStatus::ConstPtr& msg);
+  void tryProcess();
+  bool ready(const go2_lockstep::Watermark& w) const;
+  void process(std::int64_t t_ns, const go2_lockstep::Watermark* w);
+  void feedUpTo(std::int64_t limit_frontiers, std::int64_t limit_status, std::int64_t limit_tracks,
+                std::int64_t limit_maps, std::int64_t limit_cov, std::int64_t limit_sim);
+  void publishStatus(double t_s, bool force);
+  void finish();
+
+  ros::NodeHandle nh_, pnh_;
+  bool lockstep_ = false;
+  std::string output_dir_;
+  MissionInfo info_;
+  SupervisorConfig config_;
+  std::unique_ptr<MissionSupervisor> core_;
+  std::unique_ptr<go2_lockstep::LockstepClient> lockstep_client_;
+  ros::Subscriber odom_sub_, frontiers_sub_, status_sub_, tracks_sub_, map_sub_, coverage_sub_,
+      sim_status_sub_, gt_sub_;
+  ros::Publisher mission_pub_;
+  std::string odom_topic_, frontiers_topic_, status_topic_, tracks_topic_, map_topic_,
+      coverage_topic_, sim_status_topic_;
+
+  go2_lockstep::StampedInbox<nav_msgs::Odometry::ConstPtr> odom_;
+  go2_lockstep::StampedInbox<go2_msgs::FrontierArray::ConstPtr> frontiers_;
+  go2_lockstep::StampedInbox<go2_msgs::ControllerStatus::ConstPtr> status_;
+  go2_lockstep::StampedInbox<go2_msgs::VictimArray::ConstPtr> tracks_;
+  go2_lockstep::StampedInbox<nav_msgs::OccupancyGrid::ConstPtr> map_, coverage_;
+  go2_lockstep::StampedInbox<go2_msgs::SimStatus::ConstPtr> sim_status_;
+  std::deque<go2_lockstep::Watermark> pending_;
+
+  bool have_ground_truth_ = false;
+  bool finished_ = false;
+  bool had_goal_ = false;
+  double goal_x_ = 0.0, goal_y_ = 0.0;
+  double explored_m2_ = 0.0, covered_m2_ = 0.0;
+  double last_status_pub_s_ = -1.0;
+  Outcome last_outcome_ = Outcome::Running;
+  int last_victims_ = 0;
+  double last_t_s_ = 0.0;
+  ros::WallTime wall_start_;
+};
+
+}  // namespace go2_rescue
