@@ -3,7 +3,7 @@ project(go2_rescue)
 
 add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib go2_msgs std_msgs go2_params
-  go2_sim_bullet go2_lockstep nav_msgs)
+  go2_sim_bullet go2_lockstep nav_msgs visualization_msgs)
 find_package(Eigen3 REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
@@ -43,6 +43,7 @@ target_include_directories(scenario_tool PRIVATE ${catkin_INCLUDE_DIRS} ${EIGEN3
 target_link_libraries(scenario_tool ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 install(TARGETS scenario_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS scripts/check_scenario scripts/mission_summary
+  scripts/run_mission scripts/mission_progress
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

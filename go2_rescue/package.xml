@@ -18,6 +18,7 @@
   <depend>go2_sim_bullet</depend>
   <depend>go2_lockstep</depend>
   <depend>nav_msgs</depend>
+  <depend>visualization_msgs</depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>go2_mapping</exec_depend>

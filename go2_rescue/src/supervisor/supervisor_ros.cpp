@@ -5,6 +5,7 @@
 
 #include <sys/stat.h>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -126,6 +127,7 @@ SupervisorRos::SupervisorRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   makeDirs(output_dir_);
 
   mission_pub_ = nh_.advertise<go2_msgs::MissionStatus>("mission/status", 10, true);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("mission/markers", 2, true);
   auto sub = [&](auto& inbox, const std::string& topic, std::string& resolved, auto* type_tag) {
     using Msg = std::remove_pointer_t<decltype(type_tag)>;
     const boost::function<void(const typename Msg::ConstPtr&)> cb =
@@ -291,6 +293,8 @@ void SupervisorRos::process(std::int64_t t_ns, const go2_lockstep::Watermark* w)
   const auto& pose = (*odom)->pose.pose;
   const double t_s = (*odom)->header.stamp.toSec();
   last_t_s_ = t_s;
+  last_x_m_ = pose.position.x;
+  last_y_m_ = pose.position.y;
   core_->step(t_s, pose.position.x, pose.position.y, yawOf(pose.orientation));
   publishStatus(t_s, false);
   if (core_->finished())
@@ -335,6 +339,27 @@ void SupervisorRos::publishStatus(double t_s, bool force) {
   m->seed = static_cast<std::uint32_t>(info_.seed);
   m->message = s.reason;
   mission_pub_.publish(m);
+  if (markers_pub_.getNumSubscribers() > 0) {  // the status as text above the robot (rviz)
+    auto arr = boost::make_shared<visualization_msgs::MarkerArray>();
+    visualization_msgs::Marker t;
+    t.header.frame_id = "map";
+    t.header.stamp = m->header.stamp;
+    t.ns = "mission";
+    t.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    t.pose.position.x = last_x_m_;
+    t.pose.position.y = last_y_m_;
+    t.pose.position.z = 1.6;
+    t.pose.orientation.w = 1.0;
+    t.scale.z = 0.45;
+    t.color.r = t.color.g = t.color.b = t.color.a = 1.0f;
+    char buf[256];
+    std::snprintf(buf, sizeof(buf), "%s %s | t %.0f/%.0f s | victims %u/%u | %.0f m",
+                  toString(s.outcome), info_.method.c_str(), s.elapsed_s, info_.budget_s,
+                  m->victims_confirmed, m->victims_total, s.path_length_m);
+    t.text = buf;
+    arr->markers.push_back(t);
+    markers_pub_.publish(arr);
+  }
 }
 
 void SupervisorRos::finish() {

@@ -17,6 +17,7 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <deque>
 #include <memory>
@@ -50,7 +51,8 @@ class SupervisorRos {
   std::unique_ptr<go2_lockstep::LockstepClient> lockstep_client_;
   ros::Subscriber odom_sub_, frontiers_sub_, status_sub_, tracks_sub_, map_sub_, coverage_sub_,
       sim_status_sub_, gt_sub_;
-  ros::Publisher mission_pub_;
+  ros::Publisher mission_pub_, markers_pub_;
+  double last_x_m_ = 0.0, last_y_m_ = 0.0;
   std::string odom_topic_, frontiers_topic_, status_topic_, tracks_topic_, map_topic_,
       coverage_topic_, sim_status_topic_;
 
