@@ -66,6 +66,25 @@ TEST(WatermarkBook, FrozenAcknowledgementsOnlyPlusOwnTopics) {
   EXPECT_EQ(w2.stampOf("plan"), 150);
 }
 
+TEST(WatermarkQueue, RunsInOrderOnlyWhenReady) {
+  bool input = false;
+  std::vector<std::uint64_t> ran;
+  go2_lockstep::WatermarkQueue q([&](const Watermark&) { return input; },
+                                 [&](const Watermark& w) { ran.push_back(w.step); });
+  Watermark a, b;
+  a.step = 1;
+  b.step = 2;
+  q.push(a);
+  q.push(b);
+  EXPECT_TRUE(ran.empty());
+  EXPECT_EQ(q.pending(), 2u);
+  input = true;
+  q.poll();
+  ASSERT_EQ(ran.size(), 2u);
+  EXPECT_EQ(ran[0], 1u);
+  EXPECT_EQ(ran[1], 2u);
+}
+
 TEST(WatermarkBook, StampsNeverGoBack) {
   WatermarkBook book;
   book.acknowledged("plan", 300);

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -70,6 +71,32 @@ class StampedInbox {
   std::pair<std::int64_t, T> current_{};
   bool has_current_ = false;
   std::int64_t newest_ns_ = -1;
+};
+
+// Watermarks waiting for their inputs: poll() runs `run(w)` for each pending watermark in
+// order, as soon as `ready(w)` holds (call it from every input callback).
+class WatermarkQueue {
+ public:
+  using Predicate = std::function<bool(const Watermark&)>;
+  using Action = std::function<void(const Watermark&)>;
+  WatermarkQueue(Predicate ready, Action run) : ready_(std::move(ready)), run_(std::move(run)) {}
+  void push(const Watermark& w) {
+    pending_.push_back(w);
+    poll();
+  }
+  void poll() {
+    while (!pending_.empty() && ready_(pending_.front())) {
+      const Watermark w = pending_.front();
+      pending_.pop_front();
+      run_(w);
+    }
+  }
+  std::size_t pending() const { return pending_.size(); }
+
+ private:
+  Predicate ready_;
+  Action run_;
+  std::deque<Watermark> pending_;
 };
 
 // The newest stamp this consumer has published on each of its output topics, for its
