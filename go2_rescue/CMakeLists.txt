@@ -43,7 +43,7 @@ target_include_directories(scenario_tool PRIVATE ${catkin_INCLUDE_DIRS} ${EIGEN3
 target_link_libraries(scenario_tool ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 install(TARGETS scenario_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS scripts/check_scenario scripts/mission_summary
-  scripts/run_mission scripts/mission_progress
+  scripts/run_mission scripts/mission_progress scripts/check_mission
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -15,7 +15,7 @@
   <arg name="lockstep" default="true" doc="deterministic lockstep (every consumer acks)"/>
   <arg name="rtf" default="0" doc="real-time factor; 0 = as fast as possible"/>
   <arg name="record" default="false" doc="rosbag of the mission's low-rate topics"/>
-  <arg name="output_dir" default="$(env ROS_HOME)/go2_rescue/last_mission"/>
+  <arg name="output_dir" default="$(optenv ROS_HOME /tmp)/go2_rescue/last_mission"/>
   <arg name="budget_s" default="-1" doc="time budget [s of sim time]; -1 = the scenario's"/>
   <arg name="config" default="$(find go2_rescue)/config/mission.yaml"/>
   <arg name="methods" default="$(find go2_rescue)/config/methods.yaml"/>
@@ -26,10 +26,9 @@
   <!-- Every component's private parameters (sections named after the nodes). -->
   <rosparam command="load" file="$(arg config)"/>
 
-  <!-- Checks scenario, method and parameters before anything starts; one line and exit 2
-       otherwise (required: the launch ends). -->
-  <node pkg="go2_rescue" type="check_mission" name="check_mission" output="screen"
-        args="--scenario $(arg scenario) --method $(arg method)"/>
+  <!-- Runs while roslaunch reads this file, before any node starts: a missing or malformed
+       scenario or an unknown method ends the launch here, with the reason on one line. -->
+  <param name="mission_check" command="rosrun go2_rescue check_mission --scenario $(arg scenario) --method $(arg method)"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
         required="true">

@@ -7,7 +7,7 @@
   <arg name="lockstep" default="true"/>
   <arg name="rtf" default="0"/>
   <arg name="record" default="false"/>
-  <arg name="output_dir" default="$(env ROS_HOME)/go2_rescue/last_mission"/>
+  <arg name="output_dir" default="$(optenv ROS_HOME /tmp)/go2_rescue/last_mission"/>
   <arg name="budget_s" default="-1"/>
   <include file="$(find go2_rescue)/launch/mission.launch" pass_all_args="true">
     <arg name="scenario" value="$(find go2_rescue)/scenarios/s1.yaml"/>
