@@ -31,5 +31,5 @@ install(DIRECTORY include_ros/go2_params_ros/ DESTINATION ${CATKIN_GLOBAL_INCLUD
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_go2_params test/test_param_source.cpp)
-  target_link_libraries(test_go2_params go2_params)
+  target_link_libraries(test_go2_params go2_params ${GTEST_MAIN_LIBRARIES})
 endif()

@@ -11,3 +11,4 @@ uint32 fall_count
 float64 sim_time_s
 float64 real_time_factor         # measured sim seconds per wall second
 string message
+bool rigid_base                  # the simulator runs the rigid-trunk mode (no leg dynamics)

@@ -22,6 +22,13 @@ std::vector<std::string> split(const std::string& name) {
   return parts;
 }
 
+// The list index `part` names, or SIZE_MAX when it is not a decimal number.
+std::size_t indexOf(const std::string& part) {
+  if (part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos)
+    return static_cast<std::size_t>(-1);
+  return static_cast<std::size_t>(std::stoul(part));
+}
+
 void mergeInto(YAML::Node dst, const YAML::Node& src) {
   for (const auto& kv : src) {
     const std::string key = kv.first.as<std::string>();
@@ -56,6 +63,13 @@ YAML::Node YamlParamSource::find(const std::string& name) const {
   YAML::Node node;
   node.reset(root_);
   for (const std::string& part : split(name)) {
+    if (node.IsSequence()) {  // a list element by its index
+      const std::size_t i = indexOf(part);
+      if (i >= node.size())
+        return YAML::Node();
+      node.reset(static_cast<const YAML::Node&>(node)[i]);
+      continue;
+    }
     if (!node.IsMap())
       return YAML::Node();
     const YAML::Node next = static_cast<const YAML::Node&>(node)[part];
@@ -81,6 +95,9 @@ std::vector<std::string> YamlParamSource::keys(const std::string& name) const {
   if (n && n.IsMap()) {
     for (const auto& kv : n)
       out.push_back(kv.first.as<std::string>());
+  } else if (n && n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i)
+      out.push_back(std::to_string(i));
   }
   return out;
 }

@@ -72,3 +72,20 @@ TEST(YamlParamSource, MergeOverrides) {
 TEST(YamlParamSource, MissingFileNamesIt) {
   EXPECT_THROW(YamlParamSource::fromFile("/nonexistent/x.yaml"), std::invalid_argument);
 }
+
+TEST(YamlParamSource, ListElementsByIndex) {
+  const auto s = doc("c: [{name: controller, period_s: 0.02}, {name: mapper, trigger: points}]\n");
+  const std::vector<std::string> k = s.keys("c");
+  ASSERT_EQ(k.size(), 2u);
+  EXPECT_EQ(k[1], "1");
+  std::string name;
+  EXPECT_TRUE(s.getString("c/1/name", name));
+  EXPECT_EQ(name, "mapper");
+  double p = 0;
+  EXPECT_TRUE(s.getDouble("c/0/period_s", p));
+  EXPECT_DOUBLE_EQ(p, 0.02);
+  EXPECT_TRUE(s.has("c/1/trigger"));
+  EXPECT_FALSE(s.has("c/0/trigger"));
+  EXPECT_FALSE(s.has("c/2/name"));
+  EXPECT_EQ(s.keys("c/0").size(), 2u);
+}

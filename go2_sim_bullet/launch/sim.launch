@@ -2,7 +2,9 @@
      locomotion, sensors, clock, odom, tf) and robot_state_publisher for the leg links and
      the sensor frames (lidar_link, camera_link, camera_optical_frame, imu_link). -->
 <launch>
-  <arg name="scenario" default="$(find go2_rescue)/scenarios/s1.yaml"/>
+  <!-- required: the scenario file (e.g. scenario:=$(rospack find go2_rescue)/scenarios/s1.yaml);
+       this package does not depend on go2_rescue -->
+  <arg name="scenario"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="spawn_seed" default="-1"/>
   <arg name="auto_recover" default="true"/>

@@ -5,6 +5,12 @@
 
 namespace go2_sim_bullet {
 
+std::uint64_t lockstepStepOf(double stamp_s, double step_s) {
+  if (!(stamp_s >= 0.0) || !(step_s > 0.0))
+    return 0;
+  return static_cast<std::uint64_t>(std::llround(stamp_s / step_s));
+}
+
 LockstepBarrier::LockstepBarrier(double timeout_s) : timeout_(timeout_s) {
   if (!std::isfinite(timeout_s) || timeout_s <= 0.0) {
     std::ostringstream s;

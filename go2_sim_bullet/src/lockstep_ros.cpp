@@ -1,15 +1,9 @@
-#include <go2_sim_bullet/lockstep_ros.h>
+#include "lockstep_ros.h"
 
 #include <cmath>
 #include <stdexcept>
 
 namespace go2_sim_bullet {
-
-std::uint64_t lockstepStepOf(double stamp_s, double step_s) {
-  if (!(stamp_s >= 0.0) || !(step_s > 0.0))
-    return 0;
-  return static_cast<std::uint64_t>(std::llround(stamp_s / step_s));
-}
 
 LockstepAckListener::LockstepAckListener(const ros::NodeHandle& nh, LockstepBarrier& barrier,
                                          double step_s, const std::string& topic)

@@ -1,4 +1,5 @@
-#include <go2_sim_bullet/sensor_msgs_conversions.h>
+#include "sensor_msgs_conversions.h"
+
 #include <sensor_msgs/image_encodings.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 

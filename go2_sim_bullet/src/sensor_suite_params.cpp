@@ -6,7 +6,7 @@
 namespace go2_sim_bullet {
 namespace {
 
-void readFaults(const SensorParamSource& s, const std::string& ns, SensorFaultConfig& f) {
+void readFaults(const go2_params::ParamSource& s, const std::string& ns, SensorFaultConfig& f) {
   s.getDouble(ns + "dropout_probability", f.dropout_probability);
   s.getDouble(ns + "stall_start_s", f.stall_start_s);
   s.getDouble(ns + "stall_duration_s", f.stall_duration_s);
@@ -15,7 +15,7 @@ void readFaults(const SensorParamSource& s, const std::string& ns, SensorFaultCo
 
 }  // namespace
 
-SensorSuiteConfig readSensorSuiteConfig(const SensorParamSource& s) {
+SensorSuiteConfig readSensorSuiteConfig(const go2_params::ParamSource& s) {
   SensorSuiteConfig c;
   std::string text;
   if (s.getString("ray_backend", text))

@@ -1,6 +1,7 @@
 // rostest: LockstepAckListener feeds the barrier from sim/lockstep_ack messages.
-#include <go2_sim_bullet/lockstep_ros.h>
 #include <gtest/gtest.h>
+
+#include "lockstep_ros.h"
 
 namespace go2_sim_bullet {
 namespace {

@@ -1,11 +1,11 @@
 // sensor_msgs conversions: PointCloud2 fields/values, images, CameraInfo, Imu.
-#include <go2_sim_bullet/sensor_msgs_conversions.h>
 #include <gtest/gtest.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <cmath>
 #include <cstring>
 
+#include "sensor_msgs_conversions.h"
 #include "sensor_test_worlds.h"
 
 namespace go2_sim_bullet {

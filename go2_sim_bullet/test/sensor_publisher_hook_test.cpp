@@ -1,6 +1,7 @@
 // rostest: the SensorPublisherHook publishes points (x, y, z, intensity, ring in
 // lidar_link, 16 rings), camera images + camera_info and imu, stamped in sim time.
-#include <go2_sim_bullet/sensor_publisher_hook.h>
+#include <go2_params_ros/ros_param_source.h>
+#include <go2_sim_bullet/sensor_suite_params.h>
 #include <go2_sim_bullet/simulator.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -12,6 +13,7 @@
 
 #include <set>
 
+#include "sensor_publisher_hook.h"
 #include "sensor_test_worlds.h"
 
 namespace go2_sim_bullet {
@@ -36,7 +38,8 @@ TEST(SensorPublisherHook, PublishesDeclaredTopics) {
 
   const World world = test::boxRoom();
   Simulator sim(RobotModel::fromUrdfFile(GO2_URDF_PATH), world, SimulatorConfig());
-  SensorPublisherHook hook(nh, pnh, world);
+  SensorPublisherHook hook(nh, world, readSensorSuiteConfig(go2_params::RosParamSource(pnh)),
+                           SensorLinkNames(), false);
   // Wait (bounded) until every subscriber is connected, then simulate.
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
   while (s1.getNumPublishers() == 0 || s2.getNumPublishers() == 0 || s3.getNumPublishers() == 0 ||

@@ -11,7 +11,7 @@
 namespace go2_sim_bullet {
 namespace {
 
-class MapSource : public SensorParamSource {
+class MapSource : public go2_params::ParamSource {
  public:
   std::map<std::string, double> d;
   std::map<std::string, int> i;
@@ -39,6 +39,12 @@ class MapSource : public SensorParamSource {
   bool getInt(const std::string& n, int& v) const override { return find(i, n, v); }
   bool getBool(const std::string& n, bool& v) const override { return find(b, n, v); }
   bool getString(const std::string& n, std::string& v) const override { return find(s, n, v); }
+  bool getDoubleList(const std::string&, std::vector<double>&) const override { return false; }
+  bool has(const std::string& n) const override {
+    return d.count(n) + i.count(n) + b.count(n) + s.count(n) > 0;
+  }
+  std::vector<std::string> keys(const std::string&) const override { return {}; }
+  std::string fullName(const std::string& n) const override { return n; }
 };
 
 TEST(SensorSuiteParams, DefaultsOverridesAndSeed) {

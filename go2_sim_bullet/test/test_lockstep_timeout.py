@@ -38,6 +38,7 @@ class LockstepTimeoutTest(unittest.TestCase):
         self.assertIn("step 0 ", text)
         self.assertEqual([o[0] for o in controller.odoms], [0])
         self.assertEqual(errors[0].sim_time_s, 0.0)
+        self.assertTrue(errors[0].rigid_base)  # the launch file sets ~rigid_base
 
 
 if __name__ == "__main__":

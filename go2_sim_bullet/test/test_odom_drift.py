@@ -35,7 +35,13 @@ class OdomDriftTest(unittest.TestCase):
             pub.publish(cmd)
             rate.sleep()
         pub.publish(Twist())
-        rospy.sleep(1.0)
+        # Wait (sim time, bounded) until the robot has come to rest.
+        end = rospy.Time.now() + rospy.Duration(5.0)
+        while rospy.Time.now() < end:
+            v = odoms[-1].twist.twist.linear
+            if math.hypot(v.x, v.y) < 0.02:
+                break
+            rate.sleep()
         o1 = odoms[-1].pose.pose.position
         t1 = buf.lookup_transform("map", "base", odoms[-1].header.stamp, rospy.Duration(5.0))
         d_odom = math.hypot(o1.x - o0.x, o1.y - o0.y)

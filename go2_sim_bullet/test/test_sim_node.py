@@ -93,6 +93,7 @@ class SimNodeTest(unittest.TestCase):
         st = status.wait()
         self.assertEqual(st.fall_count, 0)
         self.assertNotEqual(st.state, SimStatus.FALLEN)
+        self.assertFalse(st.rigid_base)  # the multibody by default
 
 
 if __name__ == "__main__":

@@ -22,7 +22,9 @@ class ParamSource {
   virtual bool getString(const std::string& name, std::string& value) const = 0;
   virtual bool getDoubleList(const std::string& name, std::vector<double>& value) const = 0;
   virtual bool has(const std::string& name) const = 0;
-  // Names of the parameters directly below `name` (a map), empty when none.
+  // Names of the parameters directly below `name` (a map), empty when none. A list's
+  // keys are its indices "0", "1", ...: an element is named by its index
+  // ("lockstep/required_consumers/0/name").
   virtual std::vector<std::string> keys(const std::string& name) const = 0;
   // The parameter's full name for error messages (e.g. "/frontier_planner/w_info",
   // "config/mission.yaml: controller/max_speed_mps").

@@ -5,13 +5,9 @@
 // LockstepTimeout naming it, never a hang. ROS-free and thread-safe: consumers
 // acknowledge from any thread (e.g. ROS callbacks); the simulation thread waits.
 //
-// Proposed use in the SimNodelet (lockstep:=true):
-//   registerConsumer("controller");               // cmd_vel for every control period
-//   registerConsumer("mapper", scan_period_steps); // acks each lidar scan it inserted
-//   registerConsumer("planner", plan_period_steps, first_plan_step);
-//   loop: publish the outputs of step k-1; waitFor(k); apply command; step.
-// Acks arrive as messages stamped with the sim time of the data they consumed;
-// the nodelet maps them to steps and calls acknowledge().
+// Used by SimStepScheduler (sim_step_scheduler.h): acks arrive as messages stamped
+// with the sim time of the data they consumed, mapped to steps by lockstepStepOf().
+// Library go2_sim_core.
 #pragma once
 
 #include <chrono>
@@ -24,6 +20,10 @@
 #include <vector>
 
 namespace go2_sim_bullet {
+
+// Step whose end is at `stamp_s` with steps of `step_s`: round(stamp / step); 0 for a
+// negative stamp or a non-positive step.
+std::uint64_t lockstepStepOf(double stamp_s, double step_s);
 
 class LockstepTimeout : public std::runtime_error {
  public:

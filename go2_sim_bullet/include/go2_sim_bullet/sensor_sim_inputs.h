@@ -1,7 +1,7 @@
 // Bridge from the physics Simulator to the SensorSuite: link poses of
 // lidar_link, camera_optical_frame and imu_link, and the IMU's acceleration by
-// differencing the base velocity between steps. ROS-free (library
-// go2_sim_sensors_hook, which links go2_sim_physics; go2_sim_sensors does not).
+// differencing the base velocity between steps. ROS-free (library go2_sim_core,
+// which links go2_sim_physics and go2_sim_sensors; neither links the other).
 #pragma once
 
 #include <go2_sim_bullet/sensor_suite.h>

@@ -3,7 +3,7 @@
 // sim time of the data it has finished (e.g. the stamp of the scan it inserted).
 // The listener turns that into LockstepBarrier::acknowledge(name, step) on its own
 // callback queue and spinner thread, so acks arrive while the simulation thread
-// is blocked in waitFor(). Library go2_sim_sensors_ros.
+// is blocked in waitFor(). Library go2_sim_ros.
 #pragma once
 
 #include <go2_sim_bullet/lockstep_barrier.h>
@@ -16,9 +16,6 @@
 #include <memory>
 
 namespace go2_sim_bullet {
-
-// Step whose end is at `stamp_s` with steps of `step_s`: round(stamp / step).
-std::uint64_t lockstepStepOf(double stamp_s, double step_s);
 
 class LockstepAckListener {
  public:

@@ -1,5 +1,5 @@
 // Conversions from the ROS-free sensor outputs to sensor_msgs, so the
-// SimNodelet publishes with a few calls. Library go2_sim_sensors_ros.
+// SimNodelet publishes with a few calls. ROS side (src/), library go2_sim_ros.
 #pragma once
 
 #include <go2_sim_bullet/camera_model.h>

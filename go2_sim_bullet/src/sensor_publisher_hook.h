@@ -1,9 +1,8 @@
 // SimStepHook that runs the SensorSuite after every physics step and publishes
 // what is due: `points` (PointCloud2 in lidar_link), `camera/color/image_raw`,
 // `camera/color/camera_info`, `camera/depth/image_raw`, `camera/depth/camera_info`,
-// `imu`, all stamped with sim time. Parameters are read from the private handle
-// (names and defaults in docs/sim_sensors.md) and validated in the constructor,
-// which throws std::invalid_argument naming a bad one. Library go2_sim_sensors_hook.
+// `imu`, all stamped with sim time. Built from the already validated sensor config
+// (readSimNodeConfig / readSensorSuiteConfig). ROS side (src/), library go2_sim_ros.
 #pragma once
 
 #include <go2_sim_bullet/sensor_sim_inputs.h>
@@ -18,7 +17,10 @@ namespace go2_sim_bullet {
 
 class SensorPublisherHook : public SimStepHook {
  public:
-  SensorPublisherHook(ros::NodeHandle& nh, ros::NodeHandle& pnh, const World& world);
+  // `latch`: points and the camera topics latched (lockstep: a consumer that connects
+  // late still gets the message the simulation waits for it to acknowledge).
+  SensorPublisherHook(ros::NodeHandle& nh, const World& world, const SensorSuiteConfig& config,
+                      const SensorLinkNames& frames, bool latch);
   void afterStep(const Simulator& sim) override;
 
   const SensorSuite& suite() const { return *suite_; }
@@ -30,7 +32,7 @@ class SensorPublisherHook : public SimStepHook {
   std::unique_ptr<SensorSuite> suite_;
   SimSensorInputs inputs_;
   SensorOutputs outputs_;
-  std::string lidar_frame_, camera_frame_, imu_frame_;
+  SensorLinkNames frames_;
   ros::Publisher points_pub_, color_pub_, color_info_pub_, depth_pub_, depth_info_pub_, imu_pub_;
 };
 
