@@ -15,7 +15,7 @@ target_include_directories(go2_lockstep PUBLIC include)
 set_target_properties(go2_lockstep PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The consumer's ROS side: watermark subscription, LockstepAck publisher.
-add_library(go2_lockstep_ros src/lockstep_client.cpp src/watermark_publisher.cpp)
+add_library(go2_lockstep_ros src/lockstep_client.cpp)
 target_include_directories(go2_lockstep_ros PUBLIC include include_ros ${catkin_INCLUDE_DIRS})
 target_link_libraries(go2_lockstep_ros go2_lockstep ${catkin_LIBRARIES})
 add_dependencies(go2_lockstep_ros ${catkin_EXPORTED_TARGETS})

@@ -7,7 +7,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib tf2_ros sensor_msgs nav_msgs geometry_msgs rosgraph_msgs go2_msgs urdf
+  roscpp nodelet pluginlib tf2_ros sensor_msgs nav_msgs geometry_msgs rosgraph_msgs go2_msgs go2_lockstep urdf
   go2_params)
 find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)

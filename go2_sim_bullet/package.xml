@@ -16,6 +16,7 @@
   <depend>geometry_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>go2_msgs</depend>
+  <depend>go2_lockstep</depend>
   <depend>go2_params</depend>
   <depend>urdf</depend>
   <depend>bullet</depend>

@@ -38,7 +38,8 @@ bool isMultiple(double v, double of) {
   return ratio >= 1.0 - 1e-9 && std::abs(ratio - std::round(ratio)) <= 1e-6;
 }
 
-// lockstep/required_consumers: a list of {name, period_s} or {name, trigger: points|camera}.
+// lockstep/required_consumers: a list of {name, period_s} or {name, trigger: points|camera},
+// each optionally with `outputs: [topic, ...]` (a commanding consumer's stamped outputs).
 std::vector<LockstepConsumerSpec> readConsumers(const ParamSource& s, double period_s) {
   const std::string p = "lockstep/required_consumers";
   if (!s.has(p))
@@ -70,6 +71,14 @@ std::vector<LockstepConsumerSpec> readConsumers(const ParamSource& s, double per
       s.getString(at + "/trigger", c.trigger);
       if (c.trigger != "points" && c.trigger != "camera")
         fail(s, at + "/trigger", "'" + c.trigger + "'", "must be 'points' or 'camera'");
+    }
+    if (s.has(at + "/outputs")) {
+      for (const std::string& j : s.keys(at + "/outputs")) {
+        std::string topic;
+        if (!s.getString(at + "/outputs/" + j, topic) || topic.empty())
+          fail(s, at + "/outputs/" + j, "(entry)", "must be a non-empty topic name");
+        c.outputs.push_back(topic);
+      }
     }
     out.push_back(c);
   }

@@ -72,6 +72,16 @@ void SimNodelet::init() {
     }
     ack_listener_ =
         std::make_unique<LockstepAckListener>(nh, scheduler_->barrier(), config_.lockstep_period_s);
+    for (const LockstepConsumerSpec& c : config_.lockstep_consumers) {
+      for (const std::string& t : c.outputs)
+        consumer_outputs_[c.name].push_back(nh.resolveName(t));
+    }
+    points_topic_ = nh.resolveName("points");
+    odom_topic_ = nh.resolveName("odom");
+    status_topic_ = nh.resolveName("sim/status");
+    camera_topics_ = {
+        nh.resolveName("camera/color/image_raw"), nh.resolveName("camera/color/camera_info"),
+        nh.resolveName("camera/depth/image_raw"), nh.resolveName("camera/depth/camera_info")};
     lockstep_cmd_sub_ = nh.subscribe("sim/lockstep_cmd_vel", 10, &SimNodelet::onLockstepCmd, this,
                                      ros::TransportHints().tcpNoDelay());
     std::string names;
@@ -112,6 +122,9 @@ void SimNodelet::onLockstepCmd(const geometry_msgs::TwistStamped::ConstPtr& msg)
     cmd_stamp_s_ = sim_->timeS();
   }
   try {
+    const auto outputs = consumer_outputs_.find(msg->header.frame_id);
+    if (outputs != consumer_outputs_.end())
+      ack_listener_->acknowledgedOutputs(outputs->second, msg->header.stamp);
     scheduler_->acknowledge(msg->header.frame_id, msg->header.stamp.toSec());
   } catch (const std::invalid_argument& e) {
     NODELET_WARN_THROTTLE(5.0, "go2 sim: sim/lockstep_cmd_vel: %s", e.what());
@@ -172,10 +185,18 @@ void SimNodelet::physicsStepLocked() {
   }
   if (sensors_) {
     const SensorOutputs& o = sensors_->lastOutputs();
-    if (o.lidar_ready)
+    if (o.lidar_ready) {
       scheduler_->sensorPublished(LockstepTrigger::Points, o.lidar_stamp_s);
-    if (o.camera_ready)
+      if (ack_listener_)
+        own_stamps_[points_topic_] = ros::Time(o.lidar_stamp_s);
+    }
+    if (o.camera_ready) {
       scheduler_->sensorPublished(LockstepTrigger::Camera, o.camera_stamp_s);
+      if (ack_listener_) {
+        for (const std::string& c : camera_topics_)
+          own_stamps_[c] = ros::Time(o.camera_stamp_s);
+      }
+    }
   }
   const double t = sim_->timeS();
   const StepPublications due = scheduler_->afterStep(t);
@@ -187,6 +208,8 @@ void SimNodelet::physicsStepLocked() {
     const auto now = std::chrono::steady_clock::now();
     const double wall = std::chrono::duration<double>(now - status_wall_).count();
     pub_->publishStatus(*sim_, wall > 0.0 ? (t - status_sim_) / wall : 0.0);
+    if (ack_listener_)
+      own_stamps_[status_topic_] = ros::Time(t);
     status_wall_ = now;
     status_sim_ = t;
   }
@@ -194,17 +217,24 @@ void SimNodelet::physicsStepLocked() {
     pub_->publishGroundTruth(t, scenario_);
 }
 
-// The lockstep step boundary (multiples of ~lockstep/period_s): /clock and the odom of the
-// boundary (what the controller answers), then wait for every required consumer.
+// The lockstep step boundary k (multiples of ~lockstep/period_s): the watermark of k (what
+// every consumer may use: README "Watermark"), /clock and the odom of the boundary (what the
+// controller answers), then wait for every required consumer; once they have answered,
+// freeze what they acknowledged for the watermark of k+1, before any data of k+1 exists.
 bool SimNodelet::lockstepBoundary() {
   double t = 0.0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     t = sim_->timeS();
+    own_stamps_[odom_topic_] = ros::Time(t);
+    ack_listener_->publishWatermark(scheduler_->stepOf(t), ros::Time(t), own_stamps_);
     pub_->publishClock(t);
     pub_->publishState(*sim_, drift_);
   }
-  return scheduler_->awaitBoundary(t) && running_;  // throws LockstepTimeout
+  if (!scheduler_->awaitBoundary(t) || !running_)  // throws LockstepTimeout
+    return false;
+  ack_listener_->freeze();
+  return true;
 }
 
 // The only place that advances time: per iteration (one physics step, or one lockstep

@@ -26,6 +26,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -76,6 +77,12 @@ class SimNodelet : public nodelet::Nodelet {
   std::chrono::steady_clock::time_point status_wall_;
   std::atomic<std::uint64_t> ignored_cmd_vel_{0};
   std::atomic<bool> running_{false};
+  // Lockstep watermark: resolved names of our own topics -> newest published stamp, and the
+  // outputs each commanding consumer's TwistStamped announces.
+  std::map<std::string, ros::Time> own_stamps_;
+  std::map<std::string, std::vector<std::string>> consumer_outputs_;
+  std::string points_topic_, odom_topic_, status_topic_;
+  std::vector<std::string> camera_topics_;
   std::thread thread_;
 };
 

@@ -1,7 +1,7 @@
 """A scripted lockstep consumer for the rostests (the protocol of the package README):
 answers every odom (the boundary of step k) with a TwistStamped on sim/lockstep_cmd_vel
 stamped with that odom's stamp and frame_id = its consumer name, and (as 'mapper')
-acknowledges every points message with a std_msgs/Header on sim/lockstep_ack."""
+acknowledges every points message with a go2_msgs/LockstepAck on sim/lockstep_ack."""
 import hashlib
 import threading
 
@@ -9,6 +9,7 @@ import rospy
 from geometry_msgs.msg import TwistStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Image, PointCloud2
+from go2_msgs.msg import LockstepAck
 from std_msgs.msg import Header
 
 
@@ -34,7 +35,7 @@ class ScriptedConsumer:
         self.done = threading.Event()
         self.cmd_pub = rospy.Publisher(self.ns + "sim/lockstep_cmd_vel", TwistStamped,
                                        queue_size=10, tcp_nodelay=True)
-        self.ack_pub = rospy.Publisher(self.ns + "sim/lockstep_ack", Header, queue_size=100,
+        self.ack_pub = rospy.Publisher(self.ns + "sim/lockstep_ack", LockstepAck, queue_size=100,
                                        tcp_nodelay=True)
         self.mapper = mapper
         # Answer only once the sim is connected to our publishers: a message published
@@ -56,11 +57,11 @@ class ScriptedConsumer:
 
     def on_points(self, msg):
         self.scans.append(msg.header.stamp.to_sec())
-        self.ack_pub.publish(Header(stamp=msg.header.stamp, frame_id=self.mapper))
+        self.ack_pub.publish(LockstepAck(header=Header(stamp=msg.header.stamp, frame_id=self.mapper)))
 
     def on_depth(self, msg):
         self.frames.append((msg.header.stamp.to_nsec(), hashlib.sha1(msg.data).hexdigest()))
-        self.ack_pub.publish(Header(stamp=msg.header.stamp, frame_id=self.victims))
+        self.ack_pub.publish(LockstepAck(header=Header(stamp=msg.header.stamp, frame_id=self.victims)))
 
     def on_odom(self, msg):
         if self.done.is_set():

@@ -22,6 +22,10 @@ struct LockstepConsumerSpec {
   std::string name;
   double period_s = 0.0;  // > 0 for periodic consumers
   std::string trigger;    // "points" or "camera" for triggered consumers
+  // Topics a commanding consumer publishes with each command's stamp, before the command
+  // (e.g. the controller's controller/status): its TwistStamped announces them in the
+  // watermark. Relative names, as the consumer advertises them.
+  std::vector<std::string> outputs;
 };
 
 struct SimNodeConfig {
