@@ -28,6 +28,21 @@ install(TARGETS go2_rescue_core
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
+# The in-process mission runner: the real cores on the lockstep schedule (README).
+add_library(go2_rescue_runner src/mission_runner.cpp src/runner_stages.cpp)
+target_include_directories(go2_rescue_runner PUBLIC include PRIVATE src ${catkin_INCLUDE_DIRS})
+target_link_libraries(go2_rescue_runner PUBLIC go2_rescue_core
+  PRIVATE go2_sim_physics go2_sim_sensors go2_sim_sensors_hook go2_mapping_core go2_frontier_core
+  go2_params ${catkin_LIBRARIES})
+target_compile_definitions(go2_rescue_runner PRIVATE
+  GO2_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/..")
+add_executable(mission_runner src/mission_runner_main.cpp)
+target_link_libraries(mission_runner go2_rescue_runner)
+install(TARGETS go2_rescue_runner mission_runner
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_mission_supervisor test/test_mission_supervisor.cpp test/gtest_main.cpp)
   target_link_libraries(test_mission_supervisor go2_rescue_core nlohmann_json::nlohmann_json)

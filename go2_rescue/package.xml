@@ -15,6 +15,9 @@
   <!-- mission core and in-process runner (h-runner) -->
   <depend>go2_params</depend>
   <build_depend>nlohmann-json3-dev</build_depend>
+  <build_depend>go2_sim_bullet</build_depend>
+  <build_depend>go2_mapping</build_depend>
+  <build_depend>go2_frontier</build_depend>
   <exec_depend>go2_sim_bullet</exec_depend>
   <exec_depend>go2_mapping</exec_depend>
   <exec_depend>go2_frontier</exec_depend>
