@@ -1,0 +1,107 @@
+// gtest of the in-process mission runner with the real cores: same seed =>
+// identical result file (wall_time_s aside), a mission on S1 explores it fully,
+// bad input is rejected with the parameter named.
+#include <go2_rescue/mission_runner.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#ifndef GO2_SOURCE_ROOT
+#define GO2_SOURCE_ROOT ""
+#endif
+
+using namespace go2_rescue;
+
+namespace {
+
+std::string s1() {
+  return std::string(GO2_SOURCE_ROOT) + "/go2_rescue/scenarios/s1.yaml";
+}
+
+RunnerOptions options(const std::string& method, double budget_s) {
+  RunnerOptions o;
+  o.scenario_path = s1();
+  o.method = method;
+  o.seed = 7;
+  o.spawn_seed = 3;
+  o.budget_s = budget_s;
+  return o;
+}
+
+nlohmann::json withoutWallTime(const RunnerResult& r) {
+  nlohmann::json j = nlohmann::json::parse(resultJson(r.info, r.metrics, 0.0));
+  return j;
+}
+
+std::string badInputMessage(const RunnerOptions& o) {
+  try {
+    MissionRunner r(o);
+  } catch (const BadInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(MissionRunner, SameSeedGivesTheSameResult) {
+  const RunnerResult a = MissionRunner(options("sa", 25.0)).run();
+  const RunnerResult b = MissionRunner(options("sa", 25.0)).run();
+  EXPECT_EQ(resultJson(a.info, a.metrics, 0.0), resultJson(b.info, b.metrics, 0.0));
+  EXPECT_EQ(a.metrics.outcome, Outcome::TimedOut);
+  EXPECT_GT(a.metrics.path_length_m, 1.0);  // it moved
+  EXPECT_GT(a.metrics.frontier_decisions, 5);
+  EXPECT_EQ(a.metrics.trajectory.size(), 26u);
+  // Another start seed is another mission.
+  RunnerOptions o = options("sa", 25.0);
+  o.spawn_seed = 4;
+  const RunnerResult c = MissionRunner(o).run();
+  EXPECT_NE(c.info.start_x_m, a.info.start_x_m);
+  EXPECT_NE(resultJson(a.info, a.metrics, 0.0), resultJson(c.info, c.metrics, 0.0));
+}
+
+TEST(MissionRunner, S1IsExploredFully) {
+  const RunnerResult r = MissionRunner(options("nf", 900.0)).run();
+  const auto j = withoutWallTime(r);
+  EXPECT_TRUE(r.metrics.outcome == Outcome::Explored || r.metrics.outcome == Outcome::Completed)
+      << j["outcome"] << ": " << j["reason"];
+  // S1 is 18 x 12 m = 216 m^2 inside its outer walls; the projected map knows it all.
+  EXPECT_GT(r.explored_m2_final, 0.9 * 216.0);
+  EXPECT_EQ(r.metrics.falls, 0);
+  EXPECT_GT(r.metrics.path_length_m, 30.0);
+}
+
+TEST(MissionRunner, BadInputNamesTheProblem) {
+  RunnerOptions o = options("xx", 10.0);
+  EXPECT_NE(badInputMessage(o).find("--method 'xx'"), std::string::npos) << badInputMessage(o);
+  o = options("go2_frontier/NoSuchScorer", 10.0);
+  EXPECT_NE(badInputMessage(o).find("available: "), std::string::npos) << badInputMessage(o);
+  o = options("sa", 10.0);
+  o.scenario_path = "/nonexistent/s9.yaml";
+  EXPECT_NE(badInputMessage(o).find("/nonexistent/s9.yaml"), std::string::npos)
+      << badInputMessage(o);
+  o = options("sa", 10.0);
+  o.overrides = {"mapper/resolution=-1"};
+  EXPECT_NE(badInputMessage(o).find("resolution"), std::string::npos) << badInputMessage(o);
+  o = options("sa", 10.0);
+  o.overrides = {"sim/lidar/rings=0"};
+  EXPECT_NE(badInputMessage(o).find("lidar/rings"), std::string::npos) << badInputMessage(o);
+  o = options("sa", 10.0);
+  o.overrides = {"planner/planner_frequency=0.3"};
+  EXPECT_NE(badInputMessage(o).find("planner_frequency"), std::string::npos) << badInputMessage(o);
+  o = options("sa", 10.0);
+  o.overrides = {"nosection/x=1"};
+  EXPECT_NE(badInputMessage(o).find("nosection/x=1"), std::string::npos) << badInputMessage(o);
+  o = options("sa", -5.0);
+  EXPECT_NE(badInputMessage(o).find("--budget-s"), std::string::npos) << badInputMessage(o);
+}
+
+TEST(MissionRunner, MethodsMapToTheScorerPlugins) {
+  EXPECT_EQ(scorerForMethod("sa"), "go2_frontier/SituationAwareScorer");
+  EXPECT_EQ(scorerForMethod("ig"), "go2_frontier/InformationGainScorer");
+  EXPECT_EQ(scorerForMethod("nf"), "go2_frontier/NearestFrontierScorer");
+  EXPECT_EQ(scorerForMethod("ra"), "go2_frontier/RiskAwareScorer");
+  EXPECT_EQ(scorerForMethod("my_pkg/MyScorer"), "my_pkg/MyScorer");
+  EXPECT_THROW(scorerForMethod("SA"), BadInput);
+}
