@@ -8,6 +8,7 @@ uint8 RECOVERING=4
 std_msgs/Header header
 uint8 state
 uint32 fall_count
+uint32 collision_count
 float64 sim_time_s
 float64 real_time_factor         # measured sim seconds per wall second
 string message

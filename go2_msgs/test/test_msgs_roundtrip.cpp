@@ -192,7 +192,9 @@ TEST(MsgsRoundTrip, ControllerStatus) {
   go2_msgs::ControllerStatus m;
   m.header = header(6);
   m.state = go2_msgs::ControllerStatus::ABORTED;
+  EXPECT_EQ(go2_msgs::ControllerStatus::RECOVERING, 5);
   m.plan_seq = 42;
+  m.plan_stamp = ros::Time(12, 345678901);
   m.goal = pose(3, 4);
   m.distance_to_goal_m = 2.5;
   m.path_length_m = 17.25;
@@ -200,6 +202,7 @@ TEST(MsgsRoundTrip, ControllerStatus) {
   const auto r = roundTrip(m);
   EXPECT_EQ(r.state, go2_msgs::ControllerStatus::ABORTED);
   EXPECT_EQ(r.plan_seq, 42u);
+  EXPECT_EQ(r.plan_stamp, ros::Time(12, 345678901));
   EXPECT_DOUBLE_EQ(r.goal.position.y, 4.0);
   EXPECT_DOUBLE_EQ(r.distance_to_goal_m, 2.5);
   EXPECT_DOUBLE_EQ(r.path_length_m, 17.25);
@@ -241,12 +244,14 @@ TEST(MsgsRoundTrip, SimStatus) {
   m.header = header(8);
   m.state = go2_msgs::SimStatus::FALLEN;
   m.fall_count = 3;
+  m.collision_count = 7;
   m.sim_time_s = 99.5;
   m.real_time_factor = 51.0;
   m.message = "trunk tilt 52 deg";
   const auto r = roundTrip(m);
   EXPECT_EQ(r.state, go2_msgs::SimStatus::FALLEN);
   EXPECT_EQ(r.fall_count, 3u);
+  EXPECT_EQ(r.collision_count, 7u);
   EXPECT_DOUBLE_EQ(r.sim_time_s, 99.5);
   EXPECT_DOUBLE_EQ(r.real_time_factor, 51.0);
   EXPECT_EQ(r.message, "trunk tilt 52 deg");

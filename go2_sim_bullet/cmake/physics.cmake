@@ -42,7 +42,7 @@ install(FILES sim_nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINA
 if(CATKIN_ENABLE_TESTING)
   set(_go2_test_defs GO2_URDF_PATH="${PROJECT_SOURCE_DIR}/urdf/go2.urdf"
       GO2_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios")
-  foreach(_t test_urdf_builder test_leg_ik test_scenario_loader test_locomotion)
+  foreach(_t test_urdf_builder test_leg_ik test_scenario_loader test_locomotion test_collisions)
     catkin_add_gtest(${_t} test/${_t}.cpp)
     target_link_libraries(${_t} go2_sim_physics gtest_main)
     target_compile_definitions(${_t} PRIVATE ${_go2_test_defs})

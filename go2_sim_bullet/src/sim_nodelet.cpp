@@ -581,6 +581,7 @@ void SimNodelet::publishStatus(double t, double rtf, const std::string& message)
   s->header.frame_id = params_.map_frame;
   s->state = toMsgState(sim_->state());
   s->fall_count = sim_->fallCount();
+  s->collision_count = sim_->collisionCount();
   s->sim_time_s = t;
   s->real_time_factor = rtf;
   s->message = message.empty() ? std::string(toString(sim_->state())) : message;

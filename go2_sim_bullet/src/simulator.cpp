@@ -4,6 +4,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -84,6 +85,33 @@ Simulator::Simulator(const RobotModel& model, const World& world, const Simulato
     rigid_link_in_root_.emplace_back(
         fixed_chain,
         model_.linkPoseInRoot(static_cast<int>(i), Eigen::VectorXd::Zero(model_.numActuated())));
+  }
+  foot_link_of_joint_.assign(model_.numActuated(), -1);
+  foot_radius_of_joint_.assign(model_.numActuated(), 0.0);
+  for (size_t i = 0; i < model_.links().size(); ++i) {
+    const LinkSpec& l = model_.links()[i];
+    const std::string suffix = config_.build.foot_suffix;
+    if (l.parent_joint < 0 || l.name.size() < suffix.size() ||
+        l.name.compare(l.name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+      continue;
+    }
+    // Walk up the fixed joints to the actuated joint whose body holds this foot.
+    int link = static_cast<int>(i);
+    while (link >= 0 && model_.links()[link].parent_joint >= 0) {
+      const JointSpec& j = model_.joints()[model_.links()[link].parent_joint];
+      if (j.actuated_index >= 0) {
+        foot_link_of_joint_[j.actuated_index] = static_cast<int>(i);
+        double r = kFootRadiusM;
+        for (const auto& c : l.collisions) {
+          if (c.type == CollisionShapeSpec::Type::Sphere) {
+            r = c.radius_m;
+          }
+        }
+        foot_radius_of_joint_[j.actuated_index] = r;
+        break;
+      }
+      link = j.parent_link;
+    }
   }
   if (config_.rigid_base) {
     // The trunk with the legs' footprint as one body sliding at standing height.
@@ -281,6 +309,69 @@ int Simulator::contactPointCount() const {
   return n;
 }
 
+void Simulator::countCollisions() {
+  const double now = timeS();
+  const btCollisionDispatcher& d = bt_->dispatcher;
+  Eigen::VectorXd q;  // joint angles, read only when a calf touches something
+  for (int i = 0; i < d.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = d.getManifoldByIndexInternal(i);
+    if (m->getNumContacts() == 0) {
+      continue;
+    }
+    const btCollisionObject* b0 = m->getBody0();
+    const btCollisionObject* b1 = m->getBody1();
+    const bool r0 = robot_ ? robot_->owns(b0) : b0 == rigid_base_.get();
+    const bool r1 = robot_ ? robot_->owns(b1) : b1 == rigid_base_.get();
+    if (r0 == r1) {
+      continue;  // not a robot-world pair
+    }
+    const btCollisionObject* robot = r0 ? b0 : b1;
+    const btCollisionObject* other = r0 ? b1 : b0;
+    if (std::find(ground_like_.begin(), ground_like_.end(), other) != ground_like_.end()) {
+      continue;  // ground plane and rubble
+    }
+    const int joint = robot_ ? robot_->jointOfCollider(robot) : -1;
+    const int foot = joint >= 0 ? foot_link_of_joint_[joint] : -1;
+    bool touching = false;
+    for (int c = 0; c < m->getNumContacts() && !touching; ++c) {
+      const btManifoldPoint& p = m->getContactPoint(c);
+      if (p.getDistance() >= 0.002) {
+        continue;
+      }
+      if (foot >= 0) {
+        if (q.size() == 0) {
+          q = robot_->jointPositions();
+        }
+        const btVector3 w = r0 ? p.getPositionWorldOnA() : p.getPositionWorldOnB();
+        const Eigen::Vector3d foot_centre =
+            robot_->basePose() * model_.linkPoseInRoot(foot, q).translation();
+        if ((Eigen::Vector3d(w.x(), w.y(), w.z()) - foot_centre).norm() <
+            foot_radius_of_joint_[joint] + 0.01) {
+          continue;  // the foot touching a wall or a box: not a collision
+        }
+      }
+      touching = true;
+    }
+    if (!touching) {
+      continue;
+    }
+    auto it = std::find_if(touching_.begin(), touching_.end(), [&](const TouchingPair& t) {
+      return t.robot == robot && t.other == other;
+    });
+    if (it == touching_.end()) {
+      ++collision_count_;
+      touching_.push_back({robot, other, now});
+    } else {
+      it->last_touch_s = now;
+    }
+  }
+  touching_.erase(std::remove_if(touching_.begin(), touching_.end(),
+                                 [&](const TouchingPair& t) {
+                                   return now - t.last_touch_s > config_.collision_release_s;
+                                 }),
+                  touching_.end());
+}
+
 void Simulator::startRecovery() {
   // Scripted recovery: the robot is placed sitting, upright, where it fell, then stands.
   const Eigen::Isometry3d b = basePose();
@@ -368,6 +459,9 @@ void Simulator::step() {
   }
   bt_->world.stepSimulation(h, 0, h);
   ++steps_;
+  if (steps_ % static_cast<std::uint64_t>(config_.control_decimation) == 0) {
+    countCollisions();
+  }
 }
 
 void Simulator::stepFor(double duration_s) {

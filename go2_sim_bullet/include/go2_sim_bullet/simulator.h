@@ -39,6 +39,9 @@ struct SimulatorConfig {
   double fall_tilt_rad = 0.698;  // 40 deg roll/pitch (trunk z axis from vertical)
   bool auto_recover = true;
   double recover_delay_s = 2.0;
+  // Collision counting: a (robot collider, world object) pair that touches again after
+  // at least this long apart is a new contact event (grazing a wall counts once).
+  double collision_release_s = 0.1;
   TrotParams trot;
   MultibodyBuildOptions build;
 };
@@ -86,6 +89,11 @@ class Simulator {
   int contactPointCount() const;
   LocomotionState state() const { return state_; }
   std::uint32_t fallCount() const { return fall_count_; }
+  // Contact events of any robot link other than a foot with a world object (walls, boxes,
+  // cylinders, victims, distractors; the ground and rubble blocks excluded) since
+  // construction. On a calf collider (knee + foot capsule) a contact within the foot
+  // sphere (+ 1 cm) is the foot's and is not counted. Checked every control update.
+  std::uint32_t collisionCount() const { return collision_count_; }
   const TrotController& controller() const { return controller_; }
 
  private:
@@ -93,6 +101,7 @@ class Simulator {
   void controlUpdate();
   bool trunkOnGround() const;
   void startRecovery();
+  void countCollisions();
 
   RobotModel model_;
   World world_;
@@ -116,6 +125,16 @@ class Simulator {
   Eigen::VectorXd q_scratch_, qd_scratch_;  // joint state read every physics step
   LocomotionState state_ = LocomotionState::Standing;
   std::uint32_t fall_count_ = 0;
+  std::uint32_t collision_count_ = 0;
+  // (robot collider, world object) pairs in contact, with the last sim time they touched.
+  struct TouchingPair {
+    const btCollisionObject* robot;
+    const btCollisionObject* other;
+    double last_touch_s;
+  };
+  std::vector<TouchingPair> touching_;
+  std::vector<int> foot_link_of_joint_;  // per actuated joint: the *_foot link below it, or -1
+  std::vector<double> foot_radius_of_joint_;
   double fallen_since_s_ = 0.0;
   Eigen::Vector3d cmd_ = Eigen::Vector3d::Zero();
 };

@@ -1,0 +1,214 @@
+#include "go2_control/obstacle_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace go2_control {
+
+double Footprint::signedDistance(double x, double y) const {
+  const double qx = std::abs(x - offset_x_m) - half_length_m;
+  const double qy = std::abs(y) - half_width_m;
+  const double ox = std::max(qx, 0.0), oy = std::max(qy, 0.0);
+  return std::sqrt(ox * ox + oy * oy) + std::min(std::max(qx, qy), 0.0);
+}
+
+ObstacleField::ObstacleField(const ControllerConfig& config) : config_(config) {
+  footprint_.offset_x_m = config.footprint_offset_x_m;
+  footprint_.half_length_m = 0.5 * config.footprint_length_m;
+  footprint_.half_width_m = 0.5 * config.footprint_width_m;
+}
+
+void ObstacleField::clear() {
+  scans_.clear();
+  local_.clear();
+}
+
+std::size_t ObstacleField::mapPointCount() const {
+  std::size_t n = 0;
+  for (const auto& s : scans_) {
+    n += s.size();
+  }
+  return n;
+}
+
+void ObstacleField::addScan(const ObstacleScan& scan, ControllerStats* stats) {
+  const double z_lo = config_.obstacle_min_height_m - config_.base_height_m;
+  const double z_hi = config_.obstacle_max_height_m - config_.base_height_m;
+  const double r2 = config_.obstacle_max_range_m * config_.obstacle_max_range_m;
+  const double c = std::cos(scan.base_pose.yaw_rad), s = std::sin(scan.base_pose.yaw_rad);
+  std::vector<Eigen::Vector2d> pts;
+  pts.reserve(scan.points.size() / 4);
+  cell_scratch_.clear();
+  const double cell = config_.obstacle_cell_m;
+  for (const ObstaclePoint& p : scan.points) {
+    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
+          std::isfinite(p.intensity))) {
+      if (stats) {
+        ++stats->non_finite_points;
+      }
+      continue;
+    }
+    if (p.intensity <= 0.f) {
+      if (stats) {
+        ++stats->misses_dropped;
+      }
+      continue;
+    }
+    if (p.z < z_lo || p.z > z_hi || double(p.x) * p.x + double(p.y) * p.y > r2) {
+      continue;
+    }
+    if (cell > 0.0) {  // one point per 2-D cell (rings hitting the same wall column)
+      const long long ix = static_cast<long long>(std::floor(p.x / cell));
+      const long long iy = static_cast<long long>(std::floor(p.y / cell));
+      cell_scratch_.push_back(
+          static_cast<long long>((static_cast<unsigned long long>(ix) << 32) ^
+                                 (static_cast<unsigned long long>(iy) & 0xffffffffULL)));
+    }
+    pts.emplace_back(scan.base_pose.x_m + c * p.x - s * p.y,
+                     scan.base_pose.y_m + s * p.x + c * p.y);
+  }
+  if (cell > 0.0) {
+    // Exact de-duplication: sort the cell keys with their points.
+    std::vector<std::pair<long long, Eigen::Vector2d>> keyed;
+    keyed.reserve(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      keyed.emplace_back(cell_scratch_[i], pts[i]);
+    }
+    std::stable_sort(keyed.begin(), keyed.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    pts.clear();
+    for (std::size_t i = 0; i < keyed.size(); ++i) {
+      if (i == 0 || keyed[i].first != keyed[i - 1].first) {
+        pts.push_back(keyed[i].second);
+      }
+    }
+  }
+  scans_.push_back(std::move(pts));
+  while (static_cast<int>(scans_.size()) > config_.obstacle_memory_scans) {
+    scans_.pop_front();
+  }
+}
+
+void ObstacleField::setRobotPose(const Pose2D& pose) {
+  local_.clear();
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  const double r2 = config_.obstacle_max_range_m * config_.obstacle_max_range_m;
+  for (const auto& scan : scans_) {
+    for (const Eigen::Vector2d& p : scan) {
+      const double dx = p.x() - pose.x_m, dy = p.y() - pose.y_m;
+      const double x = c * dx + s * dy, y = -s * dx + c * dy;
+      if (x * x + y * y <= r2) {
+        local_.emplace_back(x, y);
+      }
+    }
+  }
+}
+
+double ObstacleField::speedMeasure(const Twist2D& t) const {
+  const double r = std::hypot(std::abs(footprint_.offset_x_m) + footprint_.half_length_m,
+                              footprint_.half_width_m);
+  return std::hypot(t.vx_mps, t.vy_mps) + r * std::abs(t.wz_radps);
+}
+
+double ObstacleField::firstContactDistance(const Twist2D& t, double max_distance_m, double step_m,
+                                           double padding_m) const {
+  Footprint fp = footprint_;
+  fp.half_length_m += padding_m;
+  fp.half_width_m += padding_m;
+  const double measure = speedMeasure(t);
+  if (measure < 1e-9) {
+    return std::numeric_limits<double>::infinity();
+  }
+  const double speed = std::hypot(t.vx_mps, t.vy_mps);
+  const double horizon_s = max_distance_m / measure, step_s = step_m / measure;
+  // Only points that the swept footprint can reach.
+  const double reach =
+      speed * horizon_s + std::hypot(std::abs(fp.offset_x_m) + fp.half_length_m, fp.half_width_m);
+  const double reach2 = reach * reach;
+  const int n = std::max(1, static_cast<int>(std::ceil(horizon_s / step_s - 1e-9)));
+  // Poses along the arc (exact integration of the constant twist).
+  double best = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : local_) {
+    if (p.squaredNorm() > reach2) {
+      continue;
+    }
+    const double d0 = fp.signedDistance(p.x(), p.y());
+    for (int k = 1; k <= n; ++k) {
+      const double tk = std::min(horizon_s, k * step_s);
+      if (tk >= best) {
+        break;
+      }
+      const double th = t.wz_radps * tk;
+      double x, y;
+      if (std::abs(t.wz_radps) < 1e-9) {
+        x = t.vx_mps * tk;
+        y = t.vy_mps * tk;
+      } else {
+        const double sw = std::sin(th) / t.wz_radps, cw = (1.0 - std::cos(th)) / t.wz_radps;
+        x = t.vx_mps * sw - t.vy_mps * cw;
+        y = t.vx_mps * cw + t.vy_mps * sw;
+      }
+      // The point in the future base frame.
+      const double dx = p.x() - x, dy = p.y() - y;
+      const double c = std::cos(th), s = std::sin(th);
+      const double d = fp.signedDistance(c * dx + s * dy, -s * dx + c * dy);
+      if (d < 0.0 && d < d0 - 1e-3) {
+        best = tk;
+        break;
+      }
+    }
+  }
+  return best * measure;
+}
+
+double ObstacleField::clearanceAhead(double lateral_margin_m, bool backwards) const {
+  const double half_w = footprint_.half_width_m + lateral_margin_m;
+  const double front = footprint_.offset_x_m + footprint_.half_length_m;
+  const double back = footprint_.offset_x_m - footprint_.half_length_m;
+  double best = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : local_) {
+    if (std::abs(p.y()) > half_w) {
+      continue;
+    }
+    const double d = backwards ? back - p.x() : p.x() - front;
+    if (d >= -footprint_.half_length_m) {  // ahead of the centre
+      best = std::min(best, std::max(0.0, d));
+    }
+  }
+  return best;
+}
+
+std::vector<double> ObstacleField::freeRanges(int sectors, double range_m, double padding_m) const {
+  std::vector<double> free(sectors, range_m);
+  const double half_w = footprint_.half_width_m + padding_m;
+  const double body = std::hypot(std::abs(footprint_.offset_x_m) + footprint_.half_length_m,
+                                 footprint_.half_width_m);
+  for (int i = 0; i < sectors; ++i) {
+    const double a = -M_PI + 2.0 * M_PI * i / sectors;
+    const double ux = std::cos(a), uy = std::sin(a);
+    for (const Eigen::Vector2d& p : local_) {
+      const double along = p.x() * ux + p.y() * uy;
+      const double across = std::abs(-p.x() * uy + p.y() * ux);
+      if (along > 0.0 && across < half_w) {
+        free[i] = std::min(free[i], std::max(0.0, along - body));
+      }
+    }
+  }
+  return free;
+}
+
+int ObstacleField::countNear(double x_m, double y_m, double radius_m) const {
+  int n = 0;
+  const double r2 = radius_m * radius_m;
+  for (const auto& scan : scans_) {
+    for (const Eigen::Vector2d& p : scan) {
+      if ((p.x() - x_m) * (p.x() - x_m) + (p.y() - y_m) * (p.y() - y_m) <= r2) {
+        ++n;
+      }
+    }
+  }
+  return n;
+}
+
+}  // namespace go2_control

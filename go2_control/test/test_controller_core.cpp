@@ -1,0 +1,534 @@
+// The controller core on a kinematic robot (the commanded twist integrated exactly):
+// lookahead, speed regulation, collision stop, terrain, stuck detection, the recovery
+// ladder, every state transition, plan ids, bad inputs, determinism.
+#include "go2_control/controller.h"
+#include "go2_control/path_geometry.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <memory>
+
+using namespace go2_control;
+
+namespace {
+
+constexpr double kDt = 0.02;
+
+std::shared_ptr<Plan> straightPlan(double x0, double y0, double x1, double y1,
+                                   std::int64_t stamp_ns, double spacing = 0.1) {
+  auto p = std::make_shared<Plan>();
+  p->stamp_ns = stamp_ns;
+  p->seq = static_cast<std::uint32_t>(stamp_ns / 1000);
+  const double len = std::hypot(x1 - x0, y1 - y0);
+  const int n = std::max(1, static_cast<int>(std::ceil(len / spacing)));
+  for (int i = 0; i <= n; ++i) {
+    p->poses.push_back(
+        {x0 + (x1 - x0) * i / n, y0 + (y1 - y0) * i / n, std::atan2(y1 - y0, x1 - x0)});
+  }
+  return p;
+}
+
+// A kinematic Go2: follows the command exactly; obstacles are map points seen by a
+// perfect 360-degree "lidar" at base height, one scan every 0.1 s.
+struct Harness {
+  explicit Harness(const ControllerConfig& c = ControllerConfig()) : ctl(c) {}
+
+  ControllerOutput step() {
+    ControllerInput in;
+    in.time_s = t;
+    in.pose = pose;
+    in.velocity = vel;
+    if (std::llround(t / kDt) % 5 == 0) {
+      auto s = std::make_shared<ObstacleScan>();
+      s->stamp_ns = std::llround(t * 1e9);
+      s->base_pose = pose;
+      const double c = std::cos(pose.yaw_rad), sn = std::sin(pose.yaw_rad);
+      for (const auto& w : world) {
+        const double dx = w.x() - pose.x_m, dy = w.y() - pose.y_m;
+        s->points.push_back({static_cast<float>(c * dx + sn * dy),
+                             static_cast<float>(-sn * dx + c * dy), 0.0f, 0.8f});
+      }
+      scan = s;
+    }
+    in.scan = scan;
+    in.plan = plan;
+    in.terrain = terrain;
+    in.occupancy = occupancy;
+    const ControllerOutput out = ctl.update(in);
+    // Integrate the command in the base frame.
+    const Twist2D& u = out.cmd;
+    const double c = std::cos(pose.yaw_rad), sn = std::sin(pose.yaw_rad);
+    pose.x_m += (c * u.vx_mps - sn * u.vy_mps) * kDt;
+    pose.y_m += (sn * u.vx_mps + c * u.vy_mps) * kDt;
+    pose.yaw_rad = std::remainder(pose.yaw_rad + u.wz_radps * kDt, 2.0 * M_PI);
+    vel = u;
+    t += kDt;
+    last = out;
+    return out;
+  }
+  // Steps until `done` or `max_s`; returns true if done.
+  bool runUntil(const std::function<bool(const ControllerOutput&)>& done, double max_s) {
+    const double end = t + max_s;
+    while (t < end) {
+      if (done(step())) {
+        return true;
+      }
+    }
+    return false;
+  }
+  void addWall(double x0, double y0, double x1, double y1, double spacing = 0.03) {
+    const double len = std::hypot(x1 - x0, y1 - y0);
+    const int n = std::max(1, static_cast<int>(len / spacing));
+    for (int i = 0; i <= n; ++i) {
+      world.emplace_back(x0 + (x1 - x0) * i / n, y0 + (y1 - y0) * i / n);
+    }
+  }
+
+  Controller ctl;
+  double t = 0.0;
+  Pose2D pose;
+  Twist2D vel;
+  std::vector<Eigen::Vector2d> world;
+  std::shared_ptr<const ObstacleScan> scan;
+  std::shared_ptr<const Plan> plan;
+  std::shared_ptr<const Grid2D> terrain, occupancy;
+  ControllerOutput last;
+};
+
+bool stateIs(const ControllerOutput& o, ControllerState s) {
+  return o.status.state == s;
+}
+
+// One update from rest at `pose` with `plan` (+ optional obstacle points): the
+// regulated command before the acceleration limits.
+ControllerOutput firstUpdate(const std::shared_ptr<Plan>& plan, const Pose2D& pose,
+                             const std::vector<Eigen::Vector2d>& obstacles = {},
+                             std::shared_ptr<Grid2D> terrain = nullptr,
+                             const ControllerConfig& c = ControllerConfig(), double speed = 0.5) {
+  Controller ctl(c);
+  ControllerInput in;
+  in.pose = pose;
+  in.velocity.vx_mps = speed;
+  in.plan = plan;
+  in.terrain = terrain;
+  auto s = std::make_shared<ObstacleScan>();
+  s->base_pose = pose;
+  for (const auto& w : obstacles) {
+    const double cy = std::cos(pose.yaw_rad), sy = std::sin(pose.yaw_rad);
+    const double dx = w.x() - pose.x_m, dy = w.y() - pose.y_m;
+    s->points.push_back({static_cast<float>(cy * dx + sy * dy),
+                         static_cast<float>(-sy * dx + cy * dy), 0.0f, 1.0f});
+  }
+  in.scan = s;
+  return ctl.update(in);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- path geometry
+TEST(PathGeometry, LookaheadPointIsOnThePathAtTheLookaheadDistance) {
+  PathGeometry g({{0, 0}, {1, 0}, {2, 0}, {2, 2}});
+  const Eigen::Vector2d robot(0.5, 0.1);
+  const PathProjection pr = g.project(robot, 0, -1.0);
+  EXPECT_NEAR(pr.arc_m, 0.5, 1e-9);
+  EXPECT_NEAR(pr.cross_track_m, 0.1, 1e-9);  // left of the path
+  const Eigen::Vector2d la = g.lookahead(robot, pr, 1.0);
+  EXPECT_NEAR((la - robot).norm(), 1.0, 1e-9);
+  EXPECT_NEAR(la.y(), 0.0, 1e-9);
+  EXPECT_GT(la.x(), 1.4);
+  // Around the corner: on the second leg.
+  const Eigen::Vector2d la2 =
+      g.lookahead(Eigen::Vector2d(1.8, 0.0), g.project({1.8, 0.0}, 0, -1), 1.0);
+  EXPECT_NEAR(la2.x(), 2.0, 1e-9);
+  EXPECT_NEAR((la2 - Eigen::Vector2d(1.8, 0)).norm(), 1.0, 1e-9);
+  // Near the end: the goal.
+  const Eigen::Vector2d la3 =
+      g.lookahead(Eigen::Vector2d(2.0, 1.5), g.project({2.0, 1.5}, 0, -1), 1.0);
+  EXPECT_NEAR((la3 - Eigen::Vector2d(2, 2)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(g.length(), 4.0, 1e-12);
+}
+
+TEST(PathGeometry, ProjectionSearchesForwardSoALoopIsFollowedInOrder) {
+  // Out along y = 0 and back along y = 0.2: at (0.5, 0.1) the forward search from the
+  // first segment stays on the outbound leg even though the return leg is as close.
+  PathGeometry g({{0, 0}, {2, 0}, {2, 0.2}, {0, 0.2}});
+  const PathProjection a = g.project({0.5, 0.09}, 0, 1.0);
+  EXPECT_EQ(a.segment, 0);
+  EXPECT_NEAR(a.arc_m, 0.5, 1e-9);
+  const PathProjection b = g.project({0.5, 0.11}, 2, 3.0);
+  EXPECT_EQ(b.segment, 2);
+}
+
+// ---------------------------------------------------------------- speed regulation
+TEST(ControllerSpeed, MonotoneInCurvature) {
+  double last_v = 1e9;
+  for (double radius : {10.0, 2.0, 1.0, 0.7, 0.5, 0.4}) {
+    // An arc of this radius starting at the robot, heading +x, turning left.
+    auto plan = std::make_shared<Plan>();
+    plan->stamp_ns = 1;
+    for (int i = 0; i <= 40; ++i) {
+      const double a = 0.03 * i;
+      plan->poses.push_back({radius * std::sin(a), radius * (1 - std::cos(a)), a});
+    }
+    const ControllerOutput o = firstUpdate(plan, Pose2D());
+    ASSERT_EQ(o.status.state, ControllerState::Active);
+    ASSERT_FALSE(o.diag.rotating_to_heading) << radius;
+    EXPECT_LE(o.diag.desired.vx_mps, last_v + 1e-12) << "radius " << radius;
+    EXPECT_GT(o.diag.desired.wz_radps, 0.0);
+    last_v = o.diag.desired.vx_mps;
+  }
+  EXPECT_LT(last_v, 0.5 * 0.5);  // r 0.4 < regulated_min_radius 0.9
+}
+
+TEST(ControllerSpeed, MonotoneInObstacleDistanceAndCappedByTheMissionSpeed) {
+  auto plan = straightPlan(0, 0, 6, 0, 1);
+  double last_v = -1.0;
+  for (double d : {0.45, 0.55, 0.7, 0.9, 1.2, 1.6, 2.5}) {
+    const ControllerOutput o = firstUpdate(plan, Pose2D(), {{d, 0.3}, {d, 0.0}, {d, -0.3}});
+    EXPECT_GE(o.diag.desired.vx_mps, last_v - 1e-12) << "obstacle at " << d;
+    last_v = o.diag.desired.vx_mps;
+  }
+  EXPECT_NEAR(last_v, 0.5, 1e-9);  // nothing near: the mission cap
+  const ControllerOutput near = firstUpdate(plan, Pose2D(), {{0.45, 0.0}});
+  EXPECT_NEAR(near.diag.desired.vx_mps, 0.0, 1e-9);  // inside the stop margin
+}
+
+TEST(ControllerSpeed, TerrainDifficultyUnderThePathScalesTheSpeed) {
+  auto plan = straightPlan(0, 0, 6, 0, 1);
+  auto grid = std::make_shared<Grid2D>();
+  grid->origin_x_m = -1;
+  grid->origin_y_m = -2;
+  grid->resolution_m = 0.1;
+  grid->width = 80;
+  grid->height = 40;
+  grid->data.assign(80 * 40, 0);
+  const double v_flat = firstUpdate(plan, Pose2D(), {}, grid).diag.desired.vx_mps;
+  EXPECT_NEAR(v_flat, 0.5, 1e-9);
+  // Difficulty 100 at x = 1.0 (within terrain_lookahead_m): v *= 1 - 0.6.
+  for (int iy = 0; iy < 40; ++iy) {
+    grid->data[iy * 80 + 20] = 100;
+  }
+  const ControllerOutput hard = firstUpdate(plan, Pose2D(), {}, grid);
+  EXPECT_NEAR(hard.diag.terrain_factor, 0.4, 1e-9);
+  EXPECT_NEAR(hard.diag.desired.vx_mps, 0.2, 1e-9);
+  // Difficulty 60: half way between free (20) and 100.
+  for (int iy = 0; iy < 40; ++iy) {
+    grid->data[iy * 80 + 20] = 60;
+  }
+  EXPECT_NEAR(firstUpdate(plan, Pose2D(), {}, grid).diag.terrain_factor, 0.7, 1e-9);
+  // Beyond the lookahead (x = 3): no effect.
+  for (int iy = 0; iy < 40; ++iy) {
+    grid->data[iy * 80 + 20] = 0;
+    grid->data[iy * 80 + 40] = 100;
+  }
+  EXPECT_NEAR(firstUpdate(plan, Pose2D(), {}, grid).diag.terrain_factor, 1.0, 1e-9);
+}
+
+TEST(ControllerTracking, RotatesInPlaceWhenThePathTurnsBehind) {
+  const ControllerOutput o = firstUpdate(straightPlan(0, 0, -3, 0, 1), Pose2D());
+  EXPECT_TRUE(o.diag.rotating_to_heading);
+  EXPECT_DOUBLE_EQ(o.diag.desired.vx_mps, 0.0);
+  EXPECT_NEAR(std::abs(o.diag.desired.wz_radps), 1.2, 1e-9);
+}
+
+TEST(ControllerTracking, LateralCorrectionTowardsThePath) {
+  // Robot 0.1 m left of the path: vy < 0 (towards it), within lateral_max_speed_mps.
+  const ControllerOutput o = firstUpdate(straightPlan(0, 0, 5, 0, 1), Pose2D{0.5, 0.1, 0.0});
+  EXPECT_LT(o.diag.desired.vy_mps, 0.0);
+  EXPECT_GE(o.diag.desired.vy_mps, -0.15);
+  // Large error: no lateral command (pure pursuit only).
+  const ControllerOutput far = firstUpdate(straightPlan(0, 0, 5, 0, 1), Pose2D{0.5, 0.6, 0.0});
+  EXPECT_DOUBLE_EQ(far.diag.desired.vy_mps, 0.0);
+}
+
+TEST(ControllerTracking, FollowsALShapedPathAndReachesTheGoal) {
+  Harness h;
+  auto plan = std::make_shared<Plan>();
+  plan->stamp_ns = 5;
+  for (int i = 0; i <= 30; ++i)
+    plan->poses.push_back({0.1 * i, 0.0, 0.0});
+  for (int i = 1; i <= 30; ++i)
+    plan->poses.push_back({3.0, 0.1 * i, M_PI / 2});
+  h.plan = plan;
+  double max_cte = 0.0;
+  ASSERT_TRUE(h.runUntil(
+      [&](const ControllerOutput& o) {
+        max_cte = std::max(max_cte, std::abs(o.diag.cross_track_m));
+        EXPECT_LE(std::abs(o.cmd.vx_mps), 0.5 + 1e-9);
+        return stateIs(o, ControllerState::Reached);
+      },
+      30.0));
+  EXPECT_LT(std::hypot(h.pose.x_m - 3.0, h.pose.y_m - 3.0), 0.25 + 1e-9);
+  EXPECT_LT(max_cte, 0.3);
+  EXPECT_NEAR(h.last.status.path_length_m, 6.0, 0.6);  // the odometer
+  EXPECT_LT(h.t, 20.0);
+  // After REACHED: commands decay to zero and the state stays.
+  h.runUntil([](const ControllerOutput&) { return false; }, 1.0);
+  EXPECT_EQ(h.last.status.state, ControllerState::Reached);
+  EXPECT_DOUBLE_EQ(h.last.cmd.vx_mps, 0.0);
+}
+
+TEST(ControllerTracking, AccelerationLimits) {
+  Harness h;
+  h.plan = straightPlan(0, 0, 5, 0, 1);
+  const ControllerOutput o = h.step();
+  EXPECT_NEAR(o.cmd.vx_mps, 1.5 * kDt, 1e-12);
+  double prev = o.cmd.vx_mps;
+  for (int i = 0; i < 50; ++i) {
+    const ControllerOutput s = h.step();
+    EXPECT_LE(s.cmd.vx_mps - prev, 1.5 * kDt + 1e-12);
+    prev = s.cmd.vx_mps;
+  }
+}
+
+// ---------------------------------------------------------------- collision stop
+TEST(ControllerCollision, StopsShortOfAnObstacleInTheSweptFootprint) {
+  Harness h;
+  h.plan = straightPlan(0, 0, 4, 0, 1);  // straight through a wall at x = 2
+  h.addWall(2.0, -1.0, 2.0, 1.0);
+  h.runUntil([](const ControllerOutput&) { return false; }, 8.0);
+  const double front = h.pose.x_m + 0.35;
+  EXPECT_LT(front, 2.0 - 0.05);  // never inside the padding
+  EXPECT_GT(front, 2.0 - 0.4);   // but came close
+  EXPECT_NEAR(h.last.cmd.vx_mps, 0.0, 1e-3);
+  EXPECT_EQ(h.last.status.state, ControllerState::Active);  // not yet stuck (6 s)
+}
+
+// ---------------------------------------------------------------- stuck and recovery
+TEST(ControllerRecovery, StuckIsDetectedOnSimTimeAfterTheProgressTimeout) {
+  ControllerConfig c;
+  Harness h(c);
+  h.plan = straightPlan(0, 0, 4, 0, 1);
+  h.addWall(1.5, -1.0, 1.5, 1.0);
+  double last_progress_t = 0.0, best = -1.0;
+  ASSERT_TRUE(h.runUntil(
+      [&](const ControllerOutput& o) {
+        if (o.status.state == ControllerState::Active &&
+            o.diag.progress_m > best + c.progress_distance_m) {
+          best = o.diag.progress_m;
+          last_progress_t = h.t - kDt;
+        }
+        return stateIs(o, ControllerState::Recovering);
+      },
+      30.0));
+  const double detected = h.t - kDt;
+  EXPECT_GE(detected - last_progress_t, c.progress_timeout_s - 1e-9);
+  EXPECT_LE(detected - last_progress_t, c.progress_timeout_s + 2 * kDt);
+}
+
+TEST(ControllerRecovery, LadderBacksOffTurnsReapproachesInOrderWithinBoundsThenAborts) {
+  ControllerConfig c;
+  Harness h(c);
+  h.plan = straightPlan(0, 0, 4, 0, 1);
+  h.addWall(1.5, -1.5, 1.5, 1.5);  // a wall across the path: the goal is walled off
+  std::vector<std::pair<std::string, double>> steps;  // (step, start time)
+  double stuck_t = -1.0;
+  ASSERT_TRUE(h.runUntil(
+      [&](const ControllerOutput& o) {
+        if (stuck_t < 0 && o.status.state == ControllerState::Recovering)
+          stuck_t = h.t;
+        const std::string& s = o.diag.recovery_step;
+        if (!s.empty() && (steps.empty() || steps.back().first != s))
+          steps.emplace_back(s, h.t);
+        return stateIs(o, ControllerState::Aborted);
+      },
+      120.0));
+  ASSERT_EQ(steps.size(), 9u);  // 3 ladders x (back_off, turn, reapproach)
+  for (int l = 0; l < 3; ++l) {
+    EXPECT_EQ(steps[3 * l].first, "back_off");
+    EXPECT_EQ(steps[3 * l + 1].first, "turn");
+    EXPECT_EQ(steps[3 * l + 2].first, "reapproach");
+    EXPECT_LE(steps[3 * l + 1].second - steps[3 * l].second, c.backoff_timeout_s + 2 * kDt);
+    EXPECT_LE(steps[3 * l + 2].second - steps[3 * l + 1].second, c.turn_timeout_s + 2 * kDt);
+  }
+  const double bound =
+      c.max_recoveries * (c.backoff_timeout_s + c.turn_timeout_s + c.reapproach_timeout_s);
+  EXPECT_LE(h.t - stuck_t, bound + 0.1);
+  EXPECT_NE(h.last.status.message.find("stuck"), std::string::npos) << h.last.status.message;
+  EXPECT_NE(h.last.status.message.find("3 recovery ladders"), std::string::npos);
+  EXPECT_EQ(h.last.status.failed_recoveries, 3);
+  // It never drove into the wall.
+  EXPECT_LT(h.pose.x_m + 0.35, 1.5);
+}
+
+TEST(ControllerRecovery, BackOffIsSkippedWhenNotFreeBehind) {
+  ControllerConfig c;
+  c.progress_timeout_s = 1.0;
+  Harness h(c);
+  h.plan = straightPlan(0, 0, 4, 0, 1);
+  h.addWall(0.45, -1.0, 0.45, 1.0);    // in front (inside the stop margin)
+  h.addWall(-0.42, -1.0, -0.42, 1.0);  // right behind
+  std::string first_step;
+  h.runUntil(
+      [&](const ControllerOutput& o) {
+        if (!o.diag.recovery_step.empty() && first_step.empty())
+          first_step = o.diag.recovery_step;
+        return !first_step.empty();
+      },
+      5.0);
+  EXPECT_EQ(first_step, "turn");
+}
+
+TEST(ControllerRecovery, EscapesADeadEndWithTheGoalBehind) {
+  // A dead-end corridor 0.9 m wide, the robot at its end facing the end wall; the goal
+  // is 3 m behind. Turning in place is blocked by the side walls near the nose.
+  ControllerConfig c;
+  Harness h(c);
+  h.pose = Pose2D{0.0, 0.0, 0.0};
+  h.addWall(0.45, -0.45, 0.45, 0.45);  // end wall just ahead of the nose
+  h.addWall(-3.0, 0.45, 0.45, 0.45);   // sides
+  h.addWall(-3.0, -0.45, 0.45, -0.45);
+  h.plan = straightPlan(0, 0, -3.0, 0, 1);
+  ASSERT_TRUE(h.runUntil(
+      [](const ControllerOutput& o) { return stateIs(o, ControllerState::Reached); }, 60.0))
+      << h.last.status.message;
+}
+
+// ---------------------------------------------------------------- states and plans
+TEST(ControllerStates, IdleWithoutAPlanAndPlanIdsAreCopied) {
+  Harness h;
+  EXPECT_EQ(h.step().status.state, ControllerState::Idle);
+  auto p = straightPlan(0, 0, 3, 0, 123456789012);
+  p->seq = 77;
+  h.plan = p;
+  const ControllerOutput o = h.step();
+  EXPECT_EQ(o.status.state, ControllerState::Active);
+  EXPECT_EQ(o.status.plan_stamp_ns, 123456789012);
+  EXPECT_EQ(o.status.plan_seq, 77u);
+  EXPECT_DOUBLE_EQ(o.status.goal.x_m, 3.0);
+  EXPECT_NEAR(o.status.distance_to_goal_m, 3.0, 1e-9);
+  EXPECT_FALSE(o.has_preempted);
+}
+
+TEST(ControllerStates, NewGoalPreemptsTheCurrentPlan) {
+  Harness h;
+  h.plan = straightPlan(0, 0, 3, 0, 1000);
+  h.runUntil([](const ControllerOutput&) { return false; }, 1.0);
+  h.plan = straightPlan(h.pose.x_m, 0, h.pose.x_m, 3, 2000);
+  const ControllerOutput o = h.step();
+  ASSERT_TRUE(o.has_preempted);
+  EXPECT_EQ(o.preempted.state, ControllerState::Preempted);
+  EXPECT_EQ(o.preempted.plan_stamp_ns, 1000);
+  EXPECT_EQ(o.status.state, ControllerState::Active);
+  EXPECT_EQ(o.status.plan_stamp_ns, 2000);
+  // Only once.
+  EXPECT_FALSE(h.step().has_preempted);
+}
+
+TEST(ControllerStates, ANewPlanToTheSameGoalContinuesIt) {
+  Harness h;
+  h.plan = straightPlan(0, 0, 3, 0, 1000);
+  h.runUntil([](const ControllerOutput&) { return false; }, 1.0);
+  auto replan = straightPlan(h.pose.x_m, h.pose.y_m, 3.1, 0.1, 2000);
+  h.plan = replan;
+  const ControllerOutput o = h.step();
+  EXPECT_FALSE(o.has_preempted);
+  EXPECT_EQ(o.status.state, ControllerState::Active);
+  EXPECT_EQ(o.status.plan_stamp_ns, 2000);
+  ASSERT_TRUE(h.runUntil(
+      [](const ControllerOutput& s) { return stateIs(s, ControllerState::Reached); }, 20.0));
+  EXPECT_EQ(h.last.status.plan_stamp_ns, 2000);
+}
+
+TEST(ControllerStates, EmptyPlanCancelsToIdle) {
+  Harness h;
+  h.plan = straightPlan(0, 0, 3, 0, 1000);
+  h.runUntil([](const ControllerOutput&) { return false; }, 1.0);
+  auto empty = std::make_shared<Plan>();
+  empty->stamp_ns = 3000;
+  h.plan = empty;
+  const ControllerOutput o = h.step();
+  ASSERT_TRUE(o.has_preempted);
+  EXPECT_EQ(o.preempted.plan_stamp_ns, 1000);
+  EXPECT_EQ(o.status.state, ControllerState::Idle);
+  EXPECT_EQ(o.status.plan_stamp_ns, 3000);
+  h.runUntil([](const ControllerOutput&) { return false; }, 1.0);
+  EXPECT_DOUBLE_EQ(h.last.cmd.vx_mps, 0.0);
+}
+
+TEST(ControllerStates, BadPlansAreAbortedAtOnceWithTheReason) {
+  {  // another frame
+    auto p = straightPlan(0, 0, 3, 0, 1);
+    p->frame_id = "odom";
+    const ControllerOutput o = firstUpdate(p, Pose2D());
+    EXPECT_EQ(o.status.state, ControllerState::Aborted);
+    EXPECT_NE(o.status.message.find("frame 'odom'"), std::string::npos) << o.status.message;
+    EXPECT_EQ(o.status.plan_stamp_ns, 1);
+  }
+  {  // NaN pose
+    auto p = straightPlan(0, 0, 3, 0, 1);
+    p->poses[4].y_m = NAN;
+    const ControllerOutput o = firstUpdate(p, Pose2D());
+    EXPECT_EQ(o.status.state, ControllerState::Aborted);
+    EXPECT_NE(o.status.message.find("pose 4"), std::string::npos) << o.status.message;
+  }
+  {  // goal inside an obstacle seen by the lidar
+    const ControllerOutput o = firstUpdate(straightPlan(0, 0, 2, 0, 1), Pose2D(),
+                                           {{2.0, 0.0}, {2.02, 0.03}, {1.98, -0.02}});
+    EXPECT_EQ(o.status.state, ControllerState::Aborted);
+    EXPECT_NE(o.status.message.find("inside an obstacle"), std::string::npos) << o.status.message;
+  }
+  {  // goal inside an obstacle of projected_map
+    Harness h;
+    auto grid = std::make_shared<Grid2D>();
+    grid->origin_x_m = 0;
+    grid->origin_y_m = -1;
+    grid->resolution_m = 0.1;
+    grid->width = 40;
+    grid->height = 20;
+    grid->data.assign(800, 0);
+    grid->data[10 * 40 + 20] = 100;  // cell containing (2.05, 0.05)
+    h.occupancy = grid;
+    h.plan = straightPlan(0, 0, 2.05, 0.05, 1);
+    const ControllerOutput o = h.step();
+    EXPECT_EQ(o.status.state, ControllerState::Aborted);
+    EXPECT_NE(o.status.message.find("projected_map"), std::string::npos) << o.status.message;
+    EXPECT_DOUBLE_EQ(o.cmd.vx_mps, 0.0);
+  }
+}
+
+TEST(ControllerStates, GoalSeenInsideAnObstacleWhileDrivingAborts) {
+  Harness h;
+  h.plan = straightPlan(0, 0, 3, 0, 1);
+  h.runUntil([](const ControllerOutput&) { return false; }, 0.5);
+  EXPECT_EQ(h.last.status.state, ControllerState::Active);
+  h.world = {{3.0, 0.0}, {3.03, 0.02}, {2.97, -0.01}};  // appears (a box seen late)
+  ASSERT_TRUE(h.runUntil(
+      [](const ControllerOutput& o) { return stateIs(o, ControllerState::Aborted); }, 0.3));
+  EXPECT_NE(h.last.status.message.find("inside an obstacle"), std::string::npos);
+}
+
+// ---------------------------------------------------------------- bad input, determinism
+TEST(ControllerInputs, NonFinitePoseIsCountedAndStops) {
+  Harness h;
+  h.plan = straightPlan(0, 0, 3, 0, 1);
+  h.runUntil([](const ControllerOutput&) { return false; }, 1.0);
+  ControllerInput in;
+  in.time_s = h.t;
+  in.pose = Pose2D{NAN, 0, 0};
+  in.plan = h.plan;
+  const ControllerOutput o = h.ctl.update(in);
+  EXPECT_EQ(h.ctl.stats().non_finite_pose, 1u);
+  EXPECT_DOUBLE_EQ(o.cmd.vx_mps, 0.0);
+  EXPECT_EQ(o.status.state, ControllerState::Active);
+}
+
+TEST(ControllerInputs, SameInputsGiveTheSameOutputs) {
+  auto run = [] {
+    Harness h;
+    h.addWall(1.6, -1, 1.6, 1);
+    h.plan = straightPlan(0, 0, 4, 0, 1);
+    std::vector<double> trace;
+    h.runUntil(
+        [&](const ControllerOutput& o) {
+          trace.push_back(o.cmd.vx_mps);
+          trace.push_back(o.cmd.wz_radps);
+          return stateIs(o, ControllerState::Aborted);
+        },
+        80.0);
+    return trace;
+  };
+  EXPECT_EQ(run(), run());
+}
