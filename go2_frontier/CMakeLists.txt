@@ -10,13 +10,14 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib tf2 tf2_ros tf2_geometry_msgs nav_msgs geometry_msgs
-  visualization_msgs go2_msgs)
+  visualization_msgs go2_msgs go2_params rosgraph_msgs std_msgs)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES go2_frontier_core
   CATKIN_DEPENDS roscpp nodelet pluginlib tf2_ros nav_msgs geometry_msgs visualization_msgs go2_msgs
+                 go2_params
   DEPENDS EIGEN3)
 
 # ROS-free core: extraction, planner, features, normalisation, scorers, goal choice.
@@ -30,8 +31,13 @@ add_library(go2_frontier_core
   src/scorer_params.cpp
   src/scorers.cpp
   src/goal_selector.cpp
-  src/frontier_planner_core.cpp)
-target_include_directories(go2_frontier_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
+  src/frontier_planner_core.cpp
+  src/frontier_mission.cpp
+  src/frontier_planner_config.cpp)
+# ROS-free: only go2_params' core library (not go2_params_ros) is linked here.
+target_include_directories(go2_frontier_core PUBLIC include ${EIGEN3_INCLUDE_DIRS}
+                           ${go2_params_INCLUDE_DIRS})
+target_link_libraries(go2_frontier_core go2_params)
 
 # pluginlib library of the four scorers (plugins.xml: lib/libgo2_frontier_scorers).
 add_library(go2_frontier_scorers src/scorer_plugins.cpp)
@@ -49,9 +55,9 @@ target_include_directories(frontier_planner_node PRIVATE src ${catkin_INCLUDE_DI
 target_link_libraries(frontier_planner_node go2_frontier_nodelet ${catkin_LIBRARIES})
 
 # Benchmark: devel/lib/go2_frontier/bench_frontier -> $GO2_BENCH_DIR/frontier.json
-add_executable(bench_frontier src/bench_frontier.cpp src/synthetic_building.cpp
-               src/exploration_sim.cpp)
-target_include_directories(bench_frontier PRIVATE src)
+add_executable(bench_frontier bench/bench_frontier.cpp bench/synthetic_building.cpp
+               bench/exploration_sim.cpp)
+target_include_directories(bench_frontier PRIVATE bench)
 target_link_libraries(bench_frontier go2_frontier_core)
 
 install(TARGETS go2_frontier_core go2_frontier_scorers go2_frontier_nodelet
@@ -61,7 +67,7 @@ install(TARGETS frontier_planner_node bench_frontier
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES plugins.xml nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -80,10 +86,15 @@ if(CATKIN_ENABLE_TESTING)
     test/test_goal_selector.cpp
     test/test_planner_core.cpp
     test/test_exploration_loop.cpp
+    test/test_goal_stability.cpp
+    test/test_footprint_cost.cpp
+    test/test_mission.cpp
+    test/test_config.cpp
     test/gtest_main.cpp
-    src/synthetic_building.cpp
-    src/exploration_sim.cpp)
-  target_include_directories(test_frontier_core PRIVATE src test)
+    bench/synthetic_building.cpp
+    bench/exploration_sim.cpp)
+  target_include_directories(test_frontier_core PRIVATE bench test)
+  target_compile_definitions(test_frontier_core PRIVATE GO2_FRONTIER_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_frontier_core go2_frontier_core)
 
   catkin_add_gtest(test_scorer_plugins test/test_scorer_plugins.cpp test/gtest_main.cpp)

@@ -17,6 +17,9 @@
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>go2_msgs</depend>
+  <depend>go2_params</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>std_msgs</depend>
   <depend>eigen</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

@@ -22,24 +22,14 @@ double sectorCells(double a, double b, double r1) {
 
 FeatureComputer::FeatureComputer(const FeatureComputerParams& params) : params_(params) {
   requirePositive("sensor_range_m", params.sensor_range_m);
-  if (params.ray_count < 0 || params.ray_count > 100000) {
-    throw std::invalid_argument("ray_count must be in [0, 100000] (0 = automatic), got " +
-                                std::to_string(params.ray_count));
-  }
+  requireIntInRange("ray_count", params.ray_count, 0, 100000, " (0 = automatic)");
   requireNonNegative("observation_radius_m", params.observation_radius_m);
   requirePositive("sigma_r_m", params.sigma_r_m);
   requireNonNegative("clearance_margin_m", params.clearance_margin_m);
   requireNonNegative("clearance_weight", params.clearance_weight);
   requireNonNegative("robot_radius_m", params.robot_radius_m);
-  if (!std::isfinite(params.unknown_terrain_difficulty) ||
-      params.unknown_terrain_difficulty < 0.0 || params.unknown_terrain_difficulty > 1.0) {
-    throw std::invalid_argument("unknown_terrain_difficulty must be in [0, 1], got " +
-                                std::to_string(params.unknown_terrain_difficulty));
-  }
-  if (params.occupied_threshold < 1 || params.occupied_threshold > 100) {
-    throw std::invalid_argument("occupied_threshold must be in [1, 100], got " +
-                                std::to_string(params.occupied_threshold));
-  }
+  requireInRange("unknown_terrain_difficulty", params.unknown_terrain_difficulty, 0.0, 1.0);
+  requireIntInRange("occupied_threshold", params.occupied_threshold, 1, 100);
 }
 
 double FeatureComputer::informationGain(const OccupancyGrid& map, const Eigen::Vector2d& goal_m) {

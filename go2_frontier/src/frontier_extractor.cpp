@@ -33,14 +33,8 @@ FrontierExtractor::FrontierExtractor(const FrontierExtractorParams& params) : pa
   requireNonNegative("min_frontier_size", params.min_frontier_size_m);
   requireNonNegative("goal_search_radius_m", params.goal_search_radius_m);
   requireNonNegative("min_goal_distance_m", params.min_goal_distance_m);
-  if (!std::isfinite(params.max_frontier_length_m) || params.max_frontier_length_m <= 0.0) {
-    throw std::invalid_argument("max_frontier_length_m must be finite and > 0, got " +
-                                std::to_string(params.max_frontier_length_m));
-  }
-  if (params.occupied_threshold < 1 || params.occupied_threshold > 100) {
-    throw std::invalid_argument("occupied_threshold must be in [1, 100], got " +
-                                std::to_string(params.occupied_threshold));
-  }
+  requirePositive("max_frontier_length_m", params.max_frontier_length_m);
+  requireIntInRange("occupied_threshold", params.occupied_threshold, 1, 100);
 }
 
 bool FrontierExtractor::isFree(const OccupancyGrid& map, int idx) const {
@@ -356,7 +350,8 @@ void FrontierExtractor::splitCluster(const OccupancyGrid& map, const std::vector
 }
 
 int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vector2d& robot_m,
-                                   std::vector<FrontierCluster>& clusters) {
+                                   std::vector<FrontierCluster>& clusters,
+                                   std::vector<FrontierCluster>* unreachable) {
   const OccupancyGrid& map = planner.map();
   resizeBuffers(map.size());
   const int w = map.width();
@@ -401,6 +396,9 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
     }
     if (best < 0) {
       ++removed;
+      if (unreachable) {
+        unreachable->push_back(std::move(cluster));
+      }
       continue;
     }
     cluster.goal_cell = best;

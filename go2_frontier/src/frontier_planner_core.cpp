@@ -1,4 +1,5 @@
 #include "go2_frontier/frontier_planner_core.h"
+#include "go2_frontier/param_checks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,10 +34,8 @@ FrontierPlannerCore::FrontierPlannerCore(const FrontierPlannerParams& params,
   if (!scorer_) {
     throw std::invalid_argument("FrontierPlannerCore: scorer is null");
   }
-  if (!std::isfinite(params.footprint_free_radius_m) || params.footprint_free_radius_m < 0.0) {
-    throw std::invalid_argument("footprint_free_radius_m must be finite and >= 0, got " +
-                                std::to_string(params.footprint_free_radius_m));
-  }
+  requireNonNegative("footprint_free_radius_m", params.footprint_free_radius_m);
+  requireIntInRange("unreachable_hold_cycles", params.unreachable_hold_cycles, 0, 1000);
 }
 
 const OccupancyGrid& FrontierPlannerCore::withFootprintCleared(const OccupancyGrid& map,
@@ -77,12 +76,25 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
   planner_.setMap(map);
   if (!planner_.computeDistancesFrom(in.robot_m)) {
     result.status = CycleResult::Status::kRobotBlocked;
-    return result;
+    return result;  // remembered candidates stay as they were
   }
   std::vector<FrontierCluster> clusters =
       params_.incremental_extraction ? extractor_.extractIncremental(map) : extractor_.extract(map);
   result.clusters_found = static_cast<int>(clusters.size());
-  result.unreachable_dropped = extractor_.assignGoals(planner_, in.robot_m, clusters);
+  std::vector<FrontierCluster> unreachable;
+  result.unreachable_dropped = extractor_.assignGoals(planner_, in.robot_m, clusters, &unreachable);
+  const double near_blacklist_m =
+      params_.extractor.goal_search_radius_m + params_.selector.blacklist_radius_m;
+  std::vector<Eigen::Vector2d> lost_m;  // frontiers that exist but are unreachable
+  for (const FrontierCluster& u : unreachable) {
+    lost_m.push_back(u.centroid_m);
+    const auto& bl = selector_.blacklist();
+    if (std::none_of(bl.begin(), bl.end(), [&](const Eigen::Vector2d& b) {
+          return (b - u.centroid_m).norm() <= near_blacklist_m;
+        })) {
+      ++result.open_unreachable;
+    }
+  }
 
   std::vector<FrontierFeatures> features;
   features.reserve(clusters.size());
@@ -104,6 +116,47 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
     gain_cache[c.goal_cell] = features.back().info_gain_cells;
   }
   gain_cache_ = std::move(gain_cache);
+
+  // Holds: last cycle's candidates whose frontier is still there (an unreachable
+  // cluster near its centroid) but that no reachable cluster matches any more.
+  const size_t reachable_count = clusters.size();
+  std::vector<Remembered> held;
+  if (params_.unreachable_hold_cycles > 0) {
+    const double r2 = params_.selector.same_goal_radius_m * params_.selector.same_goal_radius_m;
+    auto near = [r2](const std::vector<FrontierCluster>& cs, const Eigen::Vector2d& p) {
+      return std::any_of(cs.begin(), cs.end(), [&](const FrontierCluster& c) {
+        return (c.centroid_m - p).squaredNorm() <= r2;
+      });
+    };
+    for (Remembered& r : remembered_) {
+      if (near(clusters, r.cluster.centroid_m) || !near(unreachable, r.cluster.centroid_m)) {
+        continue;  // refreshed by a reachable cluster, or gone
+      }
+      if (r.unreachable_cycles + 1 > params_.unreachable_hold_cycles) {
+        lost_m.push_back(r.cluster.goal_m);
+        continue;  // unreachable for too long
+      }
+      ++r.unreachable_cycles;
+      // Cells back into this map's indices (its geometry may have changed).
+      r.cluster.cells.clear();
+      for (const Eigen::Vector2d& p : r.cells_m) {
+        int x = 0;
+        int y = 0;
+        if (map.worldToCell(p, x, y)) {
+          r.cluster.cells.push_back(map.index(x, y));
+        }
+      }
+      int gx = 0;
+      int gy = 0;
+      r.cluster.goal_cell = map.worldToCell(r.cluster.goal_m, gx, gy) ? map.index(gx, gy) : -1;
+      held.push_back(std::move(r));
+    }
+  }
+  for (const Remembered& r : held) {
+    clusters.push_back(r.cluster);
+    features.push_back(r.features);
+  }
+  result.held = static_cast<int>(held.size());
   result.non_finite_features = normalizer_.normalize(features);
 
   ScoringContext context;
@@ -121,24 +174,48 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
       ++result.non_finite_features;
       cand.score = -std::numeric_limits<double>::infinity();
     }
+    if (i >= reachable_count) {
+      cand.reachable = false;
+      cand.unreachable_cycles = held[i - reachable_count].unreachable_cycles;
+    }
     goals[i].goal_m = cand.cluster.goal_m;
     goals[i].score = cand.score;
+    goals[i].reachable = cand.reachable;
   }
-  const GoalSelection sel = selector_.select(goals, in.robot_m, in.now_s);
+  const GoalSelection sel = selector_.select(goals, in.robot_m, in.now_s, lost_m);
   for (size_t i = 0; i < goals.size(); ++i) {
     result.candidates[i].blacklisted = goals[i].blacklisted;
+    result.candidates[i].suppressed = goals[i].suppressed;
+  }
+  // Remember this cycle's candidates for the holds of the next one.
+  remembered_.clear();
+  for (size_t i = 0; i < result.candidates.size(); ++i) {
+    const FrontierCandidate& c = result.candidates[i];
+    Remembered r;
+    r.cluster = c.cluster;
+    r.cells_m.reserve(c.cluster.cells.size());
+    for (int cell : c.cluster.cells) {
+      r.cells_m.push_back(map.cellCenter(cell));
+    }
+    r.features = c.features;
+    r.unreachable_cycles = c.unreachable_cycles;
+    remembered_.push_back(std::move(r));
   }
   result.goal_changed = sel.changed;
   result.goal_timed_out = sel.timed_out;
+  result.switch_reason = sel.reason;
   if (sel.index < 0) {
     result.status = CycleResult::Status::kNoFrontier;
     return result;
   }
   result.selected = sel.index;
   result.status = CycleResult::Status::kGoalSelected;
-  const std::vector<int> cells = planner_.planAStar(
-      planner_.startCell(), result.candidates[static_cast<size_t>(sel.index)].cluster.goal_cell,
-      &result.plan_length_m);
+  const FrontierCandidate& chosen = result.candidates[static_cast<size_t>(sel.index)];
+  if (!chosen.reachable) {
+    return result;  // held goal: no path this cycle, the previous plan stays in force
+  }
+  const std::vector<int> cells = planner_.planAStar(planner_.startCell(), chosen.cluster.goal_cell,
+                                                    &result.plan_length_m, &result.plan_cost_m);
   result.plan_m.reserve(cells.size());
   for (int c : cells) {
     result.plan_m.push_back(map.cellCenter(c));

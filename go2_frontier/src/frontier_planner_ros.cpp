@@ -1,49 +1,18 @@
 #include "frontier_planner_ros.h"
 
 #include <geometry_msgs/PointStamped.h>
+#include <go2_params_ros/ros_param_source.h>
+#include <std_msgs/Header.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace go2_frontier {
 
 namespace {
-
-// Reads ~name into `value` (keeps the default when absent); throws when the
-// parameter exists with the wrong type or fails `ok`.
-template <typename T, typename Check>
-void readParam(const ros::NodeHandle& pnh, const std::string& name, T& value, Check ok,
-               const char* requirement) {
-  if (pnh.hasParam(name) && !pnh.getParam(name, value)) {
-    throw std::runtime_error("frontier_planner: parameter '" + pnh.resolveName(name) +
-                             "' has the wrong type (" + requirement + ")");
-  }
-  if (!ok(value)) {
-    std::ostringstream msg;
-    msg << "frontier_planner: parameter '" << pnh.resolveName(name) << "' = " << value
-        << " is invalid: " << requirement;
-    throw std::runtime_error(msg.str());
-  }
-}
-
-void positive(const ros::NodeHandle& pnh, const std::string& name, double& v) {
-  readParam(
-      pnh, name, v, [](double x) { return std::isfinite(x) && x > 0.0; }, "must be finite and > 0");
-}
-void nonNegative(const ros::NodeHandle& pnh, const std::string& name, double& v) {
-  readParam(
-      pnh, name, v, [](double x) { return std::isfinite(x) && x >= 0.0; },
-      "must be finite and >= 0");
-}
-void unitInterval(const ros::NodeHandle& pnh, const std::string& name, double& v) {
-  readParam(
-      pnh, name, v, [](double x) { return std::isfinite(x) && x >= 0.0 && x <= 1.0; },
-      "must be in [0, 1]");
-}
 
 geometry_msgs::Quaternion yawQuaternion(double yaw) {
   tf2::Quaternion q;
@@ -51,9 +20,10 @@ geometry_msgs::Quaternion yawQuaternion(double yaw) {
   return tf2::toMsg(q);
 }
 
-std::string shortName(const std::string& lookup_name) {
-  const auto slash = lookup_name.rfind('/');
-  return slash == std::string::npos ? lookup_name : lookup_name.substr(slash + 1);
+ros::Time fromNs(int64_t ns) {
+  ros::Time t;
+  t.fromNSec(static_cast<uint64_t>(std::max<int64_t>(ns, 0)));
+  return t;
 }
 
 }  // namespace
@@ -63,13 +33,19 @@ FrontierPlannerRos::FrontierPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       pnh_(pnh),
       loader_("go2_frontier", "go2_frontier::FrontierScorer"),
       tf_listener_(tf_buffer_, nh) {
-  readParams();
+  const go2_params::RosParamSource params(pnh_);
+  try {
+    config_ = readFrontierPlannerConfig(params);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("frontier_planner: ") + e.what());
+  }
   loadScorer();
   try {
-    core_ = std::make_unique<FrontierPlannerCore>(core_params_, scorer_);
+    mission_ = std::make_unique<FrontierMission>(config_.core, config_.mission, scorer_);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string("frontier_planner: parameter ") + e.what());
   }
+  period_ns_ = std::max<int64_t>(1, std::llround(1e9 / config_.planner_frequency_hz));
   frontiers_pub_ = nh_.advertise<go2_msgs::FrontierArray>("frontiers", 2, true);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 2, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("frontier_markers", 2, true);
@@ -78,85 +54,23 @@ FrontierPlannerRos::FrontierPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   terrain_sub_ = nh_.subscribe("terrain_map", 2, &FrontierPlannerRos::onTerrain, this);
   cues_sub_ = nh_.subscribe("victims/cues", 5, &FrontierPlannerRos::onCues, this);
   status_sub_ = nh_.subscribe("controller/status", 20, &FrontierPlannerRos::onStatus, this);
-  timer_ =
-      nh_.createTimer(ros::Duration(1.0 / planner_frequency_), &FrontierPlannerRos::onTimer, this);
-  ROS_INFO_NAMED("frontier_planner", "frontier_planner: scorer %s, %.2f Hz, robot frame %s",
-                 scorer_name_.c_str(), planner_frequency_, robot_base_frame_.c_str());
-}
-
-void FrontierPlannerRos::readParams() {
-  const ros::NodeHandle& p = pnh_;
-  positive(p, "planner_frequency", planner_frequency_);
-  nonNegative(p, "progress_timeout", progress_timeout_);
-  readParam(
-      p, "robot_base_frame", robot_base_frame_, [](const std::string& s) { return !s.empty(); },
-      "must be a non-empty frame id");
-  readParam(
-      p, "global_frame", global_frame_, [](const std::string& s) { return !s.empty(); },
-      "must be a non-empty frame id");
-  readParam(
-      p, "visualize", visualize_, [](bool) { return true; }, "must be a bool");
-  readParam(
-      p, "scorer", scorer_name_, [](const std::string& s) { return !s.empty(); },
-      "must name a scorer plugin, e.g. go2_frontier/SituationAwareScorer");
-  readParam(
-      p, "return_to_start", return_to_start_, [](bool) { return true; }, "must be a bool");
-  readParam(
-      p, "finished_after_cycles", finished_after_cycles_, [](int v) { return v >= 1; },
-      "must be an int >= 1");
-  readParam(
-      p, "label_top_n", label_top_n_, [](int v) { return v >= 0; }, "must be an int >= 0");
-  positive(p, "tf_timeout_s", tf_timeout_s_);
-  nonNegative(p, "goal_replan_shift_m", goal_replan_shift_m_);
-
-  GridPlannerParams& gp = core_params_.planner;
-  nonNegative(p, "robot_radius_m", gp.robot_radius_m);
-  readParam(
-      p, "occupied_threshold", gp.occupied_threshold, [](int v) { return v >= 1 && v <= 100; },
-      "must be an int in [1, 100]");
-  readParam(
-      p, "allow_unknown", gp.allow_unknown, [](bool) { return true; }, "must be a bool");
-  nonNegative(p, "start_search_radius_m", gp.start_search_radius_m);
-
-  FrontierExtractorParams& ep = core_params_.extractor;
-  nonNegative(p, "min_frontier_size", ep.min_frontier_size_m);
-  positive(p, "max_frontier_length_m", ep.max_frontier_length_m);
-  nonNegative(p, "goal_search_radius_m", ep.goal_search_radius_m);
-  nonNegative(p, "min_goal_distance_m", ep.min_goal_distance_m);
-
-  FeatureComputerParams& fp = core_params_.features;
-  positive(p, "sensor_range_m", fp.sensor_range_m);
-  readParam(
-      p, "ray_count", fp.ray_count, [](int v) { return v >= 0 && v <= 100000; },
-      "must be an int in [0, 100000] (0 = automatic)");
-  nonNegative(p, "observation_radius_m", fp.observation_radius_m);
-  positive(p, "sigma_r_m", fp.sigma_r_m);
-  nonNegative(p, "clearance_margin_m", fp.clearance_margin_m);
-  nonNegative(p, "clearance_weight", fp.clearance_weight);
-  unitInterval(p, "unknown_terrain_difficulty", fp.unknown_terrain_difficulty);
-
-  NormalizerParams& np = core_params_.normalizer;
-  positive(p, "info_gain_ref_cells", np.info_gain_ref_cells);
-  positive(p, "observation_deficit_ref_m2", np.observation_deficit_ref_m2);
-  positive(p, "rescue_relevance_ref", np.rescue_relevance_ref);
-  positive(p, "terrain_penalty_ref", np.terrain_penalty_ref);
-  positive(p, "terrain_uncertainty_ref", np.terrain_uncertainty_ref);
-  positive(p, "travel_cost_ref_m", np.travel_cost_ref_m);
-
-  GoalSelectorParams& sp = core_params_.selector;
-  nonNegative(p, "hysteresis_abs", sp.hysteresis_abs);
-  nonNegative(p, "hysteresis_rel", sp.hysteresis_rel);
-  nonNegative(p, "same_goal_radius_m", sp.same_goal_radius_m);
-  nonNegative(p, "blacklist_radius_m", sp.blacklist_radius_m);
-  nonNegative(p, "progress_min_m", sp.progress_min_m);
-  sp.progress_timeout_s = progress_timeout_;
-  nonNegative(p, "footprint_free_radius_m", core_params_.footprint_free_radius_m);
-  readParam(
-      p, "incremental_extraction", core_params_.incremental_extraction, [](bool) { return true; },
-      "must be a bool");
+  if (config_.lockstep) {
+    // Periodic lockstep consumer "planner": answer only once the simulator
+    // listens to the acks (an ack published before the connection is lost).
+    ack_pub_ = nh_.advertise<std_msgs::Header>("sim/lockstep_ack", 10);
+    ack_wait_timer_ = nh_.createWallTimer(ros::WallDuration(0.02),
+                                          &FrontierPlannerRos::waitForAckSubscriber, this);
+  } else {
+    timer_ = nh_.createTimer(ros::Duration(1.0 / config_.planner_frequency_hz),
+                             &FrontierPlannerRos::onTimer, this);
+  }
+  ROS_INFO_NAMED("frontier_planner", "frontier_planner: scorer %s, %.2f Hz%s, robot frame %s",
+                 config_.scorer.c_str(), config_.planner_frequency_hz,
+                 config_.lockstep ? " (lockstep)" : "", config_.robot_base_frame.c_str());
 }
 
 void FrontierPlannerRos::loadScorer() {
+  const std::string& name = config_.scorer;
   const std::vector<std::string> declared = loader_.getDeclaredClasses();
   auto available = [&declared]() {
     std::string list;
@@ -165,60 +79,38 @@ void FrontierPlannerRos::loadScorer() {
     }
     return list.empty() ? std::string("(none)") : list;
   };
-  if (std::find(declared.begin(), declared.end(), scorer_name_) == declared.end()) {
+  if (std::find(declared.begin(), declared.end(), name) == declared.end()) {
     throw std::runtime_error(
-        "frontier_planner: parameter '" + pnh_.resolveName("scorer") + "' = '" + scorer_name_ +
+        "frontier_planner: parameter '" + pnh_.resolveName("scorer") + "' = '" + name +
         "' is not a declared go2_frontier scorer; available: " + available() +
         ". Check the spelling and that the package exporting it is built and sourced "
         "(rospack plugins --attrib=plugin go2_frontier).");
   }
   try {
-    scorer_ = loader_.createSharedInstance(scorer_name_);
+    scorer_ = loader_.createSharedInstance(name);
   } catch (const pluginlib::PluginlibException& e) {
-    throw std::runtime_error("frontier_planner: scorer '" + scorer_name_ +
+    throw std::runtime_error("frontier_planner: scorer '" + name +
                              "' is declared but could not be loaded: " + e.what() +
                              ". Check that its library is built (devel/lib) and that the "
                              "library path in its plugin XML matches the CMake target.");
   }
   // Weights live under the plugin's namespace: ~<ClassName>/<weight>.
-  const std::string ns = shortName(scorer_name_);
-  ScorerParams params(pnh_.resolveName(ns));
-  XmlRpc::XmlRpcValue values;
-  if (pnh_.getParam(ns, values)) {
-    if (values.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-      throw std::runtime_error("frontier_planner: parameter '" + pnh_.resolveName(ns) +
-                               "' must be a dictionary of the scorer's weights");
-    }
-    for (auto& kv : values) {
-      XmlRpc::XmlRpcValue& v = kv.second;
-      switch (v.getType()) {
-        case XmlRpc::XmlRpcValue::TypeDouble:
-          params.set(kv.first, static_cast<double>(v));
-          break;
-        case XmlRpc::XmlRpcValue::TypeInt:
-          params.set(kv.first, static_cast<int>(v));
-          break;
-        case XmlRpc::XmlRpcValue::TypeBoolean:
-          params.set(kv.first, static_cast<bool>(v) ? 1.0 : 0.0);
-          break;
-        default:
-          throw std::runtime_error("frontier_planner: parameter '" + pnh_.resolveName(ns) + "/" +
-                                   kv.first + "' must be a number");
-      }
-    }
-  } else {
+  const go2_params::RosParamSource params(pnh_);
+  const std::string ns = scorerNamespace(name);
+  if (!params.has(ns)) {
     ROS_WARN_NAMED("frontier_planner",
                    "frontier_planner: no parameters under %s, scorer %s uses its defaults",
-                   pnh_.resolveName(ns).c_str(), scorer_name_.c_str());
+                   pnh_.resolveName(ns).c_str(), name.c_str());
   }
+  std::vector<std::string> unused;
   try {
-    scorer_->initialize(ns, params);
+    unused = initializeScorer(*scorer_, name, params);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string("frontier_planner: ") + e.what());
   }
-  for (const std::string& key : params.unusedKeys()) {
-    ROS_WARN_NAMED("frontier_planner", "frontier_planner: %s/%s is not used by %s (typo?)",
-                   pnh_.resolveName(ns).c_str(), key.c_str(), scorer_name_.c_str());
+  for (const std::string& key : unused) {
+    ROS_WARN_NAMED("frontier_planner", "frontier_planner: %s is not used by %s (typo?)",
+                   key.c_str(), name.c_str());
   }
 }
 
@@ -236,7 +128,7 @@ bool FrontierPlannerRos::toGrid(const nav_msgs::OccupancyGrid& msg, const char* 
     problem = "info.resolution is not > 0";
   } else if (std::abs(yaw) > 1e-3) {
     problem = "info.origin has a yaw (rotated grids are not supported)";
-  } else if (!msg.header.frame_id.empty() && msg.header.frame_id != global_frame_) {
+  } else if (!msg.header.frame_id.empty() && msg.header.frame_id != config_.global_frame) {
     problem = "header.frame_id is not the global_frame";
   }
   if (problem) {
@@ -253,14 +145,17 @@ bool FrontierPlannerRos::toGrid(const nav_msgs::OccupancyGrid& msg, const char* 
 }
 
 void FrontierPlannerRos::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
   have_map_ = toGrid(*msg, "projected_map", map_) || have_map_;
 }
 
 void FrontierPlannerRos::onCoverage(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
   have_coverage_ = toGrid(*msg, "coverage_map", coverage_) || have_coverage_;
 }
 
 void FrontierPlannerRos::onTerrain(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
   have_terrain_ = toGrid(*msg, "terrain_map", terrain_) || have_terrain_;
 }
 
@@ -271,15 +166,15 @@ void FrontierPlannerRos::onCues(const go2_msgs::VictimCueArray::ConstPtr& msg) {
     const std::string& frame =
         !c.header.frame_id.empty() ? c.header.frame_id : msg->header.frame_id;
     geometry_msgs::PointStamped p;
-    p.header.frame_id = frame.empty() ? global_frame_ : frame;
+    p.header.frame_id = frame.empty() ? config_.global_frame : frame;
     p.point = c.position;
     if (!std::isfinite(p.point.x) || !std::isfinite(p.point.y) || !std::isfinite(c.confidence)) {
       ++bad_cues_;
       continue;
     }
-    if (p.header.frame_id != global_frame_) {
+    if (p.header.frame_id != config_.global_frame) {
       try {
-        p = tf_buffer_.transform(p, global_frame_, ros::Duration(0.0));
+        p = tf_buffer_.transform(p, config_.global_frame, ros::Duration(0.0));
       } catch (const tf2::TransformException& e) {
         ++bad_cues_;
         ROS_WARN_THROTTLE_NAMED(5.0, "frontier_planner",
@@ -294,151 +189,178 @@ void FrontierPlannerRos::onCues(const go2_msgs::VictimCueArray::ConstPtr& msg) {
     cue.confidence = std::clamp(static_cast<double>(c.confidence), 0.0, 1.0);
     cues.push_back(cue);
   }
+  std::lock_guard<std::mutex> lock(mutex_);
   cues_ = std::move(cues);
 }
 
 void FrontierPlannerRos::onStatus(const go2_msgs::ControllerStatus::ConstPtr& msg) {
-  if (!has_plan_ || msg->plan_seq != plan_seq_ ||
-      (handled_status_ && handled_status_seq_ == msg->plan_seq)) {
-    return;  // not about our latest plan, or already handled
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto state = static_cast<ControllerState>(msg->state);
+  const bool replan =
+      mission_->onControllerStatus(state, static_cast<int64_t>(msg->plan_stamp.toNSec()));
+  if (!replan) {
+    return;  // not about the plan in force, already handled, or not terminal
   }
-  switch (msg->state) {
-    case go2_msgs::ControllerStatus::REACHED:
-      handled_status_ = true;
-      handled_status_seq_ = msg->plan_seq;
-      if (!finished_) {
-        core_->selector().reportReached();
-      }
-      force_plan_ = true;
-      planCycle("goal reached");
-      break;
-    case go2_msgs::ControllerStatus::ABORTED:
-      handled_status_ = true;
-      handled_status_seq_ = msg->plan_seq;
-      ROS_WARN_NAMED("frontier_planner", "frontier_planner: goal aborted (%s), blacklisting it",
-                     msg->message.c_str());
-      if (!finished_) {
-        core_->selector().reportAborted();
-      }
-      force_plan_ = true;
-      planCycle("goal aborted");
-      break;
-    case go2_msgs::ControllerStatus::PREEMPTED:
-      core_->selector().reportPreempted();
-      break;
-    default:
-      break;
+  if (state == ControllerState::kAborted) {
+    ROS_WARN_NAMED("frontier_planner", "frontier_planner: goal aborted (%s), blacklisting it",
+                   msg->message.c_str());
+  }
+  // In lockstep the next cycle is the next multiple of the period (sim time):
+  // a cycle at the status' arrival would depend on the wall clock.
+  if (!config_.lockstep) {
+    planCycle(state == ControllerState::kReached ? "goal reached" : "goal aborted",
+              ros::Time::now(), false);
   }
 }
 
 void FrontierPlannerRos::onTimer(const ros::TimerEvent&) {
-  planCycle("timer");
+  std::lock_guard<std::mutex> lock(mutex_);
+  planCycle("timer", ros::Time::now(), false);
 }
 
-bool FrontierPlannerRos::lookupRobot(Eigen::Vector2d& robot_m) {
+void FrontierPlannerRos::waitForAckSubscriber(const ros::WallTimerEvent&) {
+  if (ack_pub_.getNumSubscribers() == 0) {
+    ROS_INFO_THROTTLE_NAMED(10.0, "frontier_planner",
+                            "frontier_planner: lockstep: waiting for a subscriber of %s",
+                            ack_pub_.getTopic().c_str());
+    return;
+  }
+  ack_wait_timer_.stop();
+  clock_sub_ = nh_.subscribe("/clock", 50, &FrontierPlannerRos::onClock, this);
+}
+
+void FrontierPlannerRos::onClock(const rosgraph_msgs::Clock::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const int64_t index = static_cast<int64_t>(msg->clock.toNSec()) / period_ns_;
+  if (index <= last_cycle_index_) {
+    return;
+  }
+  last_cycle_index_ = index;
+  planCycle("lockstep", fromNs(index * period_ns_), true);
+}
+
+bool FrontierPlannerRos::lookupRobot(const ros::Time& stamp, bool wait_for_stamp,
+                                     Eigen::Vector2d& robot_m) {
+  const std::string& target = config_.global_frame;
+  const std::string& source = config_.robot_base_frame;
   try {
-    const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(
-        global_frame_, robot_base_frame_, ros::Time(0), ros::Duration(tf_timeout_s_));
+    geometry_msgs::TransformStamped t;
+    if (wait_for_stamp) {
+      // Lockstep: the pose at exactly this cycle's sim time (odom -> base is
+      // published at every boundary, right after /clock). Sim time stands still
+      // while the simulator waits for us, so bound the wait by the wall clock.
+      const ros::WallTime deadline =
+          ros::WallTime::now() + ros::WallDuration(std::max(2.0, 10.0 * config_.tf_timeout_s));
+      std::string error;
+      while (!tf_buffer_.canTransform(target, source, stamp, &error)) {
+        if (ros::WallTime::now() > deadline || !ros::ok()) {
+          throw tf2::TransformException(error);
+        }
+        ros::WallDuration(0.001).sleep();
+      }
+      t = tf_buffer_.lookupTransform(target, source, stamp);
+    } else {
+      t = tf_buffer_.lookupTransform(target, source, ros::Time(0),
+                                     ros::Duration(config_.tf_timeout_s));
+    }
     robot_m = Eigen::Vector2d(t.transform.translation.x, t.transform.translation.y);
     return robot_m.allFinite();
   } catch (const tf2::TransformException& e) {
     ++tf_failures_;
-    ROS_WARN_THROTTLE_NAMED(5.0, "frontier_planner",
-                            "frontier_planner: no transform %s -> %s (%s); %lu cycles skipped",
-                            global_frame_.c_str(), robot_base_frame_.c_str(), e.what(),
-                            static_cast<unsigned long>(tf_failures_));
+    ROS_WARN_THROTTLE_NAMED(
+        5.0, "frontier_planner", "frontier_planner: no transform %s -> %s (%s); %lu cycles skipped",
+        target.c_str(), source.c_str(), e.what(), static_cast<unsigned long>(tf_failures_));
     return false;
   }
 }
 
-void FrontierPlannerRos::planCycle(const char* reason) {
+void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, bool lockstep) {
+  MissionStep step;
+  bool ran = false;
+  Eigen::Vector2d robot_m;
   if (!have_map_) {
     ROS_WARN_THROTTLE_NAMED(10.0, "frontier_planner",
                             "frontier_planner: waiting for projected_map");
-    return;
-  }
-  Eigen::Vector2d robot_m;
-  if (!lookupRobot(robot_m)) {
-    return;
-  }
-  if (!have_start_) {
-    start_m_ = robot_m;
-    have_start_ = true;
-  }
-  ++cycles_;
-  CycleInput in;
-  in.map = &map_;
-  in.coverage = have_coverage_ ? &coverage_ : nullptr;
-  in.terrain = have_terrain_ ? &terrain_ : nullptr;
-  in.cues = cues_;
-  in.robot_m = robot_m;
-  in.now_s = ros::Time::now().toSec();
-  const CycleResult result = core_->runCycle(in);
-  ROS_DEBUG_NAMED("frontier_planner", "frontier_planner: cycle (%s): %zu candidates, %d dropped",
-                  reason, result.candidates.size(), result.unreachable_dropped);
-  if (result.goal_timed_out) {
-    ROS_WARN_NAMED("frontier_planner", "frontier_planner: no progress for %.1f s, goal blacklisted",
-                   progress_timeout_);
-  }
-  switch (result.status) {
-    case CycleResult::Status::kRobotBlocked:
+  } else if (lookupRobot(now, lockstep, robot_m)) {
+    ++cycles_;
+    CycleInput in;
+    in.map = &map_;
+    in.coverage = have_coverage_ ? &coverage_ : nullptr;
+    in.terrain = have_terrain_ ? &terrain_ : nullptr;
+    in.cues = cues_;
+    in.robot_m = robot_m;
+    in.now_s = now.toSec();
+    const MissionState before = mission_->state();
+    step = mission_->step(in);
+    ran = true;
+    const CycleResult& result = step.cycle;
+    ROS_DEBUG_NAMED("frontier_planner", "frontier_planner: cycle (%s): %zu candidates, %d dropped",
+                    reason, result.candidates.size(), result.unreachable_dropped);
+    if (result.goal_timed_out) {
+      ROS_WARN_NAMED("frontier_planner",
+                     "frontier_planner: no progress for %.1f s, goal blacklisted",
+                     config_.core.selector.progress_timeout_s);
+    }
+    if (step.switch_reason != GoalSwitchReason::kNone) {
+      const bool has = result.selected >= 0;
+      const Eigen::Vector2d g =
+          has ? result.candidates[static_cast<size_t>(result.selected)].cluster.goal_m
+              : Eigen::Vector2d::Zero();
+      ROS_INFO_NAMED(
+          "frontier_planner", "frontier_planner: goal switch (%s) at %.2f s -> %s",
+          toString(step.switch_reason), now.toSec(),
+          has ? ("(" + std::to_string(g.x()) + ", " + std::to_string(g.y()) + ")").c_str()
+              : "none");
+    }
+    if (step.state == MissionState::kRobotBlocked) {
       ROS_WARN_THROTTLE_NAMED(5.0, "frontier_planner",
                               "frontier_planner: robot at (%.2f, %.2f) is not on a traversable "
                               "cell (within start_search_radius_m); not planning",
                               robot_m.x(), robot_m.y());
-      break;
-    case CycleResult::Status::kNoFrontier:
-      if (!finished_ && ++no_frontier_cycles_ >= finished_after_cycles_) {
-        finished_ = true;
-        has_published_goal_ = false;
-        ROS_INFO_NAMED("frontier_planner",
-                       "frontier_planner: no frontier left, exploration finished");
-        if (return_to_start_ && !returned_to_start_) {
-          std::vector<Eigen::Vector2d> plan;
-          double length_m = 0.0;
-          if (core_->planTo(robot_m, start_m_, plan, length_m)) {
-            publishPlan(plan, start_m_);
-            returned_to_start_ = true;
-          } else {
-            ROS_WARN_NAMED("frontier_planner", "frontier_planner: no path back to the start");
-          }
-        }
-      }
-      break;
-    case CycleResult::Status::kGoalSelected: {
-      no_frontier_cycles_ = 0;
-      finished_ = false;
-      returned_to_start_ = false;
-      const FrontierCandidate& sel = result.candidates[static_cast<size_t>(result.selected)];
-      const bool moved = has_published_goal_ &&
-                         (sel.cluster.goal_m - published_goal_m_).norm() > goal_replan_shift_m_;
-      if (force_plan_ || result.goal_changed || !has_published_goal_ || moved) {
-        if (result.plan_m.empty()) {
-          ROS_WARN_NAMED("frontier_planner", "frontier_planner: A* found no path to the goal");
-        } else {
-          publishPlan(result.plan_m, sel.cluster.centroid_m);
-          published_goal_m_ = sel.cluster.goal_m;
-          has_published_goal_ = true;
-          force_plan_ = false;
-        }
-      }
-      break;
+    }
+    if (step.state != before && step.state == MissionState::kFinished) {
+      ROS_INFO_NAMED("frontier_planner",
+                     "frontier_planner: no frontier left, exploration finished");
+    } else if (step.state != before && step.state == MissionState::kNoReachableFrontier) {
+      ROS_WARN_NAMED("frontier_planner",
+                     "frontier_planner: %d frontiers left but none reachable: not finished, "
+                     "stopping",
+                     result.open_unreachable);
+    }
+    if (step.astar_failed) {
+      ROS_WARN_NAMED("frontier_planner", "frontier_planner: A* found no path to the goal");
+    }
+    if (step.new_plan && !lockstep) {
+      publishPlan(step.plan);
     }
   }
-  publishFrontiers(result, finished_);
-  if (visualize_) {
-    publishMarkers(result);
+  if (lockstep) {
+    // Every cycle, before the ack: the plan in force (unchanged stamp when the
+    // goal is unchanged; the empty stop plan when there is none) and the frontiers.
+    publishPlan(mission_->ensurePlan(now.toSec()));
+    publishFrontiers(now, ran ? &step : nullptr);
+    if (ran && config_.visualize) {
+      publishMarkers(step.cycle);
+    }
+    std_msgs::Header ack;
+    ack.stamp = now;
+    ack.frame_id = "planner";
+    ack_pub_.publish(ack);
+    return;
+  }
+  if (ran) {
+    publishFrontiers(now, &step);
+    if (config_.visualize) {
+      publishMarkers(step.cycle);
+    }
   }
 }
 
-void FrontierPlannerRos::publishPlan(const std::vector<Eigen::Vector2d>& plan_m,
-                                     const Eigen::Vector2d& look_at_m) {
+void FrontierPlannerRos::publishPlan(const Plan& plan) {
   auto path = boost::make_shared<nav_msgs::Path>();
-  plan_seq_ = plan_count_++;
-  has_plan_ = true;
-  path->header.seq = plan_seq_;
-  path->header.stamp = ros::Time::now();
-  path->header.frame_id = global_frame_;
+  path->header.stamp = fromNs(plan.stamp_ns);  // the plan id
+  path->header.frame_id = config_.global_frame;
+  const std::vector<Eigen::Vector2d>& plan_m = plan.poses_m;
   path->poses.resize(plan_m.size());
   for (size_t i = 0; i < plan_m.size(); ++i) {
     geometry_msgs::PoseStamped& ps = path->poses[i];
@@ -447,19 +369,29 @@ void FrontierPlannerRos::publishPlan(const std::vector<Eigen::Vector2d>& plan_m,
     ps.pose.position.y = plan_m[i].y();
     // Along the path; the last pose faces the frontier so the camera looks at it.
     const Eigen::Vector2d d = i + 1 < plan_m.size() ? Eigen::Vector2d(plan_m[i + 1] - plan_m[i])
-                                                    : Eigen::Vector2d(look_at_m - plan_m[i]);
+                                                    : Eigen::Vector2d(plan.look_at_m - plan_m[i]);
     ps.pose.orientation = yawQuaternion(d.squaredNorm() > 0.0 ? std::atan2(d.y(), d.x()) : 0.0);
   }
   plan_pub_.publish(path);
 }
 
-void FrontierPlannerRos::publishFrontiers(const CycleResult& result, bool finished) {
+void FrontierPlannerRos::publishFrontiers(const ros::Time& now, const MissionStep* step) {
   auto out = boost::make_shared<go2_msgs::FrontierArray>();
-  out->header.stamp = ros::Time::now();
-  out->header.frame_id = global_frame_;
-  out->method = scorer_name_;
+  out->header.stamp = now;
+  out->header.frame_id = config_.global_frame;
+  out->method = config_.scorer;
+  out->selected_id = -1;
+  out->exploration_finished = mission_->finished();
+  out->plan_stamp = fromNs(mission_->plan().stamp_ns);
+  out->mission_state = toString(mission_->state());
+  if (!step) {
+    frontiers_pub_.publish(out);
+    return;
+  }
+  const CycleResult& result = step->cycle;
   out->selected_id = result.selected;
-  out->exploration_finished = finished;
+  out->goal_switch_reason = toString(step->switch_reason);
+  out->unreachable_frontiers = static_cast<uint32_t>(std::max(0, result.open_unreachable));
   out->frontiers.resize(result.candidates.size());
   for (size_t i = 0; i < result.candidates.size(); ++i) {
     const FrontierCandidate& c = result.candidates[i];
@@ -505,7 +437,7 @@ void FrontierPlannerRos::publishFrontiers(const CycleResult& result, bool finish
 void FrontierPlannerRos::publishMarkers(const CycleResult& result) {
   auto out = boost::make_shared<visualization_msgs::MarkerArray>();
   visualization_msgs::Marker clear;
-  clear.header.frame_id = global_frame_;
+  clear.header.frame_id = config_.global_frame;
   clear.action = visualization_msgs::Marker::DELETEALL;
   out->markers.push_back(clear);
   const ros::Time now = ros::Time::now();
@@ -519,7 +451,7 @@ void FrontierPlannerRos::publishMarkers(const CycleResult& result) {
   }
   auto base = [&](const std::string& ns, int id, int type) {
     visualization_msgs::Marker m;
-    m.header.frame_id = global_frame_;
+    m.header.frame_id = config_.global_frame;
     m.header.stamp = now;
     m.ns = ns;
     m.id = id;
@@ -561,7 +493,7 @@ void FrontierPlannerRos::publishMarkers(const CycleResult& result) {
   std::stable_sort(order.begin(), order.end(), [&result](size_t a, size_t b) {
     return result.candidates[a].score > result.candidates[b].score;
   });
-  for (size_t k = 0; k < order.size() && static_cast<int>(k) < label_top_n_; ++k) {
+  for (size_t k = 0; k < order.size() && static_cast<int>(k) < config_.label_top_n; ++k) {
     const FrontierCandidate& c = result.candidates[order[k]];
     const FrontierFeatures& f = c.features;
     visualization_msgs::Marker m =

@@ -1,10 +1,13 @@
-// ROS layer of the frontier planner: subscriptions, tf, parameters, pluginlib
-// scorer, publications. All planning logic is in FrontierPlannerCore. Used by
+// ROS layer of the frontier planner: parameters (go2_params::RosParamSource ->
+// readFrontierPlannerConfig), the pluginlib scorer, subscriptions, tf,
+// publications, the timer or the lockstep schedule. The planning and the
+// mission logic are in FrontierMission / FrontierPlannerCore (ROS-free). Used by
 // the nodelet and the node alike; throws std::runtime_error naming the
 // parameter on bad configuration.
 #pragma once
 
-#include <go2_frontier/frontier_planner_core.h>
+#include <go2_frontier/frontier_mission.h>
+#include <go2_frontier/frontier_planner_config.h>
 #include <go2_frontier/frontier_scorer.h>
 #include <go2_msgs/ControllerStatus.h>
 #include <go2_msgs/FrontierArray.h>
@@ -12,11 +15,13 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <memory>
+#include <mutex>
 #include <pluginlib/class_loader.hpp>
 #include <string>
 #include <vector>
@@ -28,7 +33,6 @@ class FrontierPlannerRos {
   FrontierPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh);
 
  private:
-  void readParams();
   void loadScorer();
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void onCoverage(const nav_msgs::OccupancyGrid::ConstPtr& msg);
@@ -36,61 +40,40 @@ class FrontierPlannerRos {
   void onCues(const go2_msgs::VictimCueArray::ConstPtr& msg);
   void onStatus(const go2_msgs::ControllerStatus::ConstPtr& msg);
   void onTimer(const ros::TimerEvent&);
-  void planCycle(const char* reason);
-  bool lookupRobot(Eigen::Vector2d& robot_m);
+  void onClock(const rosgraph_msgs::Clock::ConstPtr& msg);
+  void waitForAckSubscriber(const ros::WallTimerEvent&);
+  // One cycle at sim time `now`; `lockstep`: wait for the pose at `now`,
+  // publish plan and frontiers whatever happens, then acknowledge `now`.
+  void planCycle(const char* reason, const ros::Time& now, bool lockstep);
+  bool lookupRobot(const ros::Time& stamp, bool wait_for_stamp, Eigen::Vector2d& robot_m);
   bool toGrid(const nav_msgs::OccupancyGrid& msg, const char* topic, OccupancyGrid& out);
-  void publishPlan(const std::vector<Eigen::Vector2d>& plan_m, const Eigen::Vector2d& look_at_m);
-  void publishFrontiers(const CycleResult& result, bool finished);
+  void publishPlan(const Plan& plan);
+  void publishFrontiers(const ros::Time& now, const MissionStep* step);
   void publishMarkers(const CycleResult& result);
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
-
-  // parameters (README: "Parameters")
-  double planner_frequency_ = 1.0;
-  double progress_timeout_ = 30.0;
-  std::string robot_base_frame_ = "base";
-  std::string global_frame_ = "map";
-  bool visualize_ = true;
-  std::string scorer_name_ = "go2_frontier/SituationAwareScorer";
-  bool return_to_start_ = false;
-  int finished_after_cycles_ = 3;
-  int label_top_n_ = 3;
-  double tf_timeout_s_ = 0.2;
-  double goal_replan_shift_m_ = 0.5;
-  FrontierPlannerParams core_params_;
+  FrontierPlannerConfig config_;
 
   pluginlib::ClassLoader<FrontierScorer> loader_;  // must outlive scorer_
   std::shared_ptr<FrontierScorer> scorer_;
-  std::unique_ptr<FrontierPlannerCore> core_;
+  std::unique_ptr<FrontierMission> mission_;
 
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
 
-  ros::Subscriber map_sub_, coverage_sub_, terrain_sub_, cues_sub_, status_sub_;
-  ros::Publisher frontiers_pub_, plan_pub_, markers_pub_;
+  std::mutex mutex_;  // nodelet callbacks may run on several threads
+  ros::Subscriber map_sub_, coverage_sub_, terrain_sub_, cues_sub_, status_sub_, clock_sub_;
+  ros::Publisher frontiers_pub_, plan_pub_, markers_pub_, ack_pub_;
   ros::Timer timer_;
+  ros::WallTimer ack_wait_timer_;
 
   OccupancyGrid map_, coverage_, terrain_;
   bool have_map_ = false, have_coverage_ = false, have_terrain_ = false;
   std::vector<VictimCuePoint> cues_;
 
-  // header.seq of the plans: 0, 1, 2, ... -- the same numbers roscpp's publisher
-  // writes into the serialized header, so intra- and inter-process subscribers
-  // (and their ControllerStatus.plan_seq) agree.
-  uint32_t plan_count_ = 0;
-  bool has_plan_ = false;
-  uint32_t plan_seq_ = 0;  // of the last published plan
-  bool handled_status_ = false;
-  uint32_t handled_status_seq_ = 0;  // plan_seq of the last terminal status handled
-  bool force_plan_ = true;
-  bool has_published_goal_ = false;
-  Eigen::Vector2d published_goal_m_ = Eigen::Vector2d::Zero();
-  int no_frontier_cycles_ = 0;
-  bool finished_ = false;
-  bool returned_to_start_ = false;
-  bool have_start_ = false;
-  Eigen::Vector2d start_m_ = Eigen::Vector2d::Zero();
+  int64_t period_ns_ = 1000000000;  // planning period in sim time
+  int64_t last_cycle_index_ = -1;   // lockstep: last multiple of the period handled
 
   // counters for bad input (logged throttled)
   uint64_t tf_failures_ = 0;

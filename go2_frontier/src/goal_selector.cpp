@@ -9,6 +9,26 @@
 
 namespace go2_frontier {
 
+const char* toString(GoalSwitchReason reason) {
+  switch (reason) {
+    case GoalSwitchReason::kNone:
+      return "";
+    case GoalSwitchReason::kFirstGoal:
+      return "first_goal";
+    case GoalSwitchReason::kBetterScore:
+      return "better_score";
+    case GoalSwitchReason::kGoalGone:
+      return "goal_gone";
+    case GoalSwitchReason::kUnreachable:
+      return "unreachable";
+    case GoalSwitchReason::kBlacklisted:
+      return "blacklisted";
+    case GoalSwitchReason::kReached:
+      return "reached";
+  }
+  return "";
+}
+
 GoalSelector::GoalSelector(const GoalSelectorParams& params) : params_(params) {
   requireNonNegative("hysteresis_abs", params.hysteresis_abs);
   requireNonNegative("hysteresis_rel", params.hysteresis_rel);
@@ -16,6 +36,8 @@ GoalSelector::GoalSelector(const GoalSelectorParams& params) : params_(params) {
   requireNonNegative("blacklist_radius_m", params.blacklist_radius_m);
   requireNonNegative("progress_timeout", params.progress_timeout_s);
   requireNonNegative("progress_min_m", params.progress_min_m);
+  requireIntInRange("switch_confirm_cycles", params.switch_confirm_cycles, 1, 1000);
+  requireIntInRange("abandoned_memory", params.abandoned_memory, 0, 1000);
 }
 
 bool GoalSelector::isBlacklisted(const Eigen::Vector2d& goal_m) const {
@@ -28,18 +50,39 @@ bool GoalSelector::isBlacklisted(const Eigen::Vector2d& goal_m) const {
   return false;
 }
 
+bool GoalSelector::isRecentlyAbandoned(const Eigen::Vector2d& goal_m) const {
+  const double r2 = params_.same_goal_radius_m * params_.same_goal_radius_m;
+  return std::any_of(abandoned_.begin(), abandoned_.end(),
+                     [&](const Eigen::Vector2d& a) { return (a - goal_m).squaredNorm() <= r2; });
+}
+
+void GoalSelector::abandon(const Eigen::Vector2d& goal_m) {
+  if (params_.abandoned_memory <= 0) {
+    return;
+  }
+  abandoned_.push_back(goal_m);
+  while (static_cast<int>(abandoned_.size()) > params_.abandoned_memory) {
+    abandoned_.pop_front();
+  }
+}
+
 void GoalSelector::setGoal(const Eigen::Vector2d& goal_m, const Eigen::Vector2d& robot_m,
-                           double now_s) {
+                           double now_s, bool reset_timer) {
   has_goal_ = true;
   goal_m_ = goal_m;
   best_distance_m_ = (robot_m - goal_m).norm();
-  last_progress_s_ = now_s;
+  if (reset_timer || !timer_running_) {
+    last_progress_s_ = now_s;
+    timer_running_ = true;
+  }
+  challenger_cycles_ = 0;
 }
 
 GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
-                                   const Eigen::Vector2d& robot_m, double now_s) {
+                                   const Eigen::Vector2d& robot_m, double now_s,
+                                   const std::vector<Eigen::Vector2d>& unreachable_frontiers_m) {
   GoalSelection sel;
-  // Progress watchdog on the current goal.
+  // Progress watchdog: time without progress toward the goal in force, whichever it is.
   if (has_goal_ && params_.progress_timeout_s > 0.0) {
     const double d = (robot_m - goal_m_).norm();
     if (d < best_distance_m_ - params_.progress_min_m) {
@@ -48,21 +91,24 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
     } else if (now_s - last_progress_s_ > params_.progress_timeout_s) {
       blacklist_.push_back(goal_m_);
       has_goal_ = false;
+      timer_running_ = false;
       sel.timed_out = true;
+      pending_reason_ = GoalSwitchReason::kBlacklisted;
     }
+  }
+  bool any_fresh = false;  // a choosable candidate that was not abandoned recently
+  for (GoalCandidate& c : candidates) {
+    c.blacklisted = isBlacklisted(c.goal_m);
+    c.suppressed = !c.blacklisted && c.reachable && isRecentlyAbandoned(c.goal_m);
+    any_fresh = any_fresh || (!c.blacklisted && c.reachable && !c.suppressed);
   }
   int best = -1;
   for (size_t i = 0; i < candidates.size(); ++i) {
-    candidates[i].blacklisted = isBlacklisted(candidates[i].goal_m);
-    if (!candidates[i].blacklisted &&
-        (best < 0 || candidates[i].score > candidates[static_cast<size_t>(best)].score)) {
+    const GoalCandidate& c = candidates[i];
+    const bool eligible = !c.blacklisted && c.reachable && (!c.suppressed || !any_fresh);
+    if (eligible && (best < 0 || c.score > candidates[static_cast<size_t>(best)].score)) {
       best = static_cast<int>(i);
     }
-  }
-  if (best < 0) {
-    sel.changed = has_goal_;
-    has_goal_ = false;
-    return sel;
   }
   int current = -1;
   if (has_goal_) {
@@ -75,19 +121,60 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
       }
     }
   }
+  GoalSwitchReason reason = GoalSwitchReason::kFirstGoal;
   if (current >= 0) {
-    const double cur = candidates[static_cast<size_t>(current)].score;
-    const double margin = std::max(params_.hysteresis_abs, params_.hysteresis_rel * std::abs(cur));
-    if (candidates[static_cast<size_t>(best)].score <= cur + margin) {
+    const GoalCandidate& cur = candidates[static_cast<size_t>(current)];
+    const double margin =
+        std::max(params_.hysteresis_abs, params_.hysteresis_rel * std::abs(cur.score));
+    const bool beaten = best >= 0 && best != current &&
+                        candidates[static_cast<size_t>(best)].score > cur.score + margin;
+    if (beaten) {
+      const Eigen::Vector2d& ch = candidates[static_cast<size_t>(best)].goal_m;
+      const double r2 = params_.same_goal_radius_m * params_.same_goal_radius_m;
+      challenger_cycles_ = challenger_cycles_ > 0 && (ch - challenger_m_).squaredNorm() <= r2
+                               ? challenger_cycles_ + 1
+                               : 1;
+      challenger_m_ = ch;
+    } else {
+      challenger_cycles_ = 0;
+    }
+    if (!beaten || challenger_cycles_ < params_.switch_confirm_cycles) {
       // Keep following the same frontier (its goal may drift as the map grows).
-      goal_m_ = candidates[static_cast<size_t>(current)].goal_m;
+      if (cur.reachable) {
+        goal_m_ = cur.goal_m;
+      }
       sel.index = current;
       return sel;
     }
+    reason = GoalSwitchReason::kBetterScore;
+  } else if (has_goal_) {
+    reason = isBlacklisted(goal_m_) ? GoalSwitchReason::kBlacklisted : GoalSwitchReason::kGoalGone;
+    for (const Eigen::Vector2d& u : unreachable_frontiers_m) {
+      if ((u - goal_m_).norm() <= params_.same_goal_radius_m + params_.blacklist_radius_m) {
+        reason = GoalSwitchReason::kUnreachable;
+      }
+    }
+  } else if (pending_reason_ != GoalSwitchReason::kNone) {
+    reason = pending_reason_;
+  }
+  const bool had_goal = has_goal_;
+  if (had_goal) {
+    abandon(goal_m_);
+  }
+  pending_reason_ = GoalSwitchReason::kNone;
+  if (best < 0) {
+    sel.changed = had_goal;
+    sel.reason = had_goal ? reason : GoalSwitchReason::kNone;
+    has_goal_ = false;
+    timer_running_ = false;
+    return sel;
   }
   sel.index = best;
   sel.changed = true;
-  setGoal(candidates[static_cast<size_t>(best)].goal_m, robot_m, now_s);
+  sel.reason = reason;
+  setGoal(candidates[static_cast<size_t>(best)].goal_m, robot_m, now_s,
+          reason == GoalSwitchReason::kFirstGoal || reason == GoalSwitchReason::kReached ||
+              reason == GoalSwitchReason::kBlacklisted);
   return sel;
 }
 
@@ -101,15 +188,19 @@ void GoalSelector::reportReached() {
       blacklist_.push_back(goal_m_);
     }
     reached_.push_back(goal_m_);
+    pending_reason_ = GoalSwitchReason::kReached;
   }
   has_goal_ = false;
+  timer_running_ = false;
 }
 
 void GoalSelector::reportAborted() {
   if (has_goal_) {
     blacklist_.push_back(goal_m_);
+    pending_reason_ = GoalSwitchReason::kBlacklisted;
   }
   has_goal_ = false;
+  timer_running_ = false;
 }
 
 void GoalSelector::reportPreempted() {}

@@ -1,4 +1,5 @@
 #include "go2_frontier/grid_planner.h"
+#include "go2_frontier/param_checks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,31 +23,62 @@ using MinQueue = std::priority_queue<QueueItem, std::vector<QueueItem>, std::gre
 }  // namespace
 
 GridPlanner::GridPlanner(const GridPlannerParams& params) : params_(params) {
-  if (!std::isfinite(params.robot_radius_m) || params.robot_radius_m < 0.0) {
-    throw std::invalid_argument("robot_radius_m must be finite and >= 0, got " +
-                                std::to_string(params.robot_radius_m));
+  requireNonNegative("robot_radius_m", params.robot_radius_m);
+  requireNonNegative("circumscribed_radius_m", params.circumscribed_radius_m);
+  requireNonNegative("inflation_radius_m", params.inflation_radius_m);
+  if (params.circumscribed_radius_m < params.robot_radius_m) {
+    throw std::invalid_argument("circumscribed_radius_m must be >= robot_radius_m (" +
+                                std::to_string(params.robot_radius_m) + "), got " +
+                                std::to_string(params.circumscribed_radius_m));
   }
-  if (params.occupied_threshold < 1 || params.occupied_threshold > 100) {
-    throw std::invalid_argument("occupied_threshold must be in [1, 100], got " +
-                                std::to_string(params.occupied_threshold));
+  if (params.inflation_radius_m < params.circumscribed_radius_m) {
+    throw std::invalid_argument("inflation_radius_m must be >= circumscribed_radius_m (" +
+                                std::to_string(params.circumscribed_radius_m) + "), got " +
+                                std::to_string(params.inflation_radius_m));
   }
-  if (!std::isfinite(params.start_search_radius_m) || params.start_search_radius_m < 0.0) {
-    throw std::invalid_argument("start_search_radius_m must be finite and >= 0, got " +
-                                std::to_string(params.start_search_radius_m));
+  requireInRange("inflation_cost_weight", params.inflation_cost_weight, 0.0, 100.0);
+  requireIntInRange("occupied_threshold", params.occupied_threshold, 1, 100);
+  requireNonNegative("start_search_radius_m", params.start_search_radius_m);
+  // Dial's buckets are one cell of cost wide (the cheapest step); the dearest
+  // step costs sqrt(2) * (1 + weight) cells, so this many buckets cycle.
+  buckets_.resize(static_cast<size_t>(std::floor(kSqrt2 * (1.0 + params.inflation_cost_weight))) +
+                  2);
+}
+
+double GridPlanner::penalty(double clearance_m) const {
+  const double ins = params_.robot_radius_m;
+  const double circ = params_.circumscribed_radius_m;
+  const double infl = params_.inflation_radius_m;
+  if (clearance_m <= ins) {
+    return 1.0;
   }
+  if (clearance_m <= circ) {
+    return 1.0 - 0.5 * (clearance_m - ins) / (circ - ins);
+  }
+  if (clearance_m < infl) {
+    const double t = 1.0 - (clearance_m - circ) / (infl - circ);
+    return 0.5 * t * t;
+  }
+  return 0.0;
 }
 
 void GridPlanner::setMap(const OccupancyGrid& map) {
   map_ = &map;
   distance_field_.compute(map, params_.occupied_threshold);
   traversable_.assign(map.size(), 0);
+  factor_.assign(map.size(), 0.0f);
   const float radius = static_cast<float>(params_.robot_radius_m);
+  const double weight = params_.inflation_cost_weight;
   for (int i = 0; i < map.size(); ++i) {
     const int8_t v = map[i];
     const bool free = v >= 0 && v < params_.occupied_threshold;
     const bool unknown_ok = params_.allow_unknown && v < 0;
     // Strictly greater: a cell at exactly robot_radius from an obstacle would touch it.
-    traversable_[i] = (free || unknown_ok) && distance_field_.distance_m(i) > radius;
+    const float d = distance_field_.distance_m(i);
+    traversable_[i] = (free || unknown_ok) && d > radius;
+    if (weight > 0.0 && d < params_.inflation_radius_m) {
+      factor_[i] = static_cast<float>(weight * penalty(d));
+    }
   }
   // The outermost ring is never traversable, so the searches need no bounds checks.
   const int w = map.width();
@@ -60,6 +92,7 @@ void GridPlanner::setMap(const OccupancyGrid& map) {
     traversable_[y * w + w - 1] = 0;
   }
   dist_cells_.assign(map.size(), kInf);
+  cost_cells_.assign(map.size(), kInf);
   parent_.assign(map.size(), -1);
   start_cell_ = -1;
 }
@@ -95,6 +128,7 @@ int GridPlanner::nearestTraversable(const Eigen::Vector2d& p_m) const {
 
 bool GridPlanner::computeDistancesFrom(const Eigen::Vector2d& robot_m) {
   std::fill(dist_cells_.begin(), dist_cells_.end(), kInf);
+  std::fill(cost_cells_.begin(), cost_cells_.end(), kInf);
   std::fill(parent_.begin(), parent_.end(), -1);
   start_cell_ = map_ ? nearestTraversable(robot_m) : -1;
   if (start_cell_ < 0) {
@@ -104,24 +138,30 @@ bool GridPlanner::computeDistancesFrom(const Eigen::Vector2d& robot_m) {
   const int w = map_->width();
   // Traversable cells are never on the border, so idx + offset stays in the grid.
   const int offset[8] = {1, -1, w, -w, w + 1, -w + 1, w - 1, -w - 1};
-  // Exact Dijkstra with a bucket queue (Dial): buckets one cell wide, which is
-  // the shortest step, so no cell can improve another of its own bucket and
-  // each bucket is final when reached; steps are < 2 cells, so 3 buckets cycle.
+  // Exact Dijkstra over the cost with a bucket queue (Dial): buckets one cell
+  // of cost wide, which is the cheapest step, so no cell can improve another of
+  // its own bucket and each bucket is final when reached.
   for (auto& b : buckets_) {
     b.clear();
   }
+  const size_t nb = buckets_.size();
+  size_t pending = 1;
   closed_.assign(map_->size(), 0);
   dist_cells_[start_cell_] = 0.0;
+  cost_cells_[start_cell_] = 0.0;
   buckets_[0].push_back(start_cell_);
-  for (int k = 0; !buckets_[0].empty() || !buckets_[1].empty() || !buckets_[2].empty(); ++k) {
-    std::vector<int>& bucket = buckets_[k % 3];
+  for (size_t k = 0; pending > 0; ++k) {
+    std::vector<int>& bucket = buckets_[k % nb];
+    pending -= bucket.size();
     for (size_t i = 0; i < bucket.size(); ++i) {  // relaxations never target this bucket
       const int idx = bucket[i];
       if (closed_[idx]) {
         continue;
       }
       closed_[idx] = 1;
+      const double c = cost_cells_[idx];
       const double d = dist_cells_[idx];
+      const double f = factor_[idx];
       for (int n = 0; n < 8; ++n) {
         const int nidx = idx + offset[n];
         if (!traversable_[nidx] || closed_[nidx]) {
@@ -131,11 +171,14 @@ bool GridPlanner::computeDistancesFrom(const Eigen::Vector2d& robot_m) {
         if (n >= 4 && (!traversable_[idx + kDx[n]] || !traversable_[idx + kDy[n] * w])) {
           continue;
         }
-        const double nd = d + (n >= 4 ? kSqrt2 : 1.0);
-        if (nd < dist_cells_[nidx]) {
-          dist_cells_[nidx] = nd;
+        const double step = n >= 4 ? kSqrt2 : 1.0;
+        const double nc = c + step * (1.0 + 0.5 * (f + factor_[nidx]));
+        if (nc < cost_cells_[nidx]) {
+          cost_cells_[nidx] = nc;
+          dist_cells_[nidx] = d + step;
           parent_[nidx] = idx;
-          buckets_[static_cast<int>(nd) % 3].push_back(nidx);
+          buckets_[static_cast<size_t>(nc) % nb].push_back(nidx);
+          ++pending;
         }
       }
     }
@@ -151,6 +194,13 @@ double GridPlanner::distance_m(int idx) const {
   return dist_cells_[idx] * map_->resolution_m() + start_offset_m_;
 }
 
+double GridPlanner::cost_m(int idx) const {
+  if (idx < 0 || idx >= static_cast<int>(cost_cells_.size()) || !std::isfinite(cost_cells_[idx])) {
+    return kInf;
+  }
+  return cost_cells_[idx] * map_->resolution_m() + start_offset_m_;
+}
+
 std::vector<int> GridPlanner::treePath(int idx) const {
   std::vector<int> path;
   if (!std::isfinite(distance_m(idx))) {
@@ -163,10 +213,14 @@ std::vector<int> GridPlanner::treePath(int idx) const {
   return path;
 }
 
-std::vector<int> GridPlanner::planAStar(int start_idx, int goal_idx, double* length_m) const {
+std::vector<int> GridPlanner::planAStar(int start_idx, int goal_idx, double* length_m,
+                                        double* cost_m) const {
   std::vector<int> path;
   if (length_m) {
     *length_m = kInf;
+  }
+  if (cost_m) {
+    *cost_m = kInf;
   }
   if (!map_ || start_idx < 0 || goal_idx < 0 || start_idx >= map_->size() ||
       goal_idx >= map_->size() || !traversable(start_idx) || !traversable(goal_idx)) {
@@ -181,10 +235,12 @@ std::vector<int> GridPlanner::planAStar(int start_idx, int goal_idx, double* len
     return std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy);
   };
   std::vector<double> g(map_->size(), kInf);
+  std::vector<double> len(map_->size(), kInf);
   std::vector<int> parent(map_->size(), -1);
   std::vector<uint8_t> closed(map_->size(), 0);
   MinQueue open;
   g[start_idx] = 0.0;
+  len[start_idx] = 0.0;
   open.emplace(heuristic(start_idx), start_idx);
   while (!open.empty()) {
     const int idx = open.top().second;
@@ -211,9 +267,11 @@ std::vector<int> GridPlanner::planAStar(int start_idx, int goal_idx, double* len
       if (k >= 4 && (!traversable_[y * w + nx] || !traversable_[ny * w + x])) {
         continue;
       }
-      const double ng = g[idx] + (k >= 4 ? kSqrt2 : 1.0);
+      const double step = k >= 4 ? kSqrt2 : 1.0;
+      const double ng = g[idx] + step * (1.0 + 0.5 * (factor_[idx] + factor_[nidx]));
       if (ng < g[nidx]) {
         g[nidx] = ng;
+        len[nidx] = len[idx] + step;
         parent[nidx] = idx;
         open.emplace(ng + heuristic(nidx), nidx);
       }
@@ -227,7 +285,10 @@ std::vector<int> GridPlanner::planAStar(int start_idx, int goal_idx, double* len
   }
   std::reverse(path.begin(), path.end());
   if (length_m) {
-    *length_m = g[goal_idx] * map_->resolution_m();
+    *length_m = len[goal_idx] * map_->resolution_m();
+  }
+  if (cost_m) {
+    *cost_m = g[goal_idx] * map_->resolution_m();
   }
   return path;
 }

@@ -60,13 +60,28 @@ class Latest(object):
 
     def __init__(self, topic, cls):
         self.msg = None
+        self.all = []  # every message, for wait_any
         self.cond = threading.Condition()
-        rospy.Subscriber(topic, cls, self._cb, queue_size=5)
+        rospy.Subscriber(topic, cls, self._cb, queue_size=50)
 
     def _cb(self, msg):
         with self.cond:
             self.msg = msg
+            self.all = self.all[-999:] + [msg]
             self.cond.notify_all()
+
+    def wait_any(self, pred, timeout):
+        """Blocks until any message received so far satisfies pred."""
+        deadline = rospy.get_time() + timeout
+        with self.cond:
+            while True:
+                for m in self.all:
+                    if pred(m):
+                        return m
+                left = deadline - rospy.get_time()
+                if left <= 0:
+                    return None
+                self.cond.wait(left)
 
     def wait(self, pred, timeout):
         deadline = rospy.get_time() + timeout
@@ -109,8 +124,14 @@ class FrontierPlannerTest(unittest.TestCase):
         cls.map_pub.publish(corridor())
 
     def test_1_frontiers_plan_markers(self):
-        fa = self.frontiers.wait(lambda m: m.selected_id >= 0 and len(m.frontiers) >= 2 and
-                                 max(f.rescue_relevance for f in m.frontiers) > 0.5, 30.0)
+        # Wait until the cue is in and the choice has settled on the argmax (a
+        # challenger must win switch_confirm_cycles cycles in a row to take over).
+        def settled(m):
+            return (m.selected_id >= 0 and len(m.frontiers) >= 2 and
+                    max(f.rescue_relevance for f in m.frontiers) > 0.5 and
+                    [f for f in m.frontiers if f.id == m.selected_id][0].score ==
+                    max(f.score for f in m.frontiers))
+        fa = self.frontiers.wait(settled, 30.0)
         self.assertIsNotNone(fa, "no FrontierArray with a selection and the cue within 30 s")
         self.assertEqual(fa.method, "go2_frontier/SituationAwareScorer")
         self.assertFalse(fa.exploration_finished)
@@ -130,7 +151,12 @@ class FrontierPlannerTest(unittest.TestCase):
                               p.poses[-1].pose.position.x > 10.0, 10.0)
         self.assertIsNotNone(plan, "no plan to the east frontier")
         self.assertEqual(plan.header.frame_id, "map")
-        self.assertGreaterEqual(plan.header.seq, 0)
+        # The plan's id is its header.stamp (sim time of its cycle, unique per
+        # plan), and the frontier log names the plan in force by that id.
+        self.assertGreater(plan.header.stamp.to_nsec(), 0)
+        same = self.frontiers.wait(lambda m: m.plan_stamp == plan.header.stamp, 10.0)
+        self.assertIsNotNone(same, "no FrontierArray naming the plan's stamp as the plan in force")
+        self.assertEqual(same.mission_state, "exploring")
         self.assertLess(abs(plan.poses[0].pose.position.x - 7.5), 0.2)
         self.assertLess(abs(plan.poses[-1].pose.position.x - sel.goal.position.x), 1e-6)
         ma = self.markers.wait(lambda m: any(k.type == Marker.ARROW for k in m.markers), 10.0)
@@ -149,10 +175,10 @@ class FrontierPlannerTest(unittest.TestCase):
         st = ControllerStatus()
         st.header.stamp = rospy.Time.now()
         st.state = ControllerStatus.ABORTED
-        st.plan_seq = plan.header.seq
+        st.plan_stamp = plan.header.stamp
         st.message = "test: blocked"
         self.status_pub.publish(st)
-        new_plan = self.plan.wait(lambda p: p.header.seq > plan.header.seq, 10.0)
+        new_plan = self.plan.wait(lambda p: p.header.stamp > plan.header.stamp, 10.0)
         self.assertIsNotNone(new_plan, "no new plan after ABORTED")
         self.assertLess(new_plan.poses[-1].pose.position.x, 6.0, "should go west now")
         fa = self.frontiers.wait(lambda m: any(f.blacklisted for f in m.frontiers), 10.0)
@@ -160,14 +186,30 @@ class FrontierPlannerTest(unittest.TestCase):
         black = [f for f in fa.frontiers if f.blacklisted]
         self.assertTrue(all(f.goal.position.x > 10.0 for f in black))
         self.assertNotIn(fa.selected_id, [f.id for f in black])
+        # The frontier log names the reason of that switch.
+        why = self.frontiers.wait_any(lambda m: m.plan_stamp == new_plan.header.stamp and
+                                      m.goal_switch_reason == "blacklisted", 10.0)
+        self.assertIsNotNone(why, "no FrontierArray with goal_switch_reason 'blacklisted'")
+        # A status about an older plan (by plan_stamp) changes nothing: this
+        # ABORTED names the first plan again, so the west goal is not blacklisted.
+        stale = ControllerStatus()
+        stale.header.stamp = rospy.Time.now()
+        stale.state = ControllerStatus.ABORTED
+        stale.plan_stamp = plan.header.stamp
+        stale.message = "test: stale"
+        self.status_pub.publish(stale)
         # REACHED on the current plan triggers an immediate replan (a new plan).
         st.header.stamp = rospy.Time.now()
         st.state = ControllerStatus.REACHED
-        st.plan_seq = new_plan.header.seq
+        st.plan_stamp = new_plan.header.stamp
         st.message = ""
         self.status_pub.publish(st)
-        after = self.plan.wait(lambda p: p.header.seq > new_plan.header.seq, 10.0)
+        after = self.plan.wait(lambda p: p.header.stamp > new_plan.header.stamp, 10.0)
         self.assertIsNotNone(after, "no new plan after REACHED")
+        fa = self.frontiers.wait(lambda m: m.plan_stamp == after.header.stamp, 10.0)
+        self.assertIsNotNone(fa, "no FrontierArray naming the plan after REACHED")
+        self.assertTrue(all(f.goal.position.x > 10.0 for f in fa.frontiers if f.blacklisted),
+                        "a status naming an old plan must not blacklist the current goal")
 
     def test_3_exploration_finished(self):
         self.map_pub.publish(corridor(closed=True))

@@ -31,6 +31,8 @@ TEST(GoalSelector, HysteresisKeepsTheGoalUnlessClearlyBetter) {
   GoalSelectorParams p;
   p.hysteresis_abs = 0.05;
   p.hysteresis_rel = 0.1;
+  p.switch_confirm_cycles =
+      1;  // the margin alone (confirmation: SwitchNeedsAChallengerThatKeepsWinning)
   GoalSelector s(p);
   auto c = two(1.0, 0.5);
   auto sel = s.select(c, kRobot, 0.0);

@@ -157,7 +157,15 @@ TEST(MsgsRoundTrip, FrontierArray) {
   m.selected_id = 7;
   m.exploration_finished = true;
   m.frontiers = {frontier(7), frontier(9)};
+  m.goal_switch_reason = "better_score";
+  m.plan_stamp = ros::Time(12, 345);
+  m.mission_state = "exploring";
+  m.unreachable_frontiers = 2;
   const auto r = roundTrip(m);
+  EXPECT_EQ(r.goal_switch_reason, "better_score");
+  EXPECT_EQ(r.plan_stamp, ros::Time(12, 345));
+  EXPECT_EQ(r.mission_state, "exploring");
+  EXPECT_EQ(r.unreachable_frontiers, 2u);
   EXPECT_EQ(r.method, m.method);
   EXPECT_EQ(r.selected_id, 7);
   EXPECT_TRUE(r.exploration_finished);
@@ -185,6 +193,16 @@ TEST(MsgsRoundTrip, FrontierArray) {
   EXPECT_DOUBLE_EQ(f.score, 1.7);
   EXPECT_DOUBLE_EQ(f.path_length_m, 8.4);
   EXPECT_TRUE(f.blacklisted);
+  expectSameBytes(m, r);
+}
+
+TEST(MsgsRoundTrip, ControllerStatusPlanStampIsThePlanId) {
+  go2_msgs::ControllerStatus m;
+  m.state = go2_msgs::ControllerStatus::RECOVERING;
+  m.plan_stamp = ros::Time(301, 1);  // a plan made 1 ns after another at 301 s
+  const auto r = roundTrip(m);
+  EXPECT_EQ(r.state, 5u);
+  EXPECT_EQ(r.plan_stamp.toNSec(), 301000000001ull);
   expectSameBytes(m, r);
 }
 

@@ -48,9 +48,11 @@ class FrontierExtractor {
   // Gives each cluster the reachable goal cell (finite Dijkstra distance in
   // `planner`, at least min_goal_distance_m from the robot, reached from the
   // cluster through known-free cells within goal_search_radius_m) closest to its
-  // centroid; clusters without one are removed. Returns how many were removed.
+  // centroid; clusters without one are removed (moved to `unreachable` when
+  // given, goal_cell -1). Returns how many were removed.
   int assignGoals(const GridPlanner& planner, const Eigen::Vector2d& robot_m,
-                  std::vector<FrontierCluster>& clusters);
+                  std::vector<FrontierCluster>& clusters,
+                  std::vector<FrontierCluster>* unreachable = nullptr);
 
   const FrontierExtractorParams& params() const { return params_; }
 

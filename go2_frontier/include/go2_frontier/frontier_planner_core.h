@@ -1,6 +1,12 @@
-// One planning cycle of the frontier planner, ROS-free: inflate, Dijkstra from
+// One planning cycle of the frontier planner, ROS-free: cost grid, Dijkstra from
 // the robot, extract frontiers, assign goals, compute and normalise features,
 // score with the active scorer, choose the goal, A* plan to it.
+//
+// Core API (used by the ROS shell and in-process by the mission runner; the
+// mission logic across cycles is FrontierMission, frontier_mission.h):
+//   FrontierPlannerCore core(params, scorer);   // scorer: any FrontierScorer
+//   CycleResult r = core.runCycle({&map, coverage, terrain, cues, robot_m, now_s});
+// runCycle never throws on map contents (only on a missing map).
 #pragma once
 
 #include <Eigen/Core>
@@ -28,13 +34,20 @@ struct FrontierPlannerParams {
   double footprint_free_radius_m = 0.4;
   // FrontierExtractor::extractIncremental and the I cache (same results).
   bool incremental_extraction = true;
+  // A candidate of the last cycle whose frontier is still there but has become
+  // unreachable stays a candidate (last features, `reachable` false) for this
+  // many cycles: a single-cell map change cannot drop it (0 = off).
+  int unreachable_hold_cycles = 3;
 };
 
 struct FrontierCandidate {
   FrontierCluster cluster;
-  FrontierFeatures features;
+  FrontierFeatures features;  // raw terms as of the last cycle it was reachable when held
   double score = 0.0;
   bool blacklisted = false;
+  bool suppressed = false;     // recently abandoned (GoalSelector)
+  bool reachable = true;       // false: held although unreachable now (no path this cycle)
+  int unreachable_cycles = 0;  // consecutive cycles unreachable while held
 };
 
 struct CycleInput {
@@ -53,10 +66,17 @@ struct CycleResult {
   int selected = -1;
   bool goal_changed = false;
   bool goal_timed_out = false;
-  std::vector<Eigen::Vector2d> plan_m;  // robot .. goal, cell centres
+  GoalSwitchReason switch_reason = GoalSwitchReason::kNone;  // why, when goal_changed
+  std::vector<Eigen::Vector2d> plan_m;  // robot .. goal, cell centres; empty when the
+                                        // selected candidate is held (unreachable now)
   double plan_length_m = 0.0;
+  double plan_cost_m = 0.0;
   int clusters_found = 0;
   int unreachable_dropped = 0;
+  // Frontier clusters that exist but have no reachable goal (not counting those
+  // at a blacklisted goal): > 0 means the map is not closed.
+  int open_unreachable = 0;
+  int held = 0;  // candidates held although unreachable
   int non_finite_features = 0;
   int info_gain_reused = 0;  // candidates whose I came from the cache
 };
@@ -73,9 +93,17 @@ class FrontierPlannerCore {
               std::vector<Eigen::Vector2d>& plan_m, double& length_m);
 
   GoalSelector& selector() { return selector_; }
+  const GoalSelector& selector() const { return selector_; }
   const GridPlanner& planner() const { return planner_; }
+  const FrontierPlannerParams& params() const { return params_; }
 
  private:
+  struct Remembered {
+    FrontierCluster cluster;  // cells as world points in cells_m
+    std::vector<Eigen::Vector2d> cells_m;
+    FrontierFeatures features;
+    int unreachable_cycles = 0;
+  };
   const OccupancyGrid& withFootprintCleared(const OccupancyGrid& map,
                                             const Eigen::Vector2d& robot_m);
 
@@ -88,6 +116,7 @@ class FrontierPlannerCore {
   GoalSelector selector_;
   OccupancyGrid footprint_map_;                 // the map with the footprint cleared, when needed
   std::unordered_map<int, double> gain_cache_;  // I per goal cell of the last cycle
+  std::vector<Remembered> remembered_;          // last cycle's candidates (holds)
 };
 
 }  // namespace go2_frontier

@@ -1,11 +1,20 @@
-// Goal choice across cycles: argmax of the score over candidates that are not
-// blacklisted, with hysteresis (keep the current goal unless a candidate beats it
-// by max(hysteresis_abs, hysteresis_rel * |score|)), a blacklist of aborted goals
-// (preempted goals are not blacklisted; a goal reached twice is), and a progress
-// timeout. Time is an input.
+// Goal choice across cycles, built against goal flip-flop:
+// - argmax of the score over candidates that are reachable and not blacklisted;
+// - the current goal is kept unless another candidate beats it by
+//   max(hysteresis_abs, hysteresis_rel * |score|) in switch_confirm_cycles
+//   consecutive cycles (the same challenger each time);
+// - a candidate the core still holds although it became unreachable
+//   (GoalCandidate::reachable false) may stay the current goal, never becomes a new one;
+// - the last abandoned_memory abandoned goals are not chosen again while another
+//   candidate exists (no A-B-A-B);
+// - a blacklist: aborted goals, goals reached twice, goals without progress for
+//   progress_timeout_s, where the timer counts time without progress toward *any*
+//   goal (switching goals does not reset it; reaching one, an abort or a timeout does);
+// - every switch carries its reason. Time is an input (sim time).
 #pragma once
 
 #include <Eigen/Core>
+#include <deque>
 #include <vector>
 
 namespace go2_frontier {
@@ -17,18 +26,35 @@ struct GoalSelectorParams {
   double blacklist_radius_m = 0.5;   // candidates whose goal is this close to an aborted goal
   double progress_timeout_s = 30.0;  // no progress for this long: blacklist the goal (0 = off)
   double progress_min_m = 0.2;       // distance to goal must drop by this to count as progress
+  int switch_confirm_cycles = 2;     // cycles a challenger must beat the goal by the margin (>= 1)
+  int abandoned_memory = 5;          // last abandoned goals avoided while others exist (0 = off)
 };
+
+// Why the goal changed (FrontierArray.goal_switch_reason = toString()).
+enum class GoalSwitchReason {
+  kNone,         // no switch this cycle
+  kFirstGoal,    // there was no goal before (start, or new frontiers after none)
+  kBetterScore,  // another candidate beat the goal by the margin for switch_confirm_cycles
+  kGoalGone,     // the goal's frontier disappeared (explored)
+  kUnreachable,  // the goal's frontier is still there but has been unreachable too long
+  kBlacklisted,  // the goal was blacklisted (aborted, reached twice, no progress)
+  kReached,      // the controller reached the goal
+};
+const char* toString(GoalSwitchReason reason);
 
 struct GoalCandidate {
   Eigen::Vector2d goal_m = Eigen::Vector2d::Zero();
   double score = 0.0;
+  bool reachable = true;     // input: false = held by the core after becoming unreachable
   bool blacklisted = false;  // output of select()
+  bool suppressed = false;   // output: recently abandoned (chosen only when nothing else is left)
 };
 
 struct GoalSelection {
   int index = -1;          // chosen candidate, -1 when none is left
-  bool changed = false;    // a different goal than in the previous cycle
+  bool changed = false;    // a different goal than in the previous cycle (or the goal dropped)
   bool timed_out = false;  // the previous goal was blacklisted for lack of progress
+  GoalSwitchReason reason = GoalSwitchReason::kNone;  // set whenever `changed`
 };
 
 class GoalSelector {
@@ -36,9 +62,12 @@ class GoalSelector {
   // Throws std::invalid_argument naming a bad parameter.
   explicit GoalSelector(const GoalSelectorParams& params = GoalSelectorParams());
 
-  // Marks blacklisted candidates and picks the goal (ties: lowest index).
+  // Marks blacklisted / suppressed candidates and picks the goal (ties: lowest
+  // index). `unreachable_frontiers_m`: centroids of frontiers that exist but are
+  // unreachable now (tells kUnreachable from kGoalGone when the goal is lost).
   GoalSelection select(std::vector<GoalCandidate>& candidates, const Eigen::Vector2d& robot_m,
-                       double now_s);
+                       double now_s,
+                       const std::vector<Eigen::Vector2d>& unreachable_frontiers_m = {});
   // Controller feedback about the current goal.
   void reportReached();    // goal done: forget it (blacklisted if reached there before)
   void reportAborted();    // blacklist it and forget it
@@ -46,21 +75,31 @@ class GoalSelector {
 
   void addToBlacklist(const Eigen::Vector2d& goal_m) { blacklist_.push_back(goal_m); }
   bool isBlacklisted(const Eigen::Vector2d& goal_m) const;
+  bool isRecentlyAbandoned(const Eigen::Vector2d& goal_m) const;
   const std::vector<Eigen::Vector2d>& blacklist() const { return blacklist_; }
+  const std::deque<Eigen::Vector2d>& abandoned() const { return abandoned_; }
   bool hasGoal() const { return has_goal_; }
   const Eigen::Vector2d& goal_m() const { return goal_m_; }
   void clearGoal() { has_goal_ = false; }
+  const GoalSelectorParams& params() const { return params_; }
 
  private:
-  void setGoal(const Eigen::Vector2d& goal_m, const Eigen::Vector2d& robot_m, double now_s);
+  void setGoal(const Eigen::Vector2d& goal_m, const Eigen::Vector2d& robot_m, double now_s,
+               bool reset_timer);
+  void abandon(const Eigen::Vector2d& goal_m);
 
   GoalSelectorParams params_;
   std::vector<Eigen::Vector2d> blacklist_;
   std::vector<Eigen::Vector2d> reached_;
+  std::deque<Eigen::Vector2d> abandoned_;  // newest last, at most abandoned_memory
   bool has_goal_ = false;
   Eigen::Vector2d goal_m_ = Eigen::Vector2d::Zero();
   double best_distance_m_ = 0.0;
+  bool timer_running_ = false;
   double last_progress_s_ = 0.0;
+  GoalSwitchReason pending_reason_ = GoalSwitchReason::kNone;  // from report*()
+  int challenger_cycles_ = 0;
+  Eigen::Vector2d challenger_m_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace go2_frontier

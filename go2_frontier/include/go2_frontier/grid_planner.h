@@ -1,7 +1,15 @@
-// Grid path planning on the projected map inflated by the robot radius:
-// one Dijkstra from the robot per cycle gives the path length D(f) to every
-// candidate (and a path tree); A* gives the plan to the chosen goal.
-// 8-connected, no corner cutting, step costs 1 and sqrt(2) cells, lengths in metres.
+// Grid path planning on a footprint-aware cost grid (costmap_2d's inscribed /
+// circumscribed / inflation scheme, our own code): cells within
+// robot_radius_m (the inscribed radius: half the Go2's width plus a margin) of
+// an obstacle are lethal; beyond it a step costs its length times
+// 1 + inflation_cost_weight * penalty(clearance), the penalty falling linearly
+// from 1 at the inscribed radius to 0.5 at circumscribed_radius_m and then
+// quadratically to 0 at inflation_radius_m. So a narrow gap is passable but
+// dear. One Dijkstra from the robot per cycle orders cells by that cost and
+// reports D(f) as the *length* [m] of the cheapest path (and a path tree); A*
+// (same cost, octile heuristic, admissible since every multiplier is >= 1)
+// gives the plan to the chosen goal. 8-connected, no corner cutting.
+// inflation_cost_weight 0 is the old binary planner (cost = length).
 #pragma once
 
 #include <Eigen/Core>
@@ -14,10 +22,16 @@
 namespace go2_frontier {
 
 struct GridPlannerParams {
-  double robot_radius_m = 0.3;         // cells closer than this to an obstacle are blocked
-  int occupied_threshold = 50;         // map value >= this is an obstacle
-  bool allow_unknown = false;          // plan through unknown cells
-  double start_search_radius_m = 1.0;  // robot inside inflation: start from the nearest free cell
+  // Inscribed (lethal) radius: a cell is traversable only when its clearance
+  // (distance from its centre to the nearest occupied cell's centre) is > this.
+  // Go2: feet about 0.33 m apart outside to outside -> 0.165 + 0.015 margin.
+  double robot_radius_m = 0.18;
+  double circumscribed_radius_m = 0.34;  // Go2 ~0.60 x 0.33 m with legs: sqrt(0.3^2 + 0.165^2)
+  double inflation_radius_m = 0.6;       // no extra cost at or beyond this clearance
+  double inflation_cost_weight = 3.0;    // extra cost factor at the lethal edge (0 = binary)
+  int occupied_threshold = 50;           // map value >= this is an obstacle
+  bool allow_unknown = false;            // plan through unknown cells
+  double start_search_radius_m = 1.0;    // robot inside inflation: start from the nearest free cell
 };
 
 class GridPlanner {
@@ -31,6 +45,8 @@ class GridPlanner {
   bool hasMap() const { return map_ != nullptr; }
   const OccupancyGrid& map() const { return *map_; }
   bool traversable(int idx) const { return traversable_[idx] != 0; }
+  // Step cost multiplier of a cell (>= 1; 1 beyond inflation_radius_m).
+  double costFactor(int idx) const { return 1.0 + factor_[idx]; }
   const DistanceField& distanceField() const { return distance_field_; }
   const GridPlannerParams& params() const { return params_; }
 
@@ -38,26 +54,33 @@ class GridPlanner {
   // within start_search_radius_m of it (then every distance is infinite).
   bool computeDistancesFrom(const Eigen::Vector2d& robot_m);
   int startCell() const { return start_cell_; }
-  // Path length [m] from the robot to the cell; +inf when unreachable.
+  // Length [m] of the cheapest path from the robot to the cell; +inf when unreachable.
   double distance_m(int idx) const;
+  // Its cost [m-equivalents: length weighted by the cost factors]; +inf when unreachable.
+  double cost_m(int idx) const;
   // Start cell .. idx along the Dijkstra tree; empty when unreachable.
   std::vector<int> treePath(int idx) const;
 
-  // A* between two cells; empty when unreachable. length_m gets the path length.
-  std::vector<int> planAStar(int start_idx, int goal_idx, double* length_m) const;
+  // A* between two cells over the same cost; empty when unreachable.
+  // length_m gets the path length [m], cost_m (optional) its cost.
+  std::vector<int> planAStar(int start_idx, int goal_idx, double* length_m,
+                             double* cost_m = nullptr) const;
   // Length [m] of a cell sequence (sum of centre-to-centre steps).
   double pathLength_m(const std::vector<int>& cells) const;
 
  private:
   int nearestTraversable(const Eigen::Vector2d& p_m) const;
+  double penalty(double clearance_m) const;  // in [0, 1]
 
   GridPlannerParams params_;
   const OccupancyGrid* map_ = nullptr;
   DistanceField distance_field_;
   std::vector<uint8_t> traversable_;
-  std::vector<double> dist_cells_;  // Dijkstra distance in cells
+  std::vector<float> factor_;       // cost factor - 1 per cell
+  std::vector<double> cost_cells_;  // Dijkstra cost in cells
+  std::vector<double> dist_cells_;  // length in cells of the cheapest path
   std::vector<int> parent_;
-  std::vector<int> buckets_[3];  // Dijkstra bucket queue
+  std::vector<std::vector<int>> buckets_;  // Dijkstra bucket queue (Dial), cyclic
   std::vector<uint8_t> closed_;
   int start_cell_ = -1;
   double start_offset_m_ = 0.0;

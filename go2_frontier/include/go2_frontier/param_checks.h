@@ -22,4 +22,18 @@ inline void requireNonNegative(const char* name, double v) {
   }
 }
 
+inline void requireInRange(const char* name, double v, double lo, double hi) {
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    throw std::invalid_argument(std::string(name) + " must be in [" + std::to_string(lo) + ", " +
+                                std::to_string(hi) + "], got " + std::to_string(v));
+  }
+}
+
+inline void requireIntInRange(const char* name, int v, int lo, int hi, const char* note = "") {
+  if (v < lo || v > hi) {
+    throw std::invalid_argument(std::string(name) + " must be in [" + std::to_string(lo) + ", " +
+                                std::to_string(hi) + "]" + note + ", got " + std::to_string(v));
+  }
+}
+
 }  // namespace go2_frontier

@@ -1,0 +1,83 @@
+# frontier_planner defaults (go2_frontier/README.md "Parameters"), loaded by
+# launch/frontier_planner.launch into the planner's private namespace; the
+# bring-up loads go2_rescue/config/methods.yaml on top (the study's weights).
+# readFrontierPlannerConfig() has the same defaults (a gtest checks that this
+# file and the code agree), so the in-process mission runner can read this file.
+
+planner_frequency: 1.0        # Hz (sim time); lockstep: a cycle at every multiple of 1/f
+lockstep: false               # periodic lockstep consumer "planner" instead of the ROS timer
+robot_base_frame: base
+global_frame: map
+visualize: true
+scorer: go2_frontier/SituationAwareScorer
+label_top_n: 3
+tf_timeout_s: 0.2
+
+# mission
+return_to_start: false
+finished_after_cycles: 3
+goal_replan_shift_m: 0.5
+
+# footprint-aware cost grid (Go2: trunk 0.376 x 0.094 m, feet ~0.33 m apart
+# outside to outside, ~0.60 m long with the legs)
+robot_radius_m: 0.18          # inscribed = lethal radius: half the feet width + 0.015 margin
+circumscribed_radius_m: 0.34  # sqrt(0.30^2 + 0.165^2)
+inflation_radius_m: 0.6       # extra step cost falls to 0 here
+inflation_cost_weight: 3.0    # a step at the lethal edge costs 1 + 3 times its length
+occupied_threshold: 50
+allow_unknown: false
+start_search_radius_m: 1.0
+footprint_free_radius_m: 0.4
+
+# extraction
+min_frontier_size: 0.5
+max_frontier_length_m: 3.0
+incremental_extraction: true
+goal_search_radius_m: 1.0
+min_goal_distance_m: 0.5
+
+# features
+sensor_range_m: 4.0
+ray_count: 0
+observation_radius_m: 3.0
+sigma_r_m: 2.0
+clearance_margin_m: 0.3
+clearance_weight: 0.5
+unknown_terrain_difficulty: 0.5
+info_gain_ref_cells: 1.0
+observation_deficit_ref_m2: 1.0
+rescue_relevance_ref: 1.0
+terrain_penalty_ref: 1.0
+terrain_uncertainty_ref: 1.0
+travel_cost_ref_m: 1.0
+
+# goal stability
+hysteresis_abs: 0.05
+hysteresis_rel: 0.1
+switch_confirm_cycles: 2      # a challenger must beat the goal by the margin this many cycles in a row
+abandoned_memory: 5           # the last 5 abandoned goals are not chosen again while others exist
+unreachable_hold_cycles: 3    # a reachable frontier stays a candidate this many unreachable cycles
+same_goal_radius_m: 1.0
+blacklist_radius_m: 0.5
+progress_timeout: 30.0        # s without progress toward any goal: blacklist the goal (0 = off)
+progress_min_m: 0.2
+
+# Scorer weights (the bring-up overrides them with go2_rescue/config/methods.yaml).
+NearestFrontierScorer:
+  w_distance: 1.0
+InformationGainScorer:
+  w_info: 1.0
+  distance_offset_m: 1.0
+RiskAwareScorer:
+  w_info: 0.5
+  w_distance: 1.0
+  w_terrain: 4.0
+  w_uncertainty: 2.0
+  max_difficulty: 0.6
+  veto_penalty: 10.0
+SituationAwareScorer:
+  w_info: 1.0
+  w_observation: 0.5
+  w_rescue: 2.0
+  w_terrain: 0.5
+  w_distance: 1.0

@@ -1,0 +1,122 @@
+// The planner's mission logic across cycles, ROS-free (was in the ROS shell):
+// which plan is in force and when a new one is made, the plan id, controller
+// feedback, "exploration finished" and the return to the start.
+//
+//   FrontierMission mission(config.core, config.mission, scorer);
+//   MissionStep s = mission.step(input);            // one cycle at input.now_s (sim time)
+//   if (s.new_plan) publish(s.plan);                // s.plan is always the plan in force
+//   if (mission.onControllerStatus(state, stamp)) { /* REACHED/ABORTED: replan now */ }
+//
+// Plan id: every plan (including the empty "stop" plan) gets stamp_ns = the
+// cycle's sim time in ns, bumped by 1 ns when it would not be strictly greater
+// than the previous plan's; the ROS shell writes it into Path.header.stamp and
+// matches ControllerStatus.plan_stamp against it (never header.seq).
+//
+// Republish rule: a new plan when the goal changed, after REACHED/ABORTED of the
+// plan in force, when the kept goal drifted by more than goal_replan_shift_m, or
+// when there was no plan; a goal held although unreachable keeps its plan.
+// Finished: no reachable, non-blacklisted frontier for finished_after_cycles
+// cycles *and* no frontier that exists but is unreachable (open_unreachable);
+// with frontiers left but none reachable the state is kNoReachableFrontier
+// (not finished). Either way the plan becomes the empty plan (or, when
+// finished with return_to_start, one plan back to the first robot position).
+// New frontiers resume exploration.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "go2_frontier/frontier_planner_core.h"
+
+namespace go2_frontier {
+
+struct MissionParams {
+  int finished_after_cycles = 3;     // cycles without a reachable frontier before "finished"
+  bool return_to_start = false;      // when finished, one plan back to the first position
+  double goal_replan_shift_m = 0.5;  // kept goal moved this far: a new plan
+};
+
+// go2_msgs/ControllerStatus states (same values).
+enum class ControllerState : uint8_t {
+  kIdle = 0,
+  kActive = 1,
+  kReached = 2,
+  kAborted = 3,
+  kPreempted = 4,
+  kRecovering = 5
+};
+
+struct Plan {
+  int64_t stamp_ns = 0;                  // the plan id (0: no plan made yet)
+  std::vector<Eigen::Vector2d> poses_m;  // robot .. goal (cell centres); empty = stop
+  Eigen::Vector2d goal_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d look_at_m = Eigen::Vector2d::Zero();  // the last pose faces this
+  double length_m = 0.0;
+  bool to_start = false;  // the return-to-start plan
+  bool valid() const { return stamp_ns > 0; }
+};
+
+enum class MissionState {
+  kWaiting,              // no cycle has run yet
+  kExploring,            // a goal is in force
+  kRobotBlocked,         // the robot is not on a traversable cell: the plan stays
+  kNoReachableFrontier,  // frontiers are left, none reachable and not blacklisted
+  kFinished,             // the map is closed (no frontier left, reachable or not)
+};
+const char* toString(MissionState state);
+
+struct MissionStep {
+  CycleResult cycle;
+  MissionState state = MissionState::kWaiting;
+  bool new_plan = false;  // `plan` was made this cycle (publish it)
+  Plan plan;              // the plan in force after this cycle
+  bool exploration_finished = false;
+  GoalSwitchReason switch_reason = GoalSwitchReason::kNone;
+  bool astar_failed = false;  // a goal was chosen but A* found no path (the plan stays)
+};
+
+class FrontierMission {
+ public:
+  // Throws std::invalid_argument naming a bad parameter, or on a null scorer.
+  FrontierMission(const FrontierPlannerParams& core, const MissionParams& mission,
+                  std::shared_ptr<const FrontierScorer> scorer);
+
+  MissionStep step(const CycleInput& input);
+  // Controller feedback. Only statuses of the plan in force count (plan_stamp_ns
+  // equal to its id), each terminal state once. Returns true when a new cycle
+  // is due now (REACHED or ABORTED of the plan in force).
+  bool onControllerStatus(ControllerState state, int64_t plan_stamp_ns);
+
+  const Plan& plan() const { return plan_; }
+  // Makes the empty (stop) plan at now_s when no plan was made yet (a lockstep
+  // consumer publishes a plan every cycle, before the first goal too).
+  const Plan& ensurePlan(double now_s);
+  MissionState state() const { return state_; }
+  bool finished() const { return state_ == MissionState::kFinished; }
+  bool hasStart() const { return have_start_; }
+  const Eigen::Vector2d& start_m() const { return start_m_; }
+  FrontierPlannerCore& core() { return core_; }
+  const FrontierPlannerCore& core() const { return core_; }
+  const MissionParams& params() const { return params_; }
+
+ private:
+  void makePlan(const std::vector<Eigen::Vector2d>& poses_m, const Eigen::Vector2d& goal_m,
+                const Eigen::Vector2d& look_at_m, double length_m, bool to_start, double now_s);
+
+  MissionParams params_;
+  FrontierPlannerCore core_;
+  Plan plan_;
+  int64_t last_stamp_ns_ = 0;
+  MissionState state_ = MissionState::kWaiting;
+  int64_t handled_stamp_ns_ = -1;  // plan id of the last terminal status handled
+  bool force_plan_ = true;
+  bool has_goal_plan_ = false;  // plan_ leads to a frontier goal
+  int no_frontier_cycles_ = 0;
+  bool returned_to_start_ = false;
+  bool have_start_ = false;
+  Eigen::Vector2d start_m_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace go2_frontier

@@ -1,0 +1,149 @@
+#include "go2_frontier/frontier_mission.h"
+#include "go2_frontier/param_checks.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace go2_frontier {
+
+const char* toString(MissionState state) {
+  switch (state) {
+    case MissionState::kWaiting:
+      return "waiting";
+    case MissionState::kExploring:
+      return "exploring";
+    case MissionState::kRobotBlocked:
+      return "robot_blocked";
+    case MissionState::kNoReachableFrontier:
+      return "no_reachable_frontier";
+    case MissionState::kFinished:
+      return "finished";
+  }
+  return "";
+}
+
+FrontierMission::FrontierMission(const FrontierPlannerParams& core, const MissionParams& mission,
+                                 std::shared_ptr<const FrontierScorer> scorer)
+    : params_(mission), core_(core, std::move(scorer)) {
+  requireIntInRange("finished_after_cycles", mission.finished_after_cycles, 1, 1000000);
+  requireNonNegative("goal_replan_shift_m", mission.goal_replan_shift_m);
+}
+
+void FrontierMission::makePlan(const std::vector<Eigen::Vector2d>& poses_m,
+                               const Eigen::Vector2d& goal_m, const Eigen::Vector2d& look_at_m,
+                               double length_m, bool to_start, double now_s) {
+  const int64_t now_ns = static_cast<int64_t>(std::llround(now_s * 1e9));
+  last_stamp_ns_ = std::max(now_ns, last_stamp_ns_ + 1);
+  plan_.stamp_ns = last_stamp_ns_;
+  plan_.poses_m = poses_m;
+  plan_.goal_m = goal_m;
+  plan_.look_at_m = look_at_m;
+  plan_.length_m = length_m;
+  plan_.to_start = to_start;
+}
+
+MissionStep FrontierMission::step(const CycleInput& in) {
+  MissionStep out;
+  if (!have_start_) {
+    start_m_ = in.robot_m;
+    have_start_ = true;
+  }
+  out.cycle = core_.runCycle(in);
+  const CycleResult& r = out.cycle;
+  out.switch_reason = r.goal_changed ? r.switch_reason : GoalSwitchReason::kNone;
+  switch (r.status) {
+    case CycleResult::Status::kRobotBlocked:
+      if (state_ != MissionState::kFinished && state_ != MissionState::kNoReachableFrontier) {
+        state_ = MissionState::kRobotBlocked;  // the plan in force stays
+      }
+      break;
+    case CycleResult::Status::kNoFrontier: {
+      if (++no_frontier_cycles_ < params_.finished_after_cycles ||
+          state_ == MissionState::kFinished ||
+          (state_ == MissionState::kNoReachableFrontier && r.open_unreachable > 0)) {
+        break;  // transient (the plan in force stays), or already settled
+      }
+      const bool closed = r.open_unreachable == 0;
+      state_ = closed ? MissionState::kFinished : MissionState::kNoReachableFrontier;
+      has_goal_plan_ = false;
+      if (closed && params_.return_to_start && !returned_to_start_) {
+        std::vector<Eigen::Vector2d> home;
+        double length_m = 0.0;
+        if (core_.planTo(in.robot_m, start_m_, home, length_m)) {
+          makePlan(home, start_m_, start_m_, length_m, true, in.now_s);
+          returned_to_start_ = true;
+          out.new_plan = true;
+          break;
+        }
+      }
+      makePlan({}, in.robot_m, in.robot_m, 0.0, false, in.now_s);  // stop
+      out.new_plan = true;
+      break;
+    }
+    case CycleResult::Status::kGoalSelected: {
+      no_frontier_cycles_ = 0;
+      state_ = MissionState::kExploring;
+      returned_to_start_ = false;
+      const FrontierCandidate& sel = r.candidates[static_cast<size_t>(r.selected)];
+      if (!sel.reachable) {
+        break;  // held goal: keep the plan in force
+      }
+      const bool moved = has_goal_plan_ &&
+                         (sel.cluster.goal_m - plan_.goal_m).norm() > params_.goal_replan_shift_m;
+      if (force_plan_ || r.goal_changed || !has_goal_plan_ || moved) {
+        if (r.plan_m.empty()) {
+          out.astar_failed = true;
+        } else {
+          makePlan(r.plan_m, sel.cluster.goal_m, sel.cluster.centroid_m, r.plan_length_m, false,
+                   in.now_s);
+          has_goal_plan_ = true;
+          force_plan_ = false;
+          out.new_plan = true;
+        }
+      }
+      break;
+    }
+  }
+  out.state = state_;
+  out.plan = plan_;
+  out.exploration_finished = state_ == MissionState::kFinished;
+  return out;
+}
+
+const Plan& FrontierMission::ensurePlan(double now_s) {
+  if (!plan_.valid()) {
+    makePlan({}, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), 0.0, false, now_s);
+  }
+  return plan_;
+}
+
+bool FrontierMission::onControllerStatus(ControllerState state, int64_t plan_stamp_ns) {
+  if (!plan_.valid() || plan_stamp_ns != plan_.stamp_ns || handled_stamp_ns_ == plan_stamp_ns) {
+    return false;  // not about the plan in force, or already handled
+  }
+  const bool settled =
+      state_ == MissionState::kFinished || state_ == MissionState::kNoReachableFrontier;
+  switch (state) {
+    case ControllerState::kReached:
+      handled_stamp_ns_ = plan_stamp_ns;
+      if (!settled) {
+        core_.selector().reportReached();
+      }
+      force_plan_ = true;
+      return true;
+    case ControllerState::kAborted:
+      handled_stamp_ns_ = plan_stamp_ns;
+      if (!settled) {
+        core_.selector().reportAborted();
+      }
+      force_plan_ = true;
+      return true;
+    case ControllerState::kPreempted:
+      core_.selector().reportPreempted();
+      return false;
+    default:
+      return false;
+  }
+}
+
+}  // namespace go2_frontier

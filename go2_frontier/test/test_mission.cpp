@@ -1,0 +1,198 @@
+// FrontierMission (the state machine that was in the ROS shell): plan ids,
+// controller feedback matched by plan id, republish rules, held goals keep
+// their plan, "finished" only when the map is closed, return to start.
+#include <go2_frontier/frontier_mission.h>
+#include <go2_frontier/nearest_frontier_scorer.h>
+#include <gtest/gtest.h>
+
+#include "test_scenes.h"
+
+using namespace go2_frontier;
+
+namespace {
+std::shared_ptr<FrontierScorer> nf() {
+  auto s = std::make_shared<NearestFrontierScorer>();
+  s->initialize("NearestFrontierScorer", ScorerParams());
+  return s;
+}
+
+const Eigen::Vector2d kRobot(7.5, 4.0);
+
+CycleInput at(const OccupancyGrid& map, double now_s, Eigen::Vector2d robot = kRobot) {
+  CycleInput in;
+  in.map = &map;
+  in.robot_m = robot;
+  in.now_s = now_s;
+  return in;
+}
+
+OccupancyGrid closedCorridor() {
+  OccupancyGrid map = go2_frontier_test::corridorMap();
+  map.fillBox({4.8, 2.8}, {5.0, 5.2}, 100);
+  map.fillBox({11.0, 2.8}, {11.2, 5.2}, 100);
+  return map;
+}
+}  // namespace
+
+TEST(FrontierMission, PlanIdsAreSimTimeAndStrictlyIncreasing) {
+  FrontierMission m(FrontierPlannerParams{}, MissionParams{}, nf());
+  EXPECT_FALSE(m.plan().valid());
+  const OccupancyGrid map = go2_frontier_test::corridorMap();
+  MissionStep s = m.step(at(map, 10.0));
+  ASSERT_TRUE(s.new_plan);
+  EXPECT_EQ(s.plan.stamp_ns, 10000000000LL);
+  EXPECT_EQ(s.switch_reason, GoalSwitchReason::kFirstGoal);
+  EXPECT_LT(s.plan.goal_m.x(), 6.0);  // nearest: west
+  // ABORTED of this plan: replan due now; the new plan at the same sim time is 1 ns later.
+  EXPECT_TRUE(m.onControllerStatus(ControllerState::kAborted, s.plan.stamp_ns));
+  s = m.step(at(map, 10.0));
+  ASSERT_TRUE(s.new_plan);
+  EXPECT_EQ(s.plan.stamp_ns, 10000000001LL);
+  EXPECT_GT(s.plan.goal_m.x(), 10.0);  // the west goal is blacklisted
+  EXPECT_EQ(s.switch_reason, GoalSwitchReason::kBlacklisted);
+}
+
+TEST(FrontierMission, StatusesOfOtherPlansAndRepeatsAreIgnored) {
+  FrontierMission m(FrontierPlannerParams{}, MissionParams{}, nf());
+  const OccupancyGrid map = go2_frontier_test::corridorMap();
+  const MissionStep first = m.step(at(map, 1.0));
+  ASSERT_TRUE(first.new_plan);
+  EXPECT_FALSE(m.onControllerStatus(ControllerState::kAborted, first.plan.stamp_ns + 1));
+  EXPECT_FALSE(m.onControllerStatus(ControllerState::kActive, first.plan.stamp_ns));
+  EXPECT_FALSE(m.onControllerStatus(ControllerState::kPreempted, first.plan.stamp_ns));
+  EXPECT_FALSE(m.onControllerStatus(ControllerState::kRecovering, first.plan.stamp_ns));
+  MissionStep s = m.step(at(map, 2.0));
+  EXPECT_FALSE(s.new_plan);  // nothing happened to the plan in force
+  EXPECT_EQ(s.plan.stamp_ns, first.plan.stamp_ns);
+  EXPECT_TRUE(m.core().selector().blacklist().empty());
+  EXPECT_TRUE(m.onControllerStatus(ControllerState::kReached, first.plan.stamp_ns));
+  EXPECT_FALSE(m.onControllerStatus(ControllerState::kReached, first.plan.stamp_ns));  // once
+  s = m.step(at(map, 3.0));
+  EXPECT_TRUE(s.new_plan);  // REACHED forces a new plan, even to the same frontier
+  EXPECT_EQ(s.plan.stamp_ns, 3000000000LL);
+  EXPECT_EQ(s.switch_reason, GoalSwitchReason::kReached);
+}
+
+TEST(FrontierMission, NewPlanOnlyWhenTheGoalChangesOrDrifts) {
+  MissionParams mp;
+  mp.goal_replan_shift_m = 0.5;
+  FrontierMission m(FrontierPlannerParams{}, mp, nf());
+  OccupancyGrid map = go2_frontier_test::corridorMap();
+  const MissionStep first = m.step(at(map, 1.0));
+  ASSERT_TRUE(first.new_plan);
+  const MissionStep same = m.step(at(map, 2.0));
+  EXPECT_FALSE(same.new_plan);
+  EXPECT_EQ(same.plan.stamp_ns, first.plan.stamp_ns);
+  // The west end is explored 0.8 m further: the same frontier, its goal moved.
+  map.fillBox({4.2, 3.0}, {5.0, 5.0}, 0);
+  map.fillBox({4.2, 2.8}, {5.0, 3.0}, 100);
+  map.fillBox({4.2, 5.0}, {5.0, 5.2}, 100);
+  const MissionStep moved = m.step(at(map, 3.0));
+  EXPECT_TRUE(moved.new_plan);
+  EXPECT_EQ(moved.switch_reason, GoalSwitchReason::kNone);  // not a switch: a drift
+  EXPECT_GT((moved.plan.goal_m - first.plan.goal_m).norm(), 0.5);
+}
+
+TEST(FrontierMission, FinishedOnlyWhenTheMapIsClosed) {
+  MissionParams mp;
+  mp.finished_after_cycles = 2;
+  FrontierMission m(FrontierPlannerParams{}, mp, nf());
+  const OccupancyGrid open = go2_frontier_test::corridorMap();
+  ASSERT_TRUE(m.step(at(open, 1.0)).new_plan);
+  const OccupancyGrid closed = closedCorridor();
+  MissionStep s = m.step(at(closed, 2.0));
+  EXPECT_FALSE(s.exploration_finished);  // one cycle is not enough
+  EXPECT_FALSE(s.new_plan);
+  s = m.step(at(closed, 3.0));
+  EXPECT_TRUE(s.exploration_finished);
+  EXPECT_EQ(s.state, MissionState::kFinished);
+  ASSERT_TRUE(s.new_plan);
+  EXPECT_TRUE(s.plan.poses_m.empty());  // the stop plan
+  EXPECT_EQ(s.plan.stamp_ns, 3000000000LL);
+  // New frontiers resume exploration.
+  s = m.step(at(open, 4.0));
+  EXPECT_EQ(s.state, MissionState::kExploring);
+  EXPECT_TRUE(s.new_plan);
+  EXPECT_FALSE(s.exploration_finished);
+}
+
+TEST(FrontierMission, FrontiersBehindAnImpassableWallAreNotFinished) {
+  MissionParams mp;
+  mp.finished_after_cycles = 1;
+  FrontierPlannerParams p;
+  p.unreachable_hold_cycles = 0;
+  FrontierMission m(p, mp, nf());
+  OccupancyGrid map = closedCorridor();
+  map.fillBox({9.0, 3.0}, {11.0, 5.0}, OccupancyGrid::kUnknown);  // east part unknown again
+  map.fillBox({8.0, 3.0}, {8.2, 5.0}, 100);                       // and walled off
+  map.fillBox({8.2, 3.0}, {9.0, 5.0}, 0);                         // free strip beyond the wall
+  const MissionStep s = m.step(at(map, 1.0));
+  EXPECT_EQ(s.state, MissionState::kNoReachableFrontier);
+  EXPECT_FALSE(s.exploration_finished);
+  EXPECT_GT(s.cycle.open_unreachable, 0);
+  ASSERT_TRUE(s.new_plan);
+  EXPECT_TRUE(s.plan.poses_m.empty());  // stop: nothing reachable to go to
+}
+
+TEST(FrontierMission, ReturnsToTheStartWhenFinished) {
+  MissionParams mp;
+  mp.finished_after_cycles = 1;
+  mp.return_to_start = true;
+  FrontierMission m(FrontierPlannerParams{}, mp, nf());
+  const OccupancyGrid open = go2_frontier_test::corridorMap();
+  m.step(at(open, 1.0, {7.5, 4.0}));
+  const MissionStep s = m.step(at(closedCorridor(), 2.0, {9.5, 4.0}));
+  ASSERT_TRUE(s.exploration_finished);
+  ASSERT_TRUE(s.new_plan);
+  EXPECT_TRUE(s.plan.to_start);
+  ASSERT_GE(s.plan.poses_m.size(), 2u);
+  EXPECT_LT((s.plan.poses_m.back() - Eigen::Vector2d(7.5, 4.0)).norm(), 0.1);
+  EXPECT_NEAR(s.plan.length_m, 2.0, 0.15);
+  const MissionStep again = m.step(at(closedCorridor(), 3.0, {9.0, 4.0}));
+  EXPECT_FALSE(again.new_plan);  // once
+}
+
+TEST(FrontierMission, AGoalThatBecomesUnreachableIsHeldThenDroppedAsUnreachable) {
+  FrontierPlannerParams p;
+  p.unreachable_hold_cycles = 3;
+  FrontierMission m(p, MissionParams{}, nf());
+  OccupancyGrid map = go2_frontier_test::corridorMap();
+  const MissionStep first = m.step(at(map, 1.0));
+  ASSERT_LT(first.plan.goal_m.x(), 6.0);     // west
+  map.fillBox({6.4, 3.0}, {6.6, 5.0}, 100);  // the corridor is cut west of the robot
+  for (int k = 1; k <= 3; ++k) {
+    const MissionStep s = m.step(at(map, 1.0 + k));
+    ASSERT_GE(s.cycle.selected, 0);
+    const FrontierCandidate& sel = s.cycle.candidates[static_cast<size_t>(s.cycle.selected)];
+    EXPECT_FALSE(sel.reachable) << k;
+    EXPECT_EQ(sel.unreachable_cycles, k);
+    EXPECT_FALSE(s.new_plan) << k;  // the plan in force stays
+    EXPECT_EQ(s.plan.stamp_ns, first.plan.stamp_ns);
+    EXPECT_EQ(s.cycle.held, 1);
+  }
+  const MissionStep s = m.step(at(map, 5.0));
+  EXPECT_TRUE(s.new_plan);
+  EXPECT_EQ(s.switch_reason, GoalSwitchReason::kUnreachable);
+  EXPECT_GT(s.plan.goal_m.x(), 10.0);
+}
+
+TEST(FrontierMission, EnsurePlanGivesAStampedStopPlanBeforeTheFirstGoal) {
+  FrontierMission m(FrontierPlannerParams{}, MissionParams{}, nf());
+  const Plan& p = m.ensurePlan(0.5);
+  EXPECT_EQ(p.stamp_ns, 500000000LL);
+  EXPECT_TRUE(p.poses_m.empty());
+  EXPECT_EQ(m.ensurePlan(0.7).stamp_ns, 500000000LL);  // unchanged until a real plan
+  const OccupancyGrid map = go2_frontier_test::corridorMap();
+  EXPECT_EQ(m.step(at(map, 0.5)).plan.stamp_ns, 500000001LL);
+}
+
+TEST(FrontierMission, RejectsBadParameters) {
+  MissionParams mp;
+  mp.finished_after_cycles = 0;
+  EXPECT_THROW(FrontierMission(FrontierPlannerParams{}, mp, nf()), std::invalid_argument);
+  mp = MissionParams();
+  mp.goal_replan_shift_m = -1.0;
+  EXPECT_THROW(FrontierMission(FrontierPlannerParams{}, mp, nf()), std::invalid_argument);
+  EXPECT_THROW(FrontierMission(FrontierPlannerParams{}, MissionParams{}, nullptr),
+               std::invalid_argument);
+}
