@@ -301,16 +301,17 @@ RunnerResult MissionRunner::run() {
       if (!b.frames.empty())
         victims_cur = m.victims->process(b.frames, t);
     }
-    // Planner: every planning period, or at once after REACHED/ABORTED of its plan,
-    // from maps and cues of k-1 and the controller status of k-1.
+    // Planner: every planning period, from maps and cues of k-1, the controller status of
+    // k-1 and the robot position at t_k.
     PlanSnapshot plan_cur = plan_prev;
     bool planned = false;
     PlannerReport planner_report;
     {
       CpuTimer timer(cpu.planner_s);
-      const bool feedback_due = m.planner->onControllerStatus(ctrl_prev);
-      if (k % std::uint64_t(m.planner_period_steps) == 0 || feedback_due) {
-        planned = m.planner->cycle(t, maps_prev, victims_prev, b.base_xy, plan_cur, planner_report);
+      m.planner->onControllerStatus(ctrl_prev);
+      if (k % std::uint64_t(m.planner_period_steps) == 0) {
+        m.planner->cycle(t, maps_prev, victims_prev, b.base_xy, plan_cur, planner_report);
+        planned = true;
       }
     }
     // Controller: pose at t_k, the latest scan, plan and maps of k-1 -> status k and the

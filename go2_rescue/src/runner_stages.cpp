@@ -1,9 +1,12 @@
 #include "runner_stages.h"
 
+#include <go2_control/controller.h>
+#include <go2_control/controller_config.h>
+#include <go2_frontier/frontier_planner_config.h>
 #include <go2_frontier/frontier_scorer.h>
 #include <go2_frontier/scorer_params.h>
 #include <go2_sim_bullet/robot_model.h>
-#include <go2_sim_bullet/sensor_suite_params.h>
+#include <go2_sim_bullet/sim_node_config.h>
 
 #include <pluginlib/class_loader.hpp>
 
@@ -20,20 +23,6 @@ double yawOf(const Eigen::Isometry3d& T) {
   const Eigen::Matrix3d R = T.rotation();
   return std::atan2(R(1, 0), R(0, 0));
 }
-
-// go2_sim_bullet's own sensor parameter reader takes its SensorParamSource; this
-// forwards it to the go2_params tree.
-class SensorParams : public go2_sim_bullet::SensorParamSource {
- public:
-  explicit SensorParams(const go2_params::ParamSource& p) : p_(p) {}
-  bool getDouble(const std::string& n, double& v) const override { return p_.getDouble(n, v); }
-  bool getInt(const std::string& n, int& v) const override { return p_.getInt(n, v); }
-  bool getBool(const std::string& n, bool& v) const override { return p_.getBool(n, v); }
-  bool getString(const std::string& n, std::string& v) const override { return p_.getString(n, v); }
-
- private:
-  const go2_params::ParamSource& p_;
-};
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
@@ -81,33 +70,16 @@ void fill(std::vector<std::int8_t>& data, const go2_mapping::CellBox& grid,
 
 SimStage::SimStage(const go2_sim_bullet::Scenario& scenario, const go2_params::ParamSource& p,
                    const std::string& urdf_path) {
-  using go2_params::readInRange;
-  using go2_params::readPositive;
-  go2_sim_bullet::SimulatorConfig c;
-  double physics_rate_hz = 1000.0, control_rate_hz = 500.0, fall_tilt_deg = 40.0;
-  readPositive(p, "physics_rate_hz", physics_rate_hz);
-  readPositive(p, "control_rate_hz", control_rate_hz);
-  c.physics_dt_s = 1.0 / physics_rate_hz;
-  c.control_decimation = int(std::lround(physics_rate_hz / control_rate_hz));
-  if (c.control_decimation < 1 ||
-      std::abs(c.control_decimation * control_rate_hz - physics_rate_hz) > 1e-6) {
-    go2_params::fail(p, "control_rate_hz", std::to_string(control_rate_hz),
-                     "must divide physics_rate_hz");
-  }
-  readInRange(p, "solver_iterations", c.solver_iterations, 1, 1000);
-  go2_params::readBool(p, "auto_recover", c.auto_recover);
-  readPositive(p, "recover_delay_s", c.recover_delay_s);
-  readInRange(p, "fall_tilt_deg", fall_tilt_deg, 1.0, 89.0);
-  c.fall_tilt_rad = fall_tilt_deg * M_PI / 180.0;
-  readPositive(p, "max_vx_mps", c.trot.max_vx_mps);
-  readPositive(p, "max_vy_mps", c.trot.max_vy_mps);
-  readPositive(p, "max_wz_radps", c.trot.max_wz_radps);
-  go2_params::readBool(p, "rigid_base", c.rigid_base);
+  // The sim node's own reader: the same names, defaults and checks as the ROS node.
+  const go2_sim_bullet::SimNodeConfig nc = go2_sim_bullet::readSimNodeConfig(p);
+  const go2_sim_bullet::SimulatorConfig c = go2_sim_bullet::toSimulatorConfig(nc);
+  const go2_sim_bullet::SensorSuiteConfig& sc = nc.sensors;
   auto_recover_ = c.auto_recover;
-  int spawn_seed = -1;
-  p.getInt("spawn_seed", spawn_seed);
-  spawn_seed_ = spawn_seed < 0 ? std::int64_t(scenario.seed) : spawn_seed;
-  go2_sim_bullet::SensorSuiteConfig sc = go2_sim_bullet::readSensorSuiteConfig(SensorParams(p));
+  spawn_seed_ = nc.spawn_seed < 0 ? std::int64_t(scenario.seed) : nc.spawn_seed;
+  inputs_ = go2_sim_bullet::SimSensorInputs(nc.sensor_frames);
+  lidar_frame_ = nc.sensor_frames.lidar;
+  optical_frame_ = nc.sensor_frames.camera_optical;
+  sensors_enabled_ = nc.sensors_enabled;
 
   sim_ = std::make_unique<go2_sim_bullet::Simulator>(
       go2_sim_bullet::RobotModel::fromUrdfString(readFile(urdf_path), urdf_path), scenario.world,
@@ -115,7 +87,7 @@ SimStage::SimStage(const go2_sim_bullet::Scenario& scenario, const go2_params::P
   spawn_ = go2_sim_bullet::perturbedSpawn(scenario.spawn, std::uint32_t(spawn_seed_));
   sim_->resetRobot(spawn_.x_m, spawn_.y_m, spawn_.yaw_rad);
   suite_ = std::make_unique<go2_sim_bullet::SensorSuite>(scenario.world, sc);
-  T_base_lidar_ = sim_->basePose().inverse() * sim_->linkPose("lidar_link");
+  T_base_lidar_ = sim_->basePose().inverse() * sim_->linkPose(lidar_frame_);
   mode_.lockstep = true;
   mode_.rtf = 0.0;
   mode_.rigid_base = c.rigid_base;
@@ -126,7 +98,7 @@ SimStage::SimStage(const go2_sim_bullet::Scenario& scenario, const go2_params::P
   mode_.odom_drift = sc.odom_drift.enabled;
   boundary_.t_s = sim_->timeS();
   fillPose();
-  const Eigen::Isometry3d optical = sim_->linkPose("camera_optical_frame");
+  const Eigen::Isometry3d optical = sim_->linkPose(optical_frame_);
   optical_ring_.fill(optical);
 }
 
@@ -162,6 +134,10 @@ void SimStage::runPeriod(const Twist& cmd, int steps, double& physics_cpu_s,
     const double t0 = cpu();
     sim_->step();
     const double t1 = cpu();
+    if (!sensors_enabled_) {
+      physics_cpu_s += t1 - t0;
+      continue;
+    }
     const go2_sim_bullet::SensorInputs in = inputs_.update(*sim_);
     optical_ring_[sim_->stepCount() % kRing] = in.T_map_camera_optical;
     suite_->step(in, outputs_);
@@ -201,7 +177,7 @@ SimReport SimStage::status() const {
              s == go2_sim_bullet::LocomotionState::Recovering;
   r.fallen_without_recovery = s == go2_sim_bullet::LocomotionState::Fallen && !auto_recover_;
   r.fall_count = sim_->fallCount();
-  r.collision_count = 0;  // the simulator core has no collision counter
+  r.collision_count = sim_->collisionCount();
   return r;
 }
 
@@ -313,22 +289,20 @@ MapSnapshot MapperStage::snapshot(double t_s) {
     coverage_.assign(n, -1);
     terrain_.assign(n, -1);
   }
+  // As the octomap_server in lockstep: projection and terrain go out with scans,
+  // coverage with depth frames (all three when the grid grows).
   const go2_mapping::OccupancyMapper& m = *mapper_;
   if (regrid || scan_changed_) {
     const go2_mapping::CellBox region = regrid ? grid : chunked(m.lastChangedBox());
     fill(projected_, grid, region, [&](int x, int y) { return m.projected(x, y); });
     fill(terrain_, grid, region, [&](int x, int y) { return m.terrain(x, y); });
-  }
-  // Coverage values depend on the projection (unknown stays -1): refill where either changed.
-  fill(coverage_, grid, regrid ? grid : chunked(m.lastCoverageBox()),
-       [&](int x, int y) { return m.coverage(x, y); });
-  if (!regrid && scan_changed_) {
-    fill(coverage_, grid, chunked(m.lastChangedBox()),
-         [&](int x, int y) { return m.coverage(x, y); });
-  }
-  mapper_->clearCoverageBox();
-  if (regrid || scan_changed_)
     mapper_->clearChangedBox();
+  }
+  if (regrid || coverage_changed_) {
+    fill(coverage_, grid, regrid ? grid : chunked(m.lastCoverageBox()),
+         [&](int x, int y) { return m.coverage(x, y); });
+    mapper_->clearCoverageBox();
+  }
   scan_changed_ = coverage_changed_ = false;
 
   const double res = m.resolution();
@@ -353,200 +327,183 @@ std::unique_ptr<VictimStage> VictimStage::make(const go2_params::ParamSource&,
 }
 
 // -------------------------------------------------------------------------- PlannerStage
+// go2_frontier's FrontierMission as the planner node runs it in lockstep: a cycle at every
+// multiple of the planning period; the plan in force (ensurePlan) goes out every cycle;
+// controller feedback is taken as it comes, replanning waits for the next cycle.
 
 PlannerStage::PlannerStage(const go2_params::ParamSource& p) {
-  go2_params::readPositive(p, "planner_frequency", planner_frequency_hz_);
-  go2_params::readInRange(p, "finished_after_cycles", finished_after_cycles_, 1, 1000);
-  go2_params::readNonNegative(p, "goal_replan_shift_m", goal_replan_shift_m_);
-  go2_frontier::FrontierPlannerParams core;
-  double progress_timeout_s = 30.0;
-  go2_params::readNonNegative(p, "progress_timeout", progress_timeout_s);
-  core.selector.progress_timeout_s = progress_timeout_s;
-  go2_params::readNonNegative(p, "robot_radius_m", core.planner.robot_radius_m);
-
-  std::string scorer_name;
-  go2_params::readNonEmpty(p, "scorer", scorer_name);
+  const go2_frontier::FrontierPlannerConfig c = go2_frontier::readFrontierPlannerConfig(p);
+  planner_frequency_hz_ = c.planner_frequency_hz;
   loader_ = std::make_unique<pluginlib::ClassLoader<go2_frontier::FrontierScorer>>(
       "go2_frontier", "go2_frontier::FrontierScorer");
   const std::vector<std::string> declared = loader_->getDeclaredClasses();
-  if (std::find(declared.begin(), declared.end(), scorer_name) == declared.end()) {
+  if (std::find(declared.begin(), declared.end(), c.scorer) == declared.end()) {
     std::string list;
     for (const std::string& d : declared)
       list += (list.empty() ? "" : ", ") + d;
-    throw std::invalid_argument("scorer '" + scorer_name +
+    throw std::invalid_argument("scorer '" + c.scorer +
                                 "' is not a declared go2_frontier scorer; available: " +
                                 (list.empty() ? std::string("(none)") : list));
   }
   try {
-    scorer_ = loader_->createSharedInstance(scorer_name);
+    scorer_ = loader_->createSharedInstance(c.scorer);
   } catch (const pluginlib::PluginlibException& e) {
-    throw std::runtime_error("scorer '" + scorer_name + "' could not be loaded: " + e.what());
+    throw std::runtime_error("scorer '" + c.scorer + "' could not be loaded: " + e.what());
   }
-  const auto slash = scorer_name.rfind('/');
-  const std::string ns = slash == std::string::npos ? scorer_name : scorer_name.substr(slash + 1);
-  go2_frontier::ScorerParams sp(p.fullName(ns));
+  const std::vector<std::string> unused = go2_frontier::initializeScorer(*scorer_, c.scorer, p);
+  if (!unused.empty()) {
+    std::string list;
+    for (const std::string& u : unused)
+      list += (list.empty() ? "" : ", ") + u;
+    throw std::invalid_argument("parameters not used by " + c.scorer + " (typo?): " + list);
+  }
+  const std::string ns = go2_frontier::scorerNamespace(c.scorer);
   for (const std::string& key : p.keys(ns)) {
     double v = 0.0;
-    if (!p.getDouble(ns + "/" + key, v))
-      continue;
-    sp.set(key, v);
-    weights_[key] = v;
+    if (p.getDouble(ns + "/" + key, v))
+      weights_[key] = v;
   }
-  scorer_->initialize(ns, sp);
-  core_ = std::make_unique<go2_frontier::FrontierPlannerCore>(core, scorer_);
+  mission_ = std::make_unique<go2_frontier::FrontierMission>(c.core, c.mission, scorer_);
 }
 
 PlannerStage::~PlannerStage() {
-  core_.reset();
+  mission_.reset();
   scorer_.reset();  // before the loader that owns its library
 }
 
 const char* PlannerStage::stateName() const {
-  return state_;
+  return go2_frontier::toString(mission_->state());
 }
 
-bool PlannerStage::onControllerStatus(const ControllerOutputSnapshot& s) {
-  if (plan_stamp_ns_ == 0 || s.plan_stamp_ns != plan_stamp_ns_ ||
-      handled_stamp_ns_ == plan_stamp_ns_) {
-    return false;
-  }
-  if (s.report.state == ControllerState::Reached) {
-    handled_stamp_ns_ = plan_stamp_ns_;
-    if (!finished_)
-      core_->selector().reportReached();
-    force_plan_ = true;
-    return true;
-  }
-  if (s.report.state == ControllerState::Aborted) {
-    handled_stamp_ns_ = plan_stamp_ns_;
-    if (!finished_)
-      core_->selector().reportAborted();
-    force_plan_ = true;
-    return true;
-  }
-  return false;
+void PlannerStage::onControllerStatus(const ControllerOutputSnapshot& s) {
+  mission_->onControllerStatus(go2_frontier::ControllerState(int(s.report.state)), s.plan_stamp_ns);
 }
 
-void PlannerStage::makePlan(double t_s, const std::vector<Eigen::Vector2d>& poses,
-                            const Eigen::Vector2d& look_at, PlanSnapshot& plan) {
-  std::int64_t stamp = std::llround(t_s * 1e9);
-  if (stamp <= plan_stamp_ns_)
-    stamp = plan_stamp_ns_ + 1;
-  plan_stamp_ns_ = stamp;
-  plan.stamp_ns = stamp;
-  plan.seq = plan_count_++;
-  plan.poses_m = poses;
-  plan.look_at_m = look_at;
-}
-
-bool PlannerStage::cycle(double t_s, const MapSnapshot& maps, const VictimOutput& victims,
+void PlannerStage::cycle(double t_s, const MapSnapshot& maps, const VictimOutput& victims,
                          const Eigen::Vector2d& robot_xy, PlanSnapshot& plan,
                          PlannerReport& report) {
-  if (!maps.projected)
-    return false;
-  go2_frontier::CycleInput in;
-  in.map = maps.projected.get();
-  in.coverage = maps.coverage.get();
-  in.terrain = maps.terrain.get();
-  in.cues = victims.cues;
-  in.robot_m = robot_xy;
-  in.now_s = t_s;
-  const go2_frontier::CycleResult r = core_->runCycle(in);
-  using Status = go2_frontier::CycleResult::Status;
-  switch (r.status) {
-    case Status::kRobotBlocked:
-      state_ = "robot blocked";
-      break;
-    case Status::kNoFrontier:
-      state_ = finished_ ? "finished" : "no frontier";
-      if (!finished_ && ++no_frontier_cycles_ >= finished_after_cycles_) {
-        finished_ = true;
-        state_ = "finished";
-        has_goal_plan_ = false;
-        makePlan(t_s, {}, robot_xy, plan);  // stop
-      }
-      break;
-    case Status::kGoalSelected: {
-      state_ = "exploring";
-      no_frontier_cycles_ = 0;
-      finished_ = false;
-      const go2_frontier::FrontierCandidate& sel = r.candidates[std::size_t(r.selected)];
-      const bool moved =
-          has_goal_plan_ && (sel.cluster.goal_m - published_goal_m_).norm() > goal_replan_shift_m_;
-      if ((force_plan_ || r.goal_changed || !has_goal_plan_ || moved) && !r.plan_m.empty()) {
-        makePlan(t_s, r.plan_m, sel.cluster.centroid_m, plan);
-        published_goal_m_ = sel.cluster.goal_m;
-        has_goal_plan_ = true;
-        force_plan_ = false;
-      }
+  report = PlannerReport();
+  if (maps.projected) {
+    go2_frontier::CycleInput in;
+    in.map = maps.projected.get();
+    in.coverage = maps.coverage.get();
+    in.terrain = maps.terrain.get();
+    in.cues = victims.cues;
+    in.robot_m = robot_xy;
+    in.now_s = t_s;
+    const go2_frontier::MissionStep step = mission_->step(in);
+    report.exploration_finished = step.exploration_finished;
+    if (step.cycle.selected >= 0) {
+      const auto& g = step.cycle.candidates[std::size_t(step.cycle.selected)].cluster.goal_m;
       report.has_goal = true;
-      report.goal_changed = r.goal_changed;
-      report.goal_x_m = sel.cluster.goal_m.x();
-      report.goal_y_m = sel.cluster.goal_m.y();
-      break;
+      report.goal_changed = step.switch_reason != go2_frontier::GoalSwitchReason::kNone;
+      report.goal_x_m = g.x();
+      report.goal_y_m = g.y();
     }
   }
-  report.exploration_finished = finished_;
-  return true;
+  const go2_frontier::Plan& p = mission_->ensurePlan(t_s);
+  if (p.stamp_ns != plan.stamp_ns) {
+    plan.stamp_ns = p.stamp_ns;
+    plan.poses_m = p.poses_m;
+    plan.look_at_m = p.look_at_m;
+  }
 }
 
 // ----------------------------------------------------------------------- ControllerStage
-// Placeholder until the go2_control core lands: pure pursuit along the plan at 0.4 m/s.
+// The go2_control core, fed what the ROS controller node receives: odom (pose, twist),
+// `points` in the base frame with the base pose of their stamp, projected_map,
+// terrain_map and the plan (stamp = id, poses with the planner's headings).
+
+namespace {
+
+std::shared_ptr<const go2_control::Grid2D> toGrid2D(const go2_frontier::OccupancyGrid& g,
+                                                    double stamp_s) {
+  auto out = std::make_shared<go2_control::Grid2D>();
+  out->stamp_ns = std::llround(stamp_s * 1e9);
+  out->frame_id = "map";
+  out->origin_x_m = g.origin_m().x();
+  out->origin_y_m = g.origin_m().y();
+  out->resolution_m = g.resolution_m();
+  out->width = g.width();
+  out->height = g.height();
+  out->data = g.data();
+  return out;
+}
+
+}  // namespace
 
 struct ControllerStage::Impl {
-  std::int64_t plan_stamp_ns = 0;
-  std::vector<Eigen::Vector2d> path;
-  std::size_t progress = 0;
-  ControllerState state = ControllerState::Idle;
-  double best_remaining_m = 0.0, progress_t_s = 0.0;
+  explicit Impl(const go2_control::ControllerConfig& c) : controller(c) {}
+  go2_control::Controller controller;
+  Eigen::Isometry3d T_base_lidar = Eigen::Isometry3d::Identity();
+  std::shared_ptr<const go2_control::ObstacleScan> scan;
+  std::shared_ptr<const go2_control::Grid2D> occupancy, terrain;
+  std::uint64_t map_version = 0;
+  std::shared_ptr<const go2_control::Plan> plan;
 };
 
-ControllerStage::ControllerStage(const go2_params::ParamSource&, const Eigen::Isometry3d&)
-    : impl_(std::make_unique<Impl>()) {}
+ControllerStage::ControllerStage(const go2_params::ParamSource& p,
+                                 const Eigen::Isometry3d& T_base_lidar)
+    : impl_(std::make_unique<Impl>(go2_control::readControllerConfig(p))) {
+  impl_->T_base_lidar = T_base_lidar;
+}
 
 ControllerStage::~ControllerStage() = default;
 
 ControllerOutputSnapshot ControllerStage::update(double t_s, const SimBoundary& b,
-                                                 const PlanSnapshot& plan, const MapSnapshot&) {
+                                                 const PlanSnapshot& plan,
+                                                 const MapSnapshot& maps) {
   Impl& c = *impl_;
+  if (!b.scans.empty()) {  // the latest scan delivered up to t_k
+    const DeliveredScan& s = b.scans.back();
+    auto scan = std::make_shared<go2_control::ObstacleScan>();
+    scan->stamp_ns = std::llround(s.stamp_s * 1e9);
+    scan->base_pose = {s.base.x_m, s.base.y_m, s.base.yaw_rad};
+    scan->points.resize(s.points.size());
+    const Eigen::Matrix3f R = c.T_base_lidar.linear().cast<float>();
+    const Eigen::Vector3f t = c.T_base_lidar.translation().cast<float>();
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      const go2_sim_bullet::LidarPoint& p = s.points[i];
+      const Eigen::Vector3f q = R * Eigen::Vector3f(p.x, p.y, p.z) + t;
+      scan->points[i] = {q.x(), q.y(), q.z(), p.intensity};
+    }
+    c.scan = std::move(scan);
+  }
+  if (maps.version != c.map_version) {
+    c.map_version = maps.version;
+    c.occupancy = maps.projected ? toGrid2D(*maps.projected, maps.stamp_s) : nullptr;
+    c.terrain = maps.terrain ? toGrid2D(*maps.terrain, maps.stamp_s) : nullptr;
+  }
+  if (plan.stamp_ns != 0 && (!c.plan || c.plan->stamp_ns != plan.stamp_ns)) {
+    auto p = std::make_shared<go2_control::Plan>();
+    p->stamp_ns = plan.stamp_ns;
+    p->seq = 0;  // the stamp is the plan's id
+    p->frame_id = "map";
+    p->poses.resize(plan.poses_m.size());
+    for (std::size_t i = 0; i < plan.poses_m.size(); ++i) {
+      // Along the path; the last pose faces the frontier (as the planner node writes it).
+      const Eigen::Vector2d d = i + 1 < plan.poses_m.size()
+                                    ? Eigen::Vector2d(plan.poses_m[i + 1] - plan.poses_m[i])
+                                    : Eigen::Vector2d(plan.look_at_m - plan.poses_m[i]);
+      p->poses[i] = {plan.poses_m[i].x(), plan.poses_m[i].y(),
+                     d.squaredNorm() > 0.0 ? std::atan2(d.y(), d.x()) : 0.0};
+    }
+    c.plan = std::move(p);
+  }
+  go2_control::ControllerInput in;
+  in.time_s = t_s;
+  in.pose = {b.base_pose.x_m, b.base_pose.y_m, b.base_pose.yaw_rad};
+  in.velocity = {b.base_twist.vx_mps, b.base_twist.vy_mps, b.base_twist.wz_radps};
+  in.scan = c.scan;
+  in.occupancy = c.occupancy;
+  in.terrain = c.terrain;
+  in.plan = c.plan;
+  const go2_control::ControllerOutput o = c.controller.update(in);
   ControllerOutputSnapshot out;
-  if (plan.stamp_ns != c.plan_stamp_ns) {
-    c.plan_stamp_ns = plan.stamp_ns;
-    c.path = plan.poses_m;
-    c.progress = 0;
-    c.state = c.path.empty() ? ControllerState::Idle : ControllerState::Active;
-    c.best_remaining_m = 1e9;
-    c.progress_t_s = t_s;
-  }
-  if (c.state == ControllerState::Active) {
-    const Eigen::Vector2d p = b.base_xy;
-    while (c.progress + 1 < c.path.size() &&
-           (c.path[c.progress + 1] - p).norm() <= (c.path[c.progress] - p).norm() + 0.05) {
-      ++c.progress;
-    }
-    const double remaining = (c.path.back() - p).norm();
-    if (remaining < c.best_remaining_m - 0.2) {
-      c.best_remaining_m = remaining;
-      c.progress_t_s = t_s;
-    }
-    if (remaining < 0.3) {
-      c.state = ControllerState::Reached;
-    } else if (t_s - c.progress_t_s > 20.0) {
-      c.state = ControllerState::Aborted;
-    } else {
-      std::size_t look = c.progress;
-      while (look + 1 < c.path.size() && (c.path[look] - p).norm() < 0.6)
-        ++look;
-      const Eigen::Vector2d d = c.path[look] - p;
-      double err = std::atan2(d.y(), d.x()) - b.base_pose.yaw_rad;
-      err = std::atan2(std::sin(err), std::cos(err));
-      out.cmd.wz_radps = std::clamp(2.0 * err, -1.0, 1.0);
-      out.cmd.vx_mps = std::abs(err) > 0.8 ? 0.0 : 0.4 * std::cos(err);
-    }
-  }
-  out.plan_stamp_ns = c.plan_stamp_ns;
-  out.report.state = c.state;
-  out.report.plan_id = std::uint64_t(c.plan_stamp_ns);
+  out.cmd = {o.cmd.vx_mps, o.cmd.vy_mps, o.cmd.wz_radps};
+  out.plan_stamp_ns = o.status.plan_stamp_ns;
+  out.report.state = ControllerState(int(o.status.state));
+  out.report.plan_id = std::uint64_t(o.status.plan_stamp_ns);
   return out;
 }
 

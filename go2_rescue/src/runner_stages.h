@@ -7,6 +7,7 @@
 #include <go2_rescue/mission_result.h>
 #include <go2_rescue/mission_supervisor.h>
 
+#include <go2_frontier/frontier_mission.h>
 #include <go2_frontier/frontier_planner_core.h>
 #include <go2_frontier/occupancy_grid.h>
 #include <go2_frontier/victim_cue_point.h>
@@ -92,6 +93,8 @@ class SimStage {
   SimMode mode_;
   bool auto_recover_ = true;
   std::int64_t spawn_seed_ = 0;
+  std::string lidar_frame_, optical_frame_;
+  bool sensors_enabled_ = true;
   go2_sim_bullet::Pose2D spawn_;
   Eigen::Isometry3d T_base_lidar_ = Eigen::Isometry3d::Identity();
   // Camera pose of the last physics steps (a frame is delivered after its stamp).
@@ -149,8 +152,7 @@ class VictimStage {
 
 // A plan as the controller receives it; stamp_ns is its id.
 struct PlanSnapshot {
-  std::int64_t stamp_ns = 0;  // 0 = no plan yet
-  std::uint32_t seq = 0;
+  std::int64_t stamp_ns = 0;             // 0 = no plan yet
   std::vector<Eigen::Vector2d> poses_m;  // empty = stop
   Eigen::Vector2d look_at_m = Eigen::Vector2d::Zero();
 };
@@ -168,31 +170,19 @@ class PlannerStage {
   double periodS() const { return 1.0 / planner_frequency_hz_; }
   std::map<std::string, double> scorerWeights() const { return weights_; }
   const char* stateName() const;
-  // Controller status of k-1; true when a cycle is due now (REACHED/ABORTED of the
-  // plan in force).
-  bool onControllerStatus(const ControllerOutputSnapshot& s);
-  // One planning cycle at t_s; `plan` is replaced when a new plan is made. False when
-  // no cycle ran (no map yet).
-  bool cycle(double t_s, const MapSnapshot& maps, const VictimOutput& victims,
+  // The controller status of k-1 (terminal states of the plan in force count once).
+  void onControllerStatus(const ControllerOutputSnapshot& s);
+  // One planning cycle at t_s (a `frontiers` message): `plan` becomes the plan in force.
+  // Without a map yet no frontiers are computed, but the cycle still reports.
+  void cycle(double t_s, const MapSnapshot& maps, const VictimOutput& victims,
              const Eigen::Vector2d& robot_xy, PlanSnapshot& plan, PlannerReport& report);
 
  private:
-  void makePlan(double t_s, const std::vector<Eigen::Vector2d>& poses,
-                const Eigen::Vector2d& look_at, PlanSnapshot& plan);
   double planner_frequency_hz_ = 1.0;
-  int finished_after_cycles_ = 3;
-  double goal_replan_shift_m_ = 0.5;
   std::unique_ptr<pluginlib::ClassLoader<go2_frontier::FrontierScorer>> loader_;
   std::shared_ptr<go2_frontier::FrontierScorer> scorer_;
-  std::unique_ptr<go2_frontier::FrontierPlannerCore> core_;
+  std::unique_ptr<go2_frontier::FrontierMission> mission_;
   std::map<std::string, double> weights_;
-  std::int64_t plan_stamp_ns_ = 0;
-  std::uint32_t plan_count_ = 0;
-  std::int64_t handled_stamp_ns_ = -1;
-  bool force_plan_ = true, has_goal_plan_ = false, finished_ = false;
-  Eigen::Vector2d published_goal_m_ = Eigen::Vector2d::Zero();
-  int no_frontier_cycles_ = 0;
-  const char* state_ = "waiting";
 };
 
 class ControllerStage {
