@@ -33,4 +33,5 @@ boxes:
 rubble:
   - {region: {min: [13.0, 1.0], max: [16.5, 3.0]}, density_per_m2: 3.0, max_height_m: 0.04, seed: 11}
 victims:
-  - {id: 1, name: victim_lying_ne, position: [15.5, 10.0], yaw: 0.4, posture: lying}
+  - {id: 1, name: victim_lying_ne, position: [15.5, 10.0], yaw: 0.4, posture: lying,
+     appearance: {body: [0.95, 0.40, 0.05], head: [0.90, 0.66, 0.60]}}

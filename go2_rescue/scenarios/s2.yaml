@@ -70,8 +70,10 @@ rubble:
   - {region: {min: [8.0, 5.0], max: [12.0, 8.0]}, density_per_m2: 8.0, max_height_m: 0.05, seed: 22}
   - {region: {min: [16.0, 12.0], max: [27.0, 14.5]}, density_per_m2: 4.0, max_height_m: 0.04, seed: 23}
 victims:
-  - {id: 1, name: victim_lying_nw, position: [3.0, 17.5], yaw: 1.2, posture: lying}
-  - {id: 2, name: victim_sitting_se, position: [26.0, 2.0], yaw: 2.5, posture: sitting}
+  - {id: 1, name: victim_lying_nw, position: [3.0, 17.5], yaw: 1.2, posture: lying,
+     appearance: {body: [0.95, 0.40, 0.05], head: [0.76, 0.52, 0.40]}}
+  - {id: 2, name: victim_sitting_se, position: [26.0, 2.0], yaw: 2.5, posture: sitting,
+     appearance: {body: [0.95, 0.40, 0.05], head: [0.45, 0.30, 0.22]}}
 distractors:
   - {name: orange_drum_ne, position: [25.0, 18.0], shape: cylinder, size: [0.6, 0.6, 0.9]}
   - {name: orange_tarp_sw, position: [2.0, 2.0], shape: box, size: [1.4, 0.9, 0.3]}

@@ -49,6 +49,7 @@ const Rgb kWallColour{0.75f, 0.74f, 0.70f};
 const Rgb kBoxColour{0.55f, 0.42f, 0.28f};
 const Rgb kRubbleColour{0.50f, 0.47f, 0.44f};
 const Rgb kVictimColour{0.95f, 0.40f, 0.05f};  // high-visibility orange clothing
+const Rgb kSkinColour{0.90f, 0.66f, 0.60f};    // default head (a light skin tone)
 
 class Reader {
  public:
@@ -207,14 +208,15 @@ class Reader {
     return v;
   }
 
-  Rgb colour(const YAML::Node& parent, const std::string& path, const Rgb& def) const {
-    const std::vector<double> c = vector(parent, path, "colour", false, 3, 3);
+  Rgb colour(const YAML::Node& parent, const std::string& path, const Rgb& def,
+             const std::string& key = "colour") const {
+    const std::vector<double> c = vector(parent, path, key, false, 3, 3);
     if (c.empty()) {
       return def;
     }
     for (double x : c) {
       if (x < 0.0 || x > 1.0) {
-        fail(parent["colour"], join(path, "colour"), "each component must be in [0, 1]");
+        fail(parent[key], join(path, key), "each component must be in [0, 1]");
       }
     }
     return Rgb{static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
@@ -421,7 +423,7 @@ Scenario ScenarioLoader::parse(const std::string& text, const std::string& sourc
   });
   std::set<long long> ids;
   list("victims", [&](const YAML::Node& n, const std::string& p) {
-    r.checkKeys(n, p, {"id", "name", "position", "yaw", "posture", "colour"});
+    r.checkKeys(n, p, {"id", "name", "position", "yaw", "posture", "colour", "appearance"});
     VictimSpec v;
     const long long id = r.integer(n, p, "id", true, 0, 0, 1000000);
     if (!ids.insert(id).second) {
@@ -445,7 +447,18 @@ Scenario ScenarioLoader::parse(const std::string& text, const std::string& sourc
       r.fail(n["posture"], p + ".posture",
              "must be lying, sitting or standing (got '" + posture + "')");
     }
+    // appearance: {body, head}; `colour` is the older spelling of appearance.body.
     v.colour = r.colour(n, p, kVictimColour);
+    v.head_colour = kSkinColour;
+    const YAML::Node app = n["appearance"];
+    if (app.IsDefined() && !app.IsNull()) {
+      if (n["colour"].IsDefined()) {
+        r.fail(n["colour"], p + ".colour", "give either colour or appearance.body, not both");
+      }
+      r.checkKeys(app, p + ".appearance", {"body", "head"});
+      v.colour = r.colour(app, p + ".appearance", kVictimColour, "body");
+      v.head_colour = r.colour(app, p + ".appearance", kSkinColour, "head");
+    }
     WorldObject o;
     o.kind = ObjectKind::Victim;
     o.id = v.id;
@@ -469,6 +482,27 @@ Scenario ScenarioLoader::parse(const std::string& text, const std::string& sourc
     o.centre_m = Eigen::Vector3d(v.x_m, v.y_m, 0.5 * o.size_m.z());
     v.object_index = static_cast<int>(w.objects.size());
     w.objects.push_back(o);
+    // The head: a skin-coloured box at the end of the body (lying, along the victim's x)
+    // or on top of it (sitting, standing).
+    WorldObject head;
+    head.kind = ObjectKind::VictimHead;
+    head.shape = Shape::Box;
+    head.id = v.id;
+    head.name = v.name + ".head";
+    head.colour = v.head_colour;
+    head.yaw_rad = v.yaw_rad;
+    head.size_m = Eigen::Vector3d::Constant(kVictimHeadSizeM);
+    const double hh = 0.5 * kVictimHeadSizeM;
+    if (v.posture == Posture::Lying) {
+      const double ax = 0.5 * o.size_m.x() + hh;
+      head.centre_m =
+          Eigen::Vector3d(v.x_m + ax * std::cos(v.yaw_rad), v.y_m + ax * std::sin(v.yaw_rad), hh);
+    } else {
+      head.centre_m = Eigen::Vector3d(v.x_m, v.y_m, o.size_m.z() + hh);
+    }
+    inside(n["position"], p + ".position (head)", head.centre_m.x(), head.centre_m.y());
+    v.head_object_index = static_cast<int>(w.objects.size());
+    w.objects.push_back(head);
     sc.victims.push_back(v);
   });
   list("distractors", [&](const YAML::Node& n, const std::string& p) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -26,8 +27,8 @@ cylinders:
 rubble:
   - {region: {min: [1, 4], max: [3, 7]}, density_per_m2: 5, max_height_m: 0.05, seed: 9}
 victims:
-  - {id: 4, position: [7, 7], posture: sitting}
-  - {id: 5, position: [9, 4], yaw: 1.0, posture: lying, colour: [1, 0, 0]}
+  - {id: 4, position: [7, 7], posture: sitting, appearance: {body: [0.9, 0.4, 0.1], head: [0.5, 0.3, 0.2]}}
+  - {id: 5, position: [8, 4], yaw: 1.0, posture: lying, colour: [1, 0, 0]}
 distractors:
   - {position: [3, 2], shape: cylinder, size: [0.5, 0.5, 0.9]}
 )";
@@ -61,7 +62,7 @@ TEST(ScenarioLoader, ValidFileBuildsTheWorld) {
   EXPECT_EQ(s.seed, 3u);
   EXPECT_DOUBLE_EQ(s.time_budget_s, 1000.0);  // default
   EXPECT_DOUBLE_EQ(s.world.max_x_m, 10.0);
-  int walls = 0, boxes = 0, cyl = 0, rubble = 0, victims = 0, distractors = 0;
+  int walls = 0, boxes = 0, cyl = 0, rubble = 0, victims = 0, distractors = 0, heads = 0;
   for (const auto& o : s.world.objects) {
     walls += o.kind == ObjectKind::Wall;
     boxes += o.kind == ObjectKind::Box;
@@ -69,6 +70,7 @@ TEST(ScenarioLoader, ValidFileBuildsTheWorld) {
     rubble += o.kind == ObjectKind::Rubble;
     victims += o.kind == ObjectKind::Victim;
     distractors += o.kind == ObjectKind::Distractor;
+    heads += o.kind == ObjectKind::VictimHead;
     if (o.kind == ObjectKind::Rubble) {
       EXPECT_LE(o.size_m.z(), 0.05);
       EXPECT_NEAR(o.centre_m.z(), 0.5 * o.size_m.z(), 1e-12);
@@ -80,6 +82,7 @@ TEST(ScenarioLoader, ValidFileBuildsTheWorld) {
   EXPECT_EQ(rubble, 30);  // 5 per m^2 over 6 m^2
   EXPECT_EQ(victims, 2);
   EXPECT_EQ(distractors, 1);
+  EXPECT_EQ(heads, 2);
   // Wall 1: a segment becomes a box along it.
   const WorldObject& w = s.world.objects[1];
   EXPECT_NEAR(w.centre_m.x(), 5.0, 1e-12);
@@ -95,6 +98,25 @@ TEST(ScenarioLoader, ValidFileBuildsTheWorld) {
   EXPECT_EQ(v.id, 5);
   EXPECT_FLOAT_EQ(v.colour.r, 1.0f);
   EXPECT_FLOAT_EQ(v.colour.g, 0.0f);
+  // Heads: skin-coloured boxes, at the end of a lying body, on top of a sitting one.
+  const WorldObject& h5 = s.world.objects[s.victims[1].head_object_index];
+  EXPECT_EQ(h5.kind, ObjectKind::VictimHead);
+  EXPECT_EQ(h5.id, 5);
+  EXPECT_TRUE(h5.size_m.isApprox(Eigen::Vector3d::Constant(kVictimHeadSizeM)));
+  EXPECT_NEAR(h5.centre_m.x(), 8 + 0.91 * std::cos(1.0), 1e-9);
+  EXPECT_NEAR(h5.centre_m.y(), 4 + 0.91 * std::sin(1.0), 1e-9);
+  EXPECT_NEAR(h5.centre_m.z(), 0.11, 1e-9);
+  EXPECT_FLOAT_EQ(h5.colour.r, 0.90f);  // the default skin tone
+  const WorldObject& b4 = s.world.objects[s.victims[0].object_index];
+  const WorldObject& h4 = s.world.objects[s.victims[0].head_object_index];
+  EXPECT_NEAR(h4.centre_m.x(), 7.0, 1e-12);
+  EXPECT_NEAR(h4.centre_m.z(), 0.90 + 0.11, 1e-9);
+  EXPECT_FLOAT_EQ(b4.colour.r, 0.9f);
+  EXPECT_FLOAT_EQ(h4.colour.r, 0.5f);
+  EXPECT_FLOAT_EQ(s.victims[0].head_colour.g, 0.3f);
+  // Ground truth stays the body.
+  EXPECT_NEAR(b4.centre_m.z(), 0.45, 1e-12);
+  EXPECT_EQ(b4.kind, ObjectKind::Victim);
   // Same seed, same rubble; the spawn perturbation stays in range and is seeded.
   const Scenario s2 = ScenarioLoader::parse(kValid, "ok.yaml");
   EXPECT_TRUE(s2.world.objects[4].centre_m.isApprox(s.world.objects[4].centre_m));
@@ -134,7 +156,7 @@ TEST(ScenarioLoader, YamlSyntaxError) {
 
 TEST(ScenarioLoader, MissingRequiredField) {
   expectError(edit("seed: 3\n", ""), "seed", "missing required field");
-  expectError(edit("{id: 4, position: [7, 7], posture: sitting}", "{id: 4, position: [7, 7]}"),
+  expectError(edit("{id: 4, position: [7, 7], posture: sitting,", "{id: 4, position: [7, 7],"),
               "victims[0].posture", "missing required field");
 }
 
@@ -170,6 +192,26 @@ TEST(ScenarioLoader, BadEnum) {
   expectError(edit("posture: sitting", "posture: crouching"), "victims[0].posture",
               "lying, sitting or standing");
   expectError(edit("shape: cylinder", "shape: sphere"), "distractors[0].shape", "box or cylinder");
+}
+
+TEST(ScenarioLoader, BadAppearance) {
+  expectError(edit("head: [0.5, 0.3, 0.2]", "head: [0.5, 1.3, 0.2]"), "victims[0].appearance.head",
+              "[0, 1]");
+  expectError(edit("body: [0.9, 0.4, 0.1]", "body: [0.9, 0.4]"), "victims[0].appearance.body",
+              "list of 3");
+  expectError(edit("head: [0.5, 0.3, 0.2]", "hair: [0.5, 0.3, 0.2]"), "victims[0].appearance.hair",
+              "unknown field");
+  expectError(edit("posture: sitting,", "posture: sitting, colour: [1, 0, 0],"),
+              "victims[0].colour", "not both");
+  expectError(
+      edit("appearance: {body: [0.9, 0.4, 0.1], head: [0.5, 0.3, 0.2]}", "appearance: [1, 2]"),
+      "victims[0].appearance", "mapping");
+}
+
+TEST(ScenarioLoader, VictimHeadInsideTheExtent) {
+  // Lying at the east edge facing east: the body is inside, the head would not be.
+  expectError(edit("position: [8, 4], yaw: 1.0", "position: [9.8, 4], yaw: 0.0"),
+              "victims[1].position (head)", "outside the extent");
 }
 
 TEST(ScenarioLoader, DuplicateVictimId) {

@@ -19,9 +19,14 @@ struct VictimSpec {
   std::string name;
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
   Posture posture = Posture::Lying;
-  Rgb colour;
-  int object_index = -1;  // index of its WorldObject in World::objects
+  Rgb colour;                  // appearance.body (clothing)
+  Rgb head_colour;             // appearance.head (skin)
+  int object_index = -1;       // index of its body WorldObject in World::objects (ground truth)
+  int head_object_index = -1;  // index of its head (ObjectKind::VictimHead)
 };
+
+// Edge of a victim's head box [m]; at the end of the body when lying, on top otherwise.
+constexpr double kVictimHeadSizeM = 0.22;
 
 struct SpawnSpec {
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;

@@ -14,7 +14,9 @@ struct Rgb {
   float r = 0.5f, g = 0.5f, b = 0.5f;  // linear colour, each in [0, 1]
 };
 
-enum class ObjectKind { Wall, Box, Cylinder, Rubble, Victim, Distractor };
+// VictimHead: the skin-coloured head box of a victim (its `id`), in physics and sensors
+// like the body; ground truth is the body (Victim).
+enum class ObjectKind { Wall, Box, Cylinder, Rubble, Victim, Distractor, VictimHead };
 enum class Shape { Box, Cylinder };
 
 struct WorldObject {
@@ -26,7 +28,7 @@ struct WorldObject {
   Eigen::Vector3d size_m = Eigen::Vector3d::Ones();
   Rgb colour;
   bool is_static = true;  // false: a dynamic rigid body (mass from density)
-  int id = -1;            // victim id for victims, -1 otherwise
+  int id = -1;            // victim id for victims and their heads, -1 otherwise
   std::string name;       // for messages and rviz
 };
 
