@@ -46,8 +46,14 @@ find_package(go2_sim_bullet REQUIRED)
 set(GO2_SCENARIO_DIR "${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios")
 set(GO2_GENERATOR "${PROJECT_SOURCE_DIR}/../go2_rescue/scripts/generate_scenario")
 
+add_executable(bench_victims bench/bench_victims.cpp test/sim_frames.cpp)
+target_include_directories(bench_victims PRIVATE test)
+target_include_directories(bench_victims SYSTEM PRIVATE ${go2_sim_bullet_INCLUDE_DIRS})
+target_link_libraries(bench_victims go2_victims_core ${go2_sim_bullet_LIBRARIES})
+target_compile_definitions(bench_victims PRIVATE GO2_SCENARIO_DIR="${GO2_SCENARIO_DIR}"
+  GO2_GENERATOR="${GO2_GENERATOR}")
 
-install(TARGETS go2_victims_core go2_victims_nodelet victim_node
+install(TARGETS go2_victims_core go2_victims_nodelet victim_node bench_victims
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -482,8 +482,9 @@ Scenario ScenarioLoader::parse(const std::string& text, const std::string& sourc
     o.centre_m = Eigen::Vector3d(v.x_m, v.y_m, 0.5 * o.size_m.z());
     v.object_index = static_cast<int>(w.objects.size());
     w.objects.push_back(o);
-    // The head: a skin-coloured box at the end of the body (lying, along the victim's x)
-    // or on top of it (sitting, standing).
+    // The head: a skin-coloured box on top of the body, at its +x end when lying (so it
+    // shows above the body from every side, as a lying person's head does from a low
+    // camera), centred when sitting or standing.
     WorldObject head;
     head.kind = ObjectKind::VictimHead;
     head.shape = Shape::Box;
@@ -493,13 +494,9 @@ Scenario ScenarioLoader::parse(const std::string& text, const std::string& sourc
     head.yaw_rad = v.yaw_rad;
     head.size_m = Eigen::Vector3d::Constant(kVictimHeadSizeM);
     const double hh = 0.5 * kVictimHeadSizeM;
-    if (v.posture == Posture::Lying) {
-      const double ax = 0.5 * o.size_m.x() + hh;
-      head.centre_m =
-          Eigen::Vector3d(v.x_m + ax * std::cos(v.yaw_rad), v.y_m + ax * std::sin(v.yaw_rad), hh);
-    } else {
-      head.centre_m = Eigen::Vector3d(v.x_m, v.y_m, o.size_m.z() + hh);
-    }
+    const double ax = v.posture == Posture::Lying ? 0.5 * o.size_m.x() - hh : 0.0;
+    head.centre_m = Eigen::Vector3d(v.x_m + ax * std::cos(v.yaw_rad),
+                                    v.y_m + ax * std::sin(v.yaw_rad), o.size_m.z() + hh);
     inside(n["position"], p + ".position (head)", head.centre_m.x(), head.centre_m.y());
     v.head_object_index = static_cast<int>(w.objects.size());
     w.objects.push_back(head);

@@ -98,14 +98,14 @@ TEST(ScenarioLoader, ValidFileBuildsTheWorld) {
   EXPECT_EQ(v.id, 5);
   EXPECT_FLOAT_EQ(v.colour.r, 1.0f);
   EXPECT_FLOAT_EQ(v.colour.g, 0.0f);
-  // Heads: skin-coloured boxes, at the end of a lying body, on top of a sitting one.
+  // Heads: skin-coloured boxes on top of the body, at the +x end of a lying one.
   const WorldObject& h5 = s.world.objects[s.victims[1].head_object_index];
   EXPECT_EQ(h5.kind, ObjectKind::VictimHead);
   EXPECT_EQ(h5.id, 5);
   EXPECT_TRUE(h5.size_m.isApprox(Eigen::Vector3d::Constant(kVictimHeadSizeM)));
-  EXPECT_NEAR(h5.centre_m.x(), 8 + 0.91 * std::cos(1.0), 1e-9);
-  EXPECT_NEAR(h5.centre_m.y(), 4 + 0.91 * std::sin(1.0), 1e-9);
-  EXPECT_NEAR(h5.centre_m.z(), 0.11, 1e-9);
+  EXPECT_NEAR(h5.centre_m.x(), 8 + 0.69 * std::cos(1.0), 1e-9);
+  EXPECT_NEAR(h5.centre_m.y(), 4 + 0.69 * std::sin(1.0), 1e-9);
+  EXPECT_NEAR(h5.centre_m.z(), 0.25 + 0.11, 1e-9);
   EXPECT_FLOAT_EQ(h5.colour.r, 0.90f);  // the default skin tone
   const WorldObject& b4 = s.world.objects[s.victims[0].object_index];
   const WorldObject& h4 = s.world.objects[s.victims[0].head_object_index];
@@ -209,8 +209,8 @@ TEST(ScenarioLoader, BadAppearance) {
 }
 
 TEST(ScenarioLoader, VictimHeadInsideTheExtent) {
-  // Lying at the east edge facing east: the body is inside, the head would not be.
-  expectError(edit("position: [8, 4], yaw: 1.0", "position: [9.8, 4], yaw: 0.0"),
+  // Lying at the east edge facing east: the body centre is inside, the head is not.
+  expectError(edit("position: [8, 4], yaw: 1.0", "position: [9.9, 4], yaw: 0.0"),
               "victims[1].position (head)", "outside the extent");
 }
 

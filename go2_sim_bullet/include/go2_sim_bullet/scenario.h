@@ -25,7 +25,7 @@ struct VictimSpec {
   int head_object_index = -1;  // index of its head (ObjectKind::VictimHead)
 };
 
-// Edge of a victim's head box [m]; at the end of the body when lying, on top otherwise.
+// Edge of a victim's head box [m]; on top of the body (at its +x end when lying).
 constexpr double kVictimHeadSizeM = 0.22;
 
 struct SpawnSpec {
