@@ -33,7 +33,7 @@ add_library(go2_rescue_runner src/mission_runner.cpp src/runner_stages.cpp)
 target_include_directories(go2_rescue_runner PUBLIC include PRIVATE src ${catkin_INCLUDE_DIRS})
 target_link_libraries(go2_rescue_runner PUBLIC go2_rescue_core
   PRIVATE go2_sim_core go2_sim_physics go2_sim_sensors go2_mapping_core go2_frontier_core
-  go2_control_core go2_params ${catkin_LIBRARIES})
+  go2_control_core go2_victims_core go2_params ${catkin_LIBRARIES})
 target_compile_definitions(go2_rescue_runner PRIVATE
   GO2_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/..")
 add_executable(mission_runner src/mission_runner_main.cpp)

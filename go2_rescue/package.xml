@@ -19,6 +19,7 @@
   <build_depend>go2_mapping</build_depend>
   <build_depend>go2_frontier</build_depend>
   <build_depend>go2_control</build_depend>
+  <build_depend>go2_victims</build_depend>
   <exec_depend>go2_sim_bullet</exec_depend>
   <exec_depend>go2_mapping</exec_depend>
   <exec_depend>go2_frontier</exec_depend>

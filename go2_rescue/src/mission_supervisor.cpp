@@ -14,6 +14,10 @@ namespace {
 // reaching one when it is within this of it (k * 0.02 is not exact in binary).
 constexpr double kTimeEps = 1e-6;
 
+double roundTo(double v, double scale) {
+  return std::round(v * scale) / scale;
+}
+
 std::string formatSeconds(double s) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%g", s);
@@ -153,10 +157,10 @@ void MissionSupervisor::onVictimTracks(double t_s, const std::vector<TrackReport
   for (const TrackReport* t : order) {
     confirmed_tracks_[t->id] = true;
     Confirmation c;
-    c.t_s = t_s;
+    c.t_s = roundTo(t_s, 1e6);
     c.track_id = t->id;
-    c.x_m = t->x_m;
-    c.y_m = t->y_m;
+    c.x_m = roundTo(t->x_m, 1e4);
+    c.y_m = roundTo(t->y_m, 1e4);
     // The nearest ground-truth victim within the match radius (ties: first listed).
     int best = -1;
     double best_d = config_.match_radius_m;
@@ -175,7 +179,7 @@ void MissionSupervisor::onVictimTracks(double t_s, const std::vector<TrackReport
         victim_matched_[std::size_t(best)] = 1;
         ++m_.victims_confirmed;
         if (!m_.first_victim_time_s)
-          m_.first_victim_time_s = t_s;
+          m_.first_victim_time_s = roundTo(t_s, 1e6);
       }
     }
     m_.confirmations.push_back(c);
@@ -206,7 +210,7 @@ void MissionSupervisor::onMapAreas(double, double explored_m2, double covered_m2
 }
 
 void MissionSupervisor::sample(double t_s, double x_m, double y_m, double yaw_rad) {
-  auto r = [](double v, double scale) { return std::round(v * scale) / scale; };
+  const auto r = roundTo;
   m_.trajectory.push_back({r(t_s, 1e6), r(x_m, 1e4), r(y_m, 1e4), r(yaw_rad, 1e4)});
   m_.curves.t_s.push_back(r(t_s, 1e6));
   m_.curves.explored_m2.push_back(r(explored_m2_, 1e4));
@@ -244,9 +248,9 @@ bool MissionSupervisor::step(double t_s, double x_m, double y_m, double yaw_rad)
   last_y_m_ = y_m;
   status_.path_length_m = m_.path_length_m;
   status_.elapsed_s = t_s - start_t_s_;
-  m_.sim_time_s = t_s;
+  m_.sim_time_s = roundTo(t_s, 1e6);
   const double elapsed = t_s - start_t_s_;
-  m_.mission_time_s = elapsed;
+  m_.mission_time_s = roundTo(elapsed, 1e6);
   if (elapsed + kTimeEps >= double(next_sample_) * config_.sample_period_s)
     sample(t_s, x_m, y_m, yaw_rad);
 
@@ -298,8 +302,8 @@ void MissionSupervisor::finish(Outcome outcome, const std::string& reason, doubl
   status_.reason = reason;
   m_.outcome = outcome;
   m_.reason = reason;
-  m_.mission_time_s = t_s - start_t_s_;
-  m_.sim_time_s = t_s;
+  m_.mission_time_s = roundTo(t_s - start_t_s_, 1e6);
+  m_.sim_time_s = roundTo(t_s, 1e6);
 }
 
 MissionMetrics MissionSupervisor::metrics() const {

@@ -7,6 +7,9 @@
 #include <go2_frontier/scorer_params.h>
 #include <go2_sim_bullet/robot_model.h>
 #include <go2_sim_bullet/sim_node_config.h>
+#include <go2_victims/victim_config.h>
+#include <go2_victims/victim_detector.h>
+#include <go2_victims/victim_tracker.h>
 
 #include <pluginlib/class_loader.hpp>
 
@@ -320,10 +323,70 @@ MapSnapshot MapperStage::snapshot(double t_s) {
 }
 
 // --------------------------------------------------------------------------- VictimStage
+// go2_victims' detector and tracker, per frame as the victim node: detect, then update
+// the tracker with the frame's view; tracks (all) and cues (TENTATIVE tracks with
+// their confidence) after every frame.
 
-std::unique_ptr<VictimStage> VictimStage::make(const go2_params::ParamSource&,
-                                               const go2_sim_bullet::CameraIntrinsics&) {
-  return nullptr;  // the victim core has not landed in this build
+namespace {
+
+class CoreVictimStage : public VictimStage {
+ public:
+  CoreVictimStage(const go2_victims::VictimConfig& c, const go2_sim_bullet::CameraIntrinsics& k)
+      : detector_(c.detector), tracker_(c.tracker) {
+    K_.fx = k.fx;
+    K_.fy = k.fy;
+    K_.cx = k.cx;
+    K_.cy = k.cy;
+  }
+
+  VictimOutput process(const std::vector<DeliveredFrame>& frames, double) override {
+    for (const DeliveredFrame& f : frames) {
+      const int w = f.frame.width, h = f.frame.height;
+      const go2_victims::RgbView rgb{f.frame.rgb.data(), std::size_t(3 * w), w, h};
+      const go2_victims::DepthView depth{f.frame.depth_m.data(), std::size_t(4 * w), w, h};
+      if (detector_.detect(rgb, depth, K_, f.T_map_optical, f.stamp_s, cues_) !=
+          go2_victims::FrameStatus::Ok) {
+        continue;  // skipped, as the node does (tracks unchanged)
+      }
+      go2_victims::CameraView view;
+      view.depth = depth;
+      view.intrinsics = K_;
+      view.T_map_camera = f.T_map_optical;
+      tracker_.update(cues_, view, f.stamp_s);
+    }
+    VictimOutput out;
+    for (const go2_victims::Track& t : tracker_.tracks()) {
+      TrackReport r;
+      r.id = t.id;
+      r.state = t.state == go2_victims::TrackState::Confirmed  ? TrackState::Confirmed
+                : t.state == go2_victims::TrackState::Rejected ? TrackState::Rejected
+                                                               : TrackState::Tentative;
+      r.x_m = t.position_m.x();
+      r.y_m = t.position_m.y();
+      out.tracks.push_back(r);
+      if (t.state == go2_victims::TrackState::Tentative) {
+        go2_frontier::VictimCuePoint c;
+        // As the node publishes it (float32 confidence) and the planner reads it.
+        c.position_m = t.position_m.head<2>();
+        c.confidence = std::clamp(double(float(t.confidence)), 0.0, 1.0);
+        out.cues.push_back(c);
+      }
+    }
+    return out;
+  }
+
+ private:
+  go2_victims::VictimDetector detector_;
+  go2_victims::VictimTracker tracker_;
+  go2_victims::PinholeIntrinsics K_;
+  std::vector<go2_victims::Cue> cues_;
+};
+
+}  // namespace
+
+std::unique_ptr<VictimStage> VictimStage::make(const go2_params::ParamSource& p,
+                                               const go2_sim_bullet::CameraIntrinsics& k) {
+  return std::make_unique<CoreVictimStage>(go2_victims::readVictimConfig(p), k);
 }
 
 // -------------------------------------------------------------------------- PlannerStage

@@ -144,7 +144,7 @@ struct VictimOutput {
 class VictimStage {
  public:
   virtual ~VictimStage() = default;
-  // nullptr when this build has no victim core.
+  // go2_victims' detector + tracker over `victims` (victims.yaml names).
   static std::unique_ptr<VictimStage> make(const go2_params::ParamSource& victims,
                                            const go2_sim_bullet::CameraIntrinsics& k);
   virtual VictimOutput process(const std::vector<DeliveredFrame>& frames, double t_s) = 0;

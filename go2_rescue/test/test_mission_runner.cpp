@@ -3,7 +3,10 @@
 // bad input is rejected with the parameter named.
 #include <go2_rescue/mission_runner.h>
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
+
+#include <fstream>
 
 #include <string>
 
@@ -61,11 +64,30 @@ TEST(MissionRunner, SameSeedGivesTheSameResult) {
   EXPECT_NE(resultJson(a.info, a.metrics, 0.0), resultJson(c.info, c.metrics, 0.0));
 }
 
-TEST(MissionRunner, S1IsExploredFully) {
-  const RunnerResult r = MissionRunner(options("nf", 900.0)).run();
+TEST(MissionRunner, S1WithItsVictimCompletes) {
+  const RunnerResult r = MissionRunner(options("sa", 400.0)).run();
   const auto j = withoutWallTime(r);
-  EXPECT_TRUE(r.metrics.outcome == Outcome::Explored || r.metrics.outcome == Outcome::Completed)
-      << j["outcome"] << ": " << j["reason"];
+  EXPECT_EQ(r.metrics.outcome, Outcome::Completed) << j["reason"];
+  EXPECT_EQ(r.metrics.victims_confirmed, 1);
+  EXPECT_EQ(r.metrics.false_confirmations, 0);
+  ASSERT_EQ(r.metrics.confirmations.size(), 1u);
+  EXPECT_EQ(*r.metrics.confirmations[0].victim, "victim_lying_ne");
+}
+
+TEST(MissionRunner, S1IsExploredFully) {
+  // S1 without its victim, so the mission ends only when the map is closed.
+  YAML::Node s = YAML::LoadFile(s1());
+  s.remove("victims");
+  const std::string path = ::testing::TempDir() + "s1_no_victims.yaml";
+  {
+    std::ofstream out(path);
+    out << s;
+  }
+  RunnerOptions o = options("nf", 900.0);
+  o.scenario_path = path;
+  const RunnerResult r = MissionRunner(o).run();
+  const auto j = withoutWallTime(r);
+  EXPECT_EQ(r.metrics.outcome, Outcome::Explored) << j["reason"];
   // S1 is 18 x 12 m = 216 m^2 inside its outer walls; the projected map knows it all.
   EXPECT_GT(r.explored_m2_final, 0.9 * 216.0);
   EXPECT_EQ(r.metrics.falls, 0);
