@@ -16,15 +16,15 @@
   <depend>go2_params</depend>
   <build_depend>nlohmann-json3-dev</build_depend>
   <depend>go2_sim_bullet</depend>
+  <depend>go2_mapping</depend>
+  <depend>go2_frontier</depend>
+  <depend>go2_control</depend>
+  <depend>go2_victims</depend>
   <depend>go2_lockstep</depend>
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>go2_mapping</exec_depend>
-  <exec_depend>go2_frontier</exec_depend>
-  <exec_depend>go2_victims</exec_depend>
-  <exec_depend>go2_control</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>

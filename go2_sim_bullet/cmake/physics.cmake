@@ -18,7 +18,7 @@ target_link_libraries(go2_sim_physics PUBLIC ${BULLET_LIBRARIES} ${urdfdom_LIBRA
 target_compile_options(go2_sim_physics PRIVATE -O3)
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(_t test_urdf_builder test_leg_ik test_scenario_loader test_locomotion)
+  foreach(_t test_urdf_builder test_leg_ik test_scenario_loader test_locomotion test_collisions)
     catkin_add_gtest(${_t} test/${_t}.cpp)
     target_link_libraries(${_t} go2_sim_physics gtest_main)
     target_compile_definitions(${_t} PRIVATE GO2_URDF_PATH="${PROJECT_SOURCE_DIR}/urdf/go2.urdf"

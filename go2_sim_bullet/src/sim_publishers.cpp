@@ -140,6 +140,7 @@ void SimPublishers::publishStatus(const Simulator& sim, double rtf, const std::s
   s->header.frame_id = config_.map_frame;
   s->state = toMsgState(sim.state());
   s->fall_count = sim.fallCount();
+  s->collision_count = sim.collisionCount();
   s->sim_time_s = t;
   s->real_time_factor = rtf;
   s->rigid_base = config_.rigid_base;
