@@ -201,15 +201,19 @@ void Controller::handlePlan(const std::shared_ptr<const Plan>& plan, const Pose2
   progress_time_s_ = now;
 }
 
-Twist2D Controller::collisionScaled(const Twist2D& t, ControllerDiagnostics& diag) const {
+Twist2D Controller::collisionScaled(const Twist2D& t, ControllerDiagnostics& diag,
+                                    double padding_m) const {
   const double s = obstacles_.speedMeasure(t);
+  // The slow recovery moves (smaller padding) stop at half the distance.
+  const double stop = padding_m < config_.footprint_padding_m ? 0.5 * config_.stop_distance_m
+                                                              : config_.stop_distance_m;
   double k = 1.0;
   if (s > 1e-9) {
     const double reach = s * config_.collision_lookahead_s;
-    const double d = obstacles_.firstContactDistance(
-        t, reach + config_.stop_distance_m, config_.collision_step_m, config_.footprint_padding_m);
+    const double d =
+        obstacles_.firstContactDistance(t, reach + stop, config_.collision_step_m, padding_m);
     if (std::isfinite(d)) {
-      k = std::clamp((d - config_.stop_distance_m) / reach, 0.0, 1.0);
+      k = std::clamp((d - stop) / reach, 0.0, 1.0);
     }
   }
   diag.collision_factor = k;
@@ -276,7 +280,7 @@ Twist2D Controller::track(const ControllerInput& in, ControllerDiagnostics& diag
     diag.rotating_to_heading = true;
     t.wz_radps = std::clamp(config_.heading_gain * angle, -config_.rotate_to_heading_wz_radps,
                             config_.rotate_to_heading_wz_radps);
-    const Twist2D turn = collisionScaled(t, diag);
+    const Twist2D turn = collisionScaled(t, diag, config_.footprint_padding_m);
     if (!config_.allow_reversing || diag.collision_factor >= 1.0 || l.x() >= 0.0) {
       return turn;
     }
@@ -288,7 +292,7 @@ Twist2D Controller::track(const ControllerInput& in, ControllerDiagnostics& diag
       r.vx_mps *= config_.max_wz_radps / std::abs(r.wz_radps);
       r.wz_radps = std::copysign(config_.max_wz_radps, r.wz_radps);
     }
-    const Twist2D back = collisionScaled(r, rev_diag);
+    const Twist2D back = collisionScaled(r, rev_diag, config_.recovery_padding_m);
     if (rev_diag.collision_factor > diag.collision_factor) {
       rev_diag.rotating_to_heading = false;
       rev_diag.reversing = true;
@@ -335,7 +339,7 @@ Twist2D Controller::track(const ControllerInput& in, ControllerDiagnostics& diag
         -std::sin(in.pose.yaw_rad) * corr.x() + std::cos(in.pose.yaw_rad) * corr.y();
     t.vy_mps = std::clamp(base_y, -config_.lateral_max_speed_mps, config_.lateral_max_speed_mps);
   }
-  return collisionScaled(t, diag);
+  return collisionScaled(t, diag, config_.footprint_padding_m);
 }
 
 void Controller::startLadder(double now, const Pose2D& pose) {
@@ -364,11 +368,11 @@ void Controller::startLadder(double now, const Pose2D& pose) {
   const double v = config_.backoff_speed_mps;
   const Twist2D t{-v, 0.0, l.x() < 0.0 ? -v * 2.0 * l.y() / std::max(l.squaredNorm(), 1e-6) : 0.0};
   const double free_behind = obstacles_.firstContactDistance(
-      t, config_.backoff_distance_m, config_.collision_step_m, config_.footprint_padding_m);
+      t, config_.backoff_distance_m, config_.collision_step_m, config_.recovery_padding_m);
   message_ = "recovery " + std::to_string(failed_ladders_ + 1) + "/" +
              std::to_string(config_.max_recoveries);
   if (config_.backoff_distance_m <= 0.0 || l.x() >= 0.0 ||
-      free_behind < 0.5 * config_.backoff_distance_m + config_.stop_distance_m) {
+      free_behind < 0.5 * config_.backoff_distance_m + 0.5 * config_.stop_distance_m) {
     ladder_log_ = "back-off skipped (not free behind)";
     startTurn(now, pose);
     return;
@@ -383,7 +387,7 @@ void Controller::startTurn(double now, const Pose2D& pose) {
   // Most open direction, preferring the path's direction among equally open ones.
   const int n = config_.open_direction_sectors;
   const std::vector<double> free =
-      obstacles_.freeRanges(n, config_.open_direction_range_m, config_.footprint_padding_m);
+      obstacles_.freeRanges(n, config_.open_direction_range_m, config_.recovery_padding_m);
   double path_dir = 0.0;
   if (!path_.empty()) {
     const Eigen::Vector2d l = toLocal(
@@ -418,7 +422,7 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
       const double v = -config_.backoff_speed_mps;
       Twist2D t{v, 0.0, l.x() < 0.0 ? v * 2.0 * l.y() / std::max(l.squaredNorm(), 1e-6) : 0.0};
       t.wz_radps = std::clamp(t.wz_radps, -config_.max_wz_radps, config_.max_wz_radps);
-      t = collisionScaled(t, diag);
+      t = collisionScaled(t, diag, config_.recovery_padding_m);
       if (diag.collision_factor <= 0.0) {
         if (backoff_blocked_since_s_ < 0.0) {
           backoff_blocked_since_s_ = now;
@@ -438,7 +442,7 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
       Twist2D t;
       t.wz_radps = std::clamp(config_.heading_gain * err, -config_.rotate_to_heading_wz_radps,
                               config_.rotate_to_heading_wz_radps);
-      return collisionScaled(t, diag);
+      return collisionScaled(t, diag, config_.recovery_padding_m);
     }
     step_ = Step::Reapproach;
     step_start_s_ = now;

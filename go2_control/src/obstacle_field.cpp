@@ -126,35 +126,38 @@ double ObstacleField::firstContactDistance(const Twist2D& t, double max_distance
   const double reach =
       speed * horizon_s + std::hypot(std::abs(fp.offset_x_m) + fp.half_length_m, fp.half_width_m);
   const double reach2 = reach * reach;
-  const int n = std::max(1, static_cast<int>(std::ceil(horizon_s / step_s - 1e-9)));
-  // Poses along the arc (exact integration of the constant twist).
+  const int n = std::clamp(static_cast<int>(std::ceil(horizon_s / step_s - 1e-9)), 1, 400);
+  // Poses along the arc (exact integration of the constant twist), computed once.
+  pose_scratch_.resize(n);
+  for (int k = 0; k < n; ++k) {
+    const double tk = std::min(horizon_s, (k + 1) * step_s);
+    const double th = t.wz_radps * tk;
+    double x, y;
+    if (std::abs(t.wz_radps) < 1e-9) {
+      x = t.vx_mps * tk;
+      y = t.vy_mps * tk;
+    } else {
+      const double sw = std::sin(th) / t.wz_radps, cw = (1.0 - std::cos(th)) / t.wz_radps;
+      x = t.vx_mps * sw - t.vy_mps * cw;
+      y = t.vx_mps * cw + t.vy_mps * sw;
+    }
+    pose_scratch_[k] = {x, y, std::cos(th), std::sin(th), tk};
+  }
   double best = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector2d& p : local_) {
     if (p.squaredNorm() > reach2) {
       continue;
     }
     const double d0 = fp.signedDistance(p.x(), p.y());
-    for (int k = 1; k <= n; ++k) {
-      const double tk = std::min(horizon_s, k * step_s);
-      if (tk >= best) {
+    for (const ArcPose& q : pose_scratch_) {
+      if (q.t >= best) {
         break;
       }
-      const double th = t.wz_radps * tk;
-      double x, y;
-      if (std::abs(t.wz_radps) < 1e-9) {
-        x = t.vx_mps * tk;
-        y = t.vy_mps * tk;
-      } else {
-        const double sw = std::sin(th) / t.wz_radps, cw = (1.0 - std::cos(th)) / t.wz_radps;
-        x = t.vx_mps * sw - t.vy_mps * cw;
-        y = t.vx_mps * cw + t.vy_mps * sw;
-      }
       // The point in the future base frame.
-      const double dx = p.x() - x, dy = p.y() - y;
-      const double c = std::cos(th), s = std::sin(th);
-      const double d = fp.signedDistance(c * dx + s * dy, -s * dx + c * dy);
+      const double dx = p.x() - q.x, dy = p.y() - q.y;
+      const double d = fp.signedDistance(q.c * dx + q.s * dy, -q.s * dx + q.c * dy);
       if (d < 0.0 && d < d0 - 1e-3) {
-        best = tk;
+        best = q.t;
         break;
       }
     }

@@ -55,7 +55,7 @@ class Controller {
   Twist2D recover(const ControllerInput& in, ControllerDiagnostics& diag);
   void startLadder(double now, const Pose2D& pose);
   void startTurn(double now, const Pose2D& pose);
-  Twist2D collisionScaled(const Twist2D& t, ControllerDiagnostics& diag) const;
+  Twist2D collisionScaled(const Twist2D& t, ControllerDiagnostics& diag, double padding_m) const;
   double terrainFactor(const Grid2D* terrain, double from_arc_m) const;
   Twist2D rateLimited(const Twist2D& desired, double dt) const;
   ControllerStatus makeStatus() const;

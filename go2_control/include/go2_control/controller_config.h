@@ -39,6 +39,8 @@ struct ControllerConfig {
   // Footprint of the Go2 (trunk + legs) centred footprint_offset_x_m ahead of base.
   double footprint_length_m = 0.70, footprint_width_m = 0.36, footprint_offset_x_m = 0.0;
   double footprint_padding_m = 0.05;
+  // Padding of the slow recovery moves (back-off, turn in place, reversing along the path).
+  double recovery_padding_m = 0.02;
   // Obstacle points: height band above the ground (base is base_height_m above it),
   // range, 2-D cell for de-duplication, scans remembered (fixed in map).
   double base_height_m = 0.322, obstacle_min_height_m = 0.08, obstacle_max_height_m = 1.0;

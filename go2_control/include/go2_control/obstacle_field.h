@@ -64,6 +64,10 @@ class ObstacleField {
   std::deque<std::vector<Eigen::Vector2d>> scans_;  // map frame, newest last
   std::vector<Eigen::Vector2d> local_;
   std::vector<long long> cell_scratch_;
+  struct ArcPose {
+    double x, y, c, s, t;
+  };
+  mutable std::vector<ArcPose> pose_scratch_;
 };
 
 }  // namespace go2_control
