@@ -6,14 +6,15 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp nodelet tf2 tf2_ros nav_msgs geometry_msgs
-  sensor_msgs go2_msgs go2_params)
+find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib tf2 tf2_ros nav_msgs
+  geometry_msgs sensor_msgs diagnostic_msgs go2_msgs go2_params)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES go2_control_core
-  CATKIN_DEPENDS roscpp nodelet nav_msgs geometry_msgs sensor_msgs go2_msgs go2_params
+  CATKIN_DEPENDS roscpp nodelet nav_msgs geometry_msgs sensor_msgs diagnostic_msgs go2_msgs
+    go2_params
   DEPENDS EIGEN3)
 
 # ROS-free core: Eigen + STL + go2_params (ParamSource).
@@ -44,4 +45,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_controller_core go2_control_core gtest_main)
   target_compile_definitions(test_controller_core PRIVATE
     GO2_CONTROL_CONFIG="${PROJECT_SOURCE_DIR}/config/controller.yaml")
+  # rostests with the real simulator node (each with a time-limit)
+  find_package(rostest REQUIRED)
+  add_rostest(test/controller_doorway.test)
+  add_rostest(test/controller_dead_end.test)
+  add_rostest(test/controller_lockstep.test)
+  add_dependencies(tests go2_control_nodelet controller_node)
 endif()

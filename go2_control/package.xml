@@ -14,6 +14,8 @@
   <depend>nav_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>pluginlib</depend>
   <depend>go2_msgs</depend>
   <depend>go2_params</depend>
   <depend>eigen</depend>

@@ -1,0 +1,15 @@
+<!-- The shared local controller: plan + odom + tf + points (+ projected_map, terrain_map)
+     -> cmd_vel (or sim/lockstep_cmd_vel with lockstep:=true) and controller/status.
+     Every parameter and its default: config/controller.yaml. -->
+<launch>
+  <arg name="lockstep" default="false"/>
+  <arg name="config" default="$(find go2_control)/config/controller.yaml"/>
+  <arg name="max_speed_mps" default=""/>  <!-- mission speed cap override; empty: the config's -->
+  <arg name="name" default="controller"/>
+
+  <node pkg="go2_control" type="controller_node" name="$(arg name)" output="screen" required="true">
+    <rosparam command="load" file="$(arg config)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param if="$(eval arg('max_speed_mps') != '')" name="max_speed_mps" value="$(arg max_speed_mps)" type="double"/>
+  </node>
+</launch>
