@@ -7,6 +7,7 @@ map_frame: map          # frame of cues and tracks
 lockstep: false         # ack every processed camera frame on sim/lockstep_ack (frame_id victims)
 lockstep_name: victims  # consumer name in the ack (the sim's {name: victims, trigger: camera})
 sync_queue_size: 10     # colour/depth/camera_info exact-stamp synchroniser queue
+lockstep_tf_wait_s: 5.0 # lockstep: wall seconds a frame waits for its tf before it is skipped
 
 detector:
   body:                 # clothing: high-visibility orange (0.95, 0.40, 0.05): hue 23 deg, sat 0.95

@@ -72,6 +72,7 @@ VictimNodeParams VictimNode::readParams(const ros::NodeHandle& pnh) {
   go2_params::readBool(src, "lockstep", p.lockstep);
   go2_params::readNonEmpty(src, "lockstep_name", p.lockstep_name);
   go2_params::readInRange(src, "sync_queue_size", p.sync_queue_size, 1, 1000);
+  go2_params::readInRange(src, "lockstep_tf_wait_s", p.lockstep_tf_wait_s, 0.0, 60.0);
   p.core = readVictimConfig(src);
   return p;
 }
@@ -94,7 +95,6 @@ VictimNode::VictimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
   tracks_pub_ = nh_.advertise<go2_msgs::VictimArray>("victims/tracks", 10);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("victims/markers", 1, true);
   stats_pub_ = pnh_.advertise<diagnostic_msgs::DiagnosticStatus>("stats", 1, true);
-  info_sub_ = nh_.subscribe("camera/color/camera_info", 2, &VictimNode::onInfo, this);
   if (params_.lockstep) {
     // Protocol rule 4: answer only once the sim listens to our acks, so subscribe to the
     // camera only when the ack topic has a subscriber (never blocks onInit()).
@@ -128,19 +128,31 @@ void VictimNode::subscribe() {
       nh_, "camera/color/image_raw", params_.sync_queue_size, hints);
   depth_sub_ = std::make_unique<message_filters::Subscriber<sensor_msgs::Image>>(
       nh_, "camera/depth/image_raw", params_.sync_queue_size, hints);
+  info_sub_ = std::make_unique<message_filters::Subscriber<sensor_msgs::CameraInfo>>(
+      nh_, "camera/color/camera_info", params_.sync_queue_size, hints);
   sync_ = std::make_unique<message_filters::Synchronizer<SyncPolicy>>(
-      SyncPolicy(params_.sync_queue_size), *rgb_sub_, *depth_sub_);
-  sync_->registerCallback(
-      boost::bind(&VictimNode::onFrame, this, boost::placeholders::_1, boost::placeholders::_2));
+      SyncPolicy(params_.sync_queue_size), *rgb_sub_, *depth_sub_, *info_sub_);
+  using boost::placeholders::_1;
+  using boost::placeholders::_2;
+  using boost::placeholders::_3;
+  sync_->registerCallback(boost::bind(&VictimNode::onFrame, this, _1, _2, _3));
+  sync_->registerDropCallback(boost::bind(&VictimNode::onDropped, this, _1, _2, _3));
 }
 
-void VictimNode::onInfo(const sensor_msgs::CameraInfoConstPtr& info) {
+void VictimNode::onDropped(const sensor_msgs::ImageConstPtr& rgb,
+                           const sensor_msgs::ImageConstPtr& depth,
+                           const sensor_msgs::CameraInfoConstPtr& info) {
   std::lock_guard<std::mutex> lock(mutex_);
-  info_ = info;
+  count("frames_skipped");
+  count(!info ? "skipped_no_camera_info" : "skipped_incomplete");
+  ROS_WARN_THROTTLE(
+      5.0, "victims: frame without its %s dropped",
+      !info ? "camera_info" : (!rgb ? "colour image" : (!depth ? "depth image" : "?")));
 }
 
 void VictimNode::onFrame(const sensor_msgs::ImageConstPtr& rgb,
-                         const sensor_msgs::ImageConstPtr& depth) {
+                         const sensor_msgs::ImageConstPtr& depth,
+                         const sensor_msgs::CameraInfoConstPtr& info) {
   std::lock_guard<std::mutex> lock(mutex_);
   count("frames_received");
   const ros::Time stamp = rgb->header.stamp;
@@ -150,7 +162,7 @@ void VictimNode::onFrame(const sensor_msgs::ImageConstPtr& rgb,
     return;  // already answered for a later stamp
   }
   last_stamp_ = stamp;
-  const std::string skipped = process(*rgb, *depth);
+  const std::string skipped = process(*rgb, *depth, *info);
   if (skipped.empty()) {
     count("frames_processed");
   } else {
@@ -170,25 +182,36 @@ void VictimNode::onFrame(const sensor_msgs::ImageConstPtr& rgb,
   }
 }
 
-std::string VictimNode::process(const sensor_msgs::Image& rgb, const sensor_msgs::Image& depth) {
-  if (!info_) {
-    return "no_camera_info";
-  }
+std::string VictimNode::process(const sensor_msgs::Image& rgb, const sensor_msgs::Image& depth,
+                                const sensor_msgs::CameraInfo& info) {
   if (rgb.encoding != "rgb8" || depth.encoding != "32FC1" || depth.is_bigendian) {
     return "bad_encoding";
   }
-  if (rgb.width != depth.width || rgb.height != depth.height || info_->width != rgb.width ||
-      info_->height != rgb.height || rgb.step < 3 * rgb.width || depth.step < 4 * depth.width ||
+  if (rgb.width != depth.width || rgb.height != depth.height || info.width != rgb.width ||
+      info.height != rgb.height || rgb.step < 3 * rgb.width || depth.step < 4 * depth.width ||
       rgb.data.size() < static_cast<std::size_t>(rgb.step) * rgb.height ||
       depth.data.size() < static_cast<std::size_t>(depth.step) * depth.height ||
       depth.step % 4 != 0) {
     return "bad_size";
   }
   Eigen::Isometry3d T_map_camera;
+  // tf2 reads time 0 as "the latest transform", which depends on arrival timing; the first
+  // frame of a run (stamp 0) is looked up 1 ns later instead (interpolated, deterministic).
+  const ros::Time at = rgb.header.stamp.isZero() ? ros::Time(0, 1) : rgb.header.stamp;
+  if (params_.lockstep) {
+    // The sim waits for this frame's ack, so wait (wall clock, bounded) for its transform
+    // rather than skip it: whether a frame is used must not depend on tf arrival timing
+    // (robot_state_publisher's static frames at start-up).
+    const ros::WallTime until =
+        ros::WallTime::now() + ros::WallDuration(params_.lockstep_tf_wait_s);
+    while (!tf_buffer_.canTransform(params_.map_frame, rgb.header.frame_id, at) &&
+           ros::WallTime::now() < until && ros::ok()) {
+      ros::WallDuration(0.002).sleep();
+    }
+  }
   try {
     T_map_camera =
-        toEigen(tf_buffer_.lookupTransform(params_.map_frame, rgb.header.frame_id, rgb.header.stamp)
-                    .transform);
+        toEigen(tf_buffer_.lookupTransform(params_.map_frame, rgb.header.frame_id, at).transform);
   } catch (const tf2::TransformException& e) {
     ROS_WARN_THROTTLE(5.0, "victims: no transform %s <- %s at %.3f: %s", params_.map_frame.c_str(),
                       rgb.header.frame_id.c_str(), rgb.header.stamp.toSec(), e.what());
@@ -198,7 +221,7 @@ std::string VictimNode::process(const sensor_msgs::Image& rgb, const sensor_msgs
                    static_cast<int>(rgb.height)};
   const DepthView dv{reinterpret_cast<const float*>(depth.data.data()), depth.step,
                      static_cast<int>(depth.width), static_cast<int>(depth.height)};
-  const PinholeIntrinsics K{info_->K[0], info_->K[4], info_->K[2], info_->K[5]};
+  const PinholeIntrinsics K{info.K[0], info.K[4], info.K[2], info.K[5]};
   const double t = rgb.header.stamp.toSec();
   const FrameStatus s = detector_.detect(rv, dv, K, T_map_camera, t, cues_);
   if (s != FrameStatus::Ok) {

@@ -30,6 +30,7 @@ struct VictimNodeParams {
   bool lockstep = false;
   std::string lockstep_name = "victims";
   int sync_queue_size = 10;
+  double lockstep_tf_wait_s = 5.0;  // lockstep: wall time a frame may wait for its transform
   VictimConfig core;
 };
 
@@ -42,14 +43,21 @@ class VictimNode {
   static VictimNodeParams readParams(const ros::NodeHandle& pnh);
 
  private:
+  // Colour, depth and the colour camera_info of one frame, by exact stamp (the sim stamps
+  // all three with the frame's sample time), so no frame depends on arrival order.
   using SyncPolicy =
-      message_filters::sync_policies::ExactTime<sensor_msgs::Image, sensor_msgs::Image>;
+      message_filters::sync_policies::ExactTime<sensor_msgs::Image, sensor_msgs::Image,
+                                                sensor_msgs::CameraInfo>;
   void subscribe();
   void onAckConnect(const ros::SingleSubscriberPublisher&);
-  void onInfo(const sensor_msgs::CameraInfoConstPtr& info);
-  void onFrame(const sensor_msgs::ImageConstPtr& rgb, const sensor_msgs::ImageConstPtr& depth);
+  void onFrame(const sensor_msgs::ImageConstPtr& rgb, const sensor_msgs::ImageConstPtr& depth,
+               const sensor_msgs::CameraInfoConstPtr& info);
+  // A colour or depth image whose partners (same stamp) never came: counted, not processed.
+  void onDropped(const sensor_msgs::ImageConstPtr& rgb, const sensor_msgs::ImageConstPtr& depth,
+                 const sensor_msgs::CameraInfoConstPtr& info);
   // Returns the reason a frame is skipped, or an empty string after processing it.
-  std::string process(const sensor_msgs::Image& rgb, const sensor_msgs::Image& depth);
+  std::string process(const sensor_msgs::Image& rgb, const sensor_msgs::Image& depth,
+                      const sensor_msgs::CameraInfo& info);
   void publish(const ros::Time& stamp);
   void publishStats(const ros::Time& stamp);
   void count(const std::string& key, long n = 1) { stats_[key] += n; }
@@ -61,12 +69,11 @@ class VictimNode {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   ros::Publisher cues_pub_, tracks_pub_, markers_pub_, stats_pub_, ack_pub_;
-  ros::Subscriber info_sub_;
   std::unique_ptr<message_filters::Subscriber<sensor_msgs::Image>> rgb_sub_, depth_sub_;
+  std::unique_ptr<message_filters::Subscriber<sensor_msgs::CameraInfo>> info_sub_;
   std::unique_ptr<message_filters::Synchronizer<SyncPolicy>> sync_;
   std::mutex mutex_;  // one frame at a time, in arrival order
   bool subscribed_ = false;
-  sensor_msgs::CameraInfoConstPtr info_;
   ros::Time last_stamp_;
   std::vector<Cue> cues_;
   std::map<std::string, long> stats_;
