@@ -56,9 +56,13 @@ target_link_libraries(frontier_planner_node go2_frontier_nodelet ${catkin_LIBRAR
 
 # Benchmark: devel/lib/go2_frontier/bench_frontier -> $GO2_BENCH_DIR/frontier.json
 add_executable(bench_frontier bench/bench_frontier.cpp bench/synthetic_building.cpp
-               bench/exploration_sim.cpp)
+               bench/exploration_sim.cpp bench/s2_sequence_metrics.cpp)
 target_include_directories(bench_frontier PRIVATE bench)
 target_link_libraries(bench_frontier go2_frontier_core)
+# The recorded S2 sequence: installed with the package, found in the source tree in devel.
+target_compile_definitions(bench_frontier PRIVATE
+  GO2_FRONTIER_DATA_INSTALL="${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/test/data/s2_map_sequence.bin"
+  GO2_FRONTIER_DATA_SOURCE="${PROJECT_SOURCE_DIR}/test/data/s2_map_sequence.bin")
 
 install(TARGETS go2_frontier_core go2_frontier_scorers go2_frontier_nodelet
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -67,6 +71,7 @@ install(TARGETS frontier_planner_node bench_frontier
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES plugins.xml nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES test/data/s2_map_sequence.bin DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/data)
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -90,12 +95,25 @@ if(CATKIN_ENABLE_TESTING)
     test/test_footprint_cost.cpp
     test/test_mission.cpp
     test/test_config.cpp
+    test/test_s2_sequence.cpp
     test/gtest_main.cpp
     bench/synthetic_building.cpp
-    bench/exploration_sim.cpp)
+    bench/exploration_sim.cpp
+    bench/s2_sequence_metrics.cpp)
   target_include_directories(test_frontier_core PRIVATE bench test)
   target_compile_definitions(test_frontier_core PRIVATE GO2_FRONTIER_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_frontier_core go2_frontier_core)
+
+  # Developer tool that records test/data/s2_map_sequence.bin from the simulator's
+  # lidar and go2_mapping's mapper (test_depends; the tests only read the file).
+  find_package(go2_sim_bullet QUIET)
+  if(TARGET go2_mapping_core AND go2_sim_bullet_FOUND)
+    add_executable(record_s2_map_sequence test/record_s2_map_sequence.cpp)
+    target_include_directories(record_s2_map_sequence PRIVATE bench)
+    target_include_directories(record_s2_map_sequence SYSTEM PRIVATE ${go2_sim_bullet_INCLUDE_DIRS})
+    target_link_libraries(record_s2_map_sequence go2_frontier_core go2_mapping_core
+                          ${go2_sim_bullet_LIBRARIES})
+  endif()
 
   catkin_add_gtest(test_scorer_plugins test/test_scorer_plugins.cpp test/gtest_main.cpp)
   target_include_directories(test_scorer_plugins PRIVATE ${catkin_INCLUDE_DIRS})
@@ -107,4 +125,6 @@ if(CATKIN_ENABLE_TESTING)
               go2_frontier_scorers)
   add_rostest(test/frontier_planner_node.test DEPENDENCIES go2_frontier_nodelet
               frontier_planner_node go2_frontier_scorers)
+  add_rostest(test/frontier_planner_lockstep.test DEPENDENCIES frontier_planner_node
+              go2_frontier_scorers)
 endif()

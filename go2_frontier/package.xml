@@ -21,6 +21,9 @@
   <depend>rosgraph_msgs</depend>
   <depend>std_msgs</depend>
   <depend>eigen</depend>
+  <!-- record_s2_map_sequence (developer tool for test/data) only -->
+  <test_depend>go2_mapping</test_depend>
+  <test_depend>go2_sim_bullet</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 

@@ -3,7 +3,11 @@
 // S2-sized synthetic building (40 x 30 m at 0.1 m, deterministic), plus a
 // per-stage breakdown and, as the in-process baseline, D computed by one A* per
 // candidate instead of one Dijkstra; full rebuild vs incremental extraction on
-// a moving robot; a closed-loop exploration per method. Writes
+// a moving robot; a closed-loop exploration per method; the footprint-aware
+// cost grid against the landed binary planner (legacyParams(): clearance > 0.3 m,
+// no cost, no holds) in the same process, interleaved, on the synthetic building
+// (cycle time) and on the recorded S2 map sequence (test/data/s2_map_sequence.bin:
+// cycle time, reachability / D flickers, goal switches and flip-flops). Writes
 // $GO2_BENCH_DIR/frontier.json.
 #include <algorithm>
 #include <chrono>
@@ -23,6 +27,7 @@
 #include "go2_frontier/nearest_frontier_scorer.h"
 #include "go2_frontier/risk_aware_scorer.h"
 #include "go2_frontier/situation_aware_scorer.h"
+#include "s2_sequence_metrics.h"
 #include "synthetic_building.h"
 
 using Clock = std::chrono::steady_clock;
@@ -69,6 +74,9 @@ int main() {
   auto scorer = std::make_shared<go2_frontier::SituationAwareScorer>();
   scorer->initialize("SituationAwareScorer", go2_frontier::ScorerParams("SituationAwareScorer"));
   FrontierPlannerCore core(params, scorer);
+  go2_frontier::FrontierPlannerParams legacy = go2_frontier::legacyParams();
+  legacy.incremental_extraction = false;
+  FrontierPlannerCore legacy_core(legacy, scorer);
   go2_frontier::CycleInput in;
   in.map = &scene.map;
   in.coverage = &scene.coverage;
@@ -76,18 +84,25 @@ int main() {
   in.cues = scene.cues;
   in.robot_m = scene.robot_m;
 
-  std::vector<double> cycle, cycle_cpu;
+  std::vector<double> cycle, cycle_cpu, legacy_cycle, legacy_cpu;
   go2_frontier::CycleResult last;
-  for (int i = 0; i < kRuns + 3; ++i) {
+  for (int i = 0; i < kRuns + 3; ++i) {  // new and landed planner back to back
     in.now_s = i;
-    const auto t0 = Clock::now();
-    const double c0 = threadCpuMs();
+    auto t0 = Clock::now();
+    double c0 = threadCpuMs();
     last = core.runCycle(in);
     const double cpu = threadCpuMs() - c0;
     const double ms = msSince(t0);
+    t0 = Clock::now();
+    c0 = threadCpuMs();
+    legacy_core.runCycle(in);
+    const double lcpu = threadCpuMs() - c0;
+    const double lms = msSince(t0);
     if (i >= 3) {
       cycle.push_back(ms);
       cycle_cpu.push_back(cpu);
+      legacy_cycle.push_back(lms);
+      legacy_cpu.push_back(lcpu);
     }
   }
   if (last.status != go2_frontier::CycleResult::Status::kGoalSelected) {
@@ -136,6 +151,8 @@ int main() {
   out["cycle_ms_mean"] = c.mean;
   out["cycle_ms_p95"] = c.p95;
   out["cycle_cpu_ms_median"] = stats(cycle_cpu).median;
+  out["cycle_ms_legacy_grid"] = stats(legacy_cycle).median;
+  out["cycle_cpu_ms_legacy_grid_median"] = stats(legacy_cpu).median;
   out["candidates"] = static_cast<double>(last.candidates.size());
   out["map_cells"] = static_cast<double>(scene.map.size());
   out["stage_inflate_edt_ms"] = stats(t_inflate).mean;
@@ -233,6 +250,42 @@ int main() {
   run("ra", std::make_shared<go2_frontier::RiskAwareScorer>());
   run("sa", std::make_shared<go2_frontier::SituationAwareScorer>());
 
+  // The recorded S2 map sequence: new cost grid + goal stability vs the landed planner.
+  std::vector<go2_frontier_test::RecordedMap> seq;
+  const char* const candidates[] = {std::getenv("GO2_FRONTIER_S2_SEQUENCE"),
+                                    GO2_FRONTIER_DATA_INSTALL, GO2_FRONTIER_DATA_SOURCE};
+  for (const char* candidate : candidates) {
+    if (candidate && *candidate && std::filesystem::exists(candidate)) {
+      seq = go2_frontier_test::readMapSequence(candidate);
+      break;
+    }
+  }
+  if (seq.empty()) {
+    std::fprintf(stderr, "bench_frontier: s2_map_sequence.bin not found: no S2 sequence keys\n");
+  } else {
+    const Eigen::Vector2d origin(1.2, 10.0);
+    out["s2seq_maps"] = static_cast<double>(seq.size());
+    for (bool is_new : {true, false}) {
+      const go2_frontier::FrontierPlannerParams p =
+          is_new ? go2_frontier::FrontierPlannerParams() : go2_frontier::legacyParams();
+      const std::string tag = is_new ? "" : "_legacy";
+      const go2_frontier::ReachabilityStability r =
+          go2_frontier::reachabilityOverSequence(seq, p.planner, origin, 0.5, 0.3);
+      out["s2seq_reach_lost" + tag] = r.lost;
+      out["s2seq_reach_flickers" + tag] = r.reach_flickers;
+      out["s2seq_d_flickers" + tag] = r.d_flickers;
+      out["s2seq_d_jumps" + tag] = r.d_jumps;
+      out["s2seq_grid_dijkstra_cpu_ms" + tag] = r.cycle_ms_mean;
+      const go2_frontier::GoalStability g = go2_frontier::goalsOverSequence(seq, p, scorer);
+      out["s2seq_goal_switches" + tag] = g.switches;
+      out["s2seq_flip_flops" + tag] = g.flip_flops;
+      out["s2seq_cycle_cpu_ms" + tag] = g.cycle_ms_mean;
+      for (const auto& kv : g.reasons) {
+        out["s2seq_switch_" + kv.first + tag] = kv.second;
+      }
+    }
+  }
+
   const char* env = std::getenv("GO2_BENCH_DIR");
   const std::filesystem::path dir = env && *env ? env : "build/bench";
   std::filesystem::create_directories(dir);
@@ -243,7 +296,8 @@ int main() {
     json << "  \"" << kv.first << "\": " << kv.second << ",\n";
     std::printf("%-36s %10.3f\n", kv.first.c_str(), kv.second);
   }
-  json << "  \"targets\": {\"cycle_ms\": \"<= 10\"}\n}\n";
+  json << "  \"targets\": {\"cycle_ms\": \"<= 10\", \"s2seq_flip_flops\": \"<= 0\", "
+          "\"s2seq_reach_flickers\": \"<= 0\", \"s2seq_d_flickers\": \"<= 0\"}\n}\n";
   std::printf("wrote %s\n", file.c_str());
   return json ? 0 : 1;
 }

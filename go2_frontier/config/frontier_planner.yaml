@@ -23,7 +23,7 @@ goal_replan_shift_m: 0.5
 robot_radius_m: 0.18          # inscribed = lethal radius: half the feet width + 0.015 margin
 circumscribed_radius_m: 0.34  # sqrt(0.30^2 + 0.165^2)
 inflation_radius_m: 0.6       # extra step cost falls to 0 here
-inflation_cost_weight: 3.0    # a step at the lethal edge costs 1 + 3 times its length
+inflation_cost_weight: 1.0    # a step at the lethal edge costs twice its length
 occupied_threshold: 50
 allow_unknown: false
 start_search_radius_m: 1.0

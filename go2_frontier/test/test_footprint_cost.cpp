@@ -115,9 +115,12 @@ TEST(FootprintCost, S2PinchPointsArePlannableButDear) {
       // D is metres of path: at least the straight line 3 m, at most a modest detour.
       EXPECT_GE(p.length_m, 3.0 - 1e-9) << pinch_point.name;
       EXPECT_LT(p.length_m, 4.5) << pinch_point.name;
-      // Dear: the path's cost exceeds its length by more than on an open floor.
-      const Passage open = pass(raster({}, {}, 0.0), go2);
-      EXPECT_GT(p.cost_m - p.length_m, (open.cost_m - open.length_m) + 0.2) << pinch_point.name;
+      // Dear: its cost exceeds its length (the premium) clearly, and by more than
+      // twice the premium through a wide (1.6 m) door.
+      const Passage wide = pass(pinch(1.6, 0.0, off), go2);
+      ASSERT_TRUE(wide.reachable);
+      EXPECT_GT(p.cost_m - p.length_m, 0.1) << pinch_point.name;
+      EXPECT_GT(p.cost_m - p.length_m, 2.0 * (wide.cost_m - wide.length_m)) << pinch_point.name;
     }
   }
 }

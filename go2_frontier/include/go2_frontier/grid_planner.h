@@ -28,10 +28,13 @@ struct GridPlannerParams {
   double robot_radius_m = 0.18;
   double circumscribed_radius_m = 0.34;  // Go2 ~0.60 x 0.33 m with legs: sqrt(0.3^2 + 0.165^2)
   double inflation_radius_m = 0.6;       // no extra cost at or beyond this clearance
-  double inflation_cost_weight = 3.0;    // extra cost factor at the lethal edge (0 = binary)
-  int occupied_threshold = 50;           // map value >= this is an obstacle
-  bool allow_unknown = false;            // plan through unknown cells
-  double start_search_radius_m = 1.0;    // robot inside inflation: start from the nearest free cell
+  // Extra cost factor at the lethal edge (0 = binary). It bounds the detour
+  // bought to avoid a narrow stretch; larger values let the cheapest route (and
+  // its length D) switch between alternatives on small map changes (docs/frontier.md).
+  double inflation_cost_weight = 1.0;
+  int occupied_threshold = 50;         // map value >= this is an obstacle
+  bool allow_unknown = false;          // plan through unknown cells
+  double start_search_radius_m = 1.0;  // robot inside inflation: start from the nearest free cell
 };
 
 class GridPlanner {
