@@ -19,6 +19,7 @@
   <depend>diagnostic_msgs</depend>
   <depend>std_srvs</depend>
   <depend>go2_msgs</depend>
+  <depend>go2_params</depend>
   <depend>octomap</depend>
   <depend>eigen</depend>
   <!-- bench_mapping and its test_s2_recording only (S2 scans from the simulator's lidar);

@@ -13,7 +13,7 @@ catkin_package(
   DEPENDS YAMLCPP)
 
 # ROS-free core: ParamSource, YamlParamSource, validation helpers.
-add_library(go2_params src/param_source.cpp src/yaml_param_source.cpp)
+add_library(go2_params src/param_source.cpp src/yaml_param_source.cpp src/package_path.cpp)
 target_include_directories(go2_params PUBLIC include ${YAMLCPP_INCLUDE_DIRS})
 target_link_libraries(go2_params ${YAMLCPP_LIBRARIES})
 set_target_properties(go2_params PROPERTIES POSITION_INDEPENDENT_CODE ON)

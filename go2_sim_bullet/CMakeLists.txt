@@ -41,16 +41,13 @@ target_link_libraries(go2_sim_core PUBLIC go2_sim_physics go2_sim_sensors go2_pa
   Threads::Threads)
 
 # Benchmarks: devel/lib/go2_sim_bullet/bench_sim_{physics,sensors}
-# -> $GO2_BENCH_DIR/sim_{physics,sensors}.json.
+# -> $GO2_BENCH_DIR/sim_{physics,sensors}.json. They find the URDF and go2_rescue's S2
+# through the package path at run time (go2_params::findPackageFile), so they run from
+# an install space too.
 add_executable(bench_sim_physics bench/bench_sim_physics.cpp)
-target_link_libraries(bench_sim_physics go2_sim_physics)
-target_compile_definitions(bench_sim_physics PRIVATE GO2_URDF_PATH="${PROJECT_SOURCE_DIR}/urdf/go2.urdf"
-  GO2_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios")
+target_link_libraries(bench_sim_physics go2_sim_physics go2_params)
 add_executable(bench_sim_sensors bench/bench_sim_sensors.cpp)
 target_link_libraries(bench_sim_sensors go2_sim_core)
-target_compile_definitions(bench_sim_sensors PRIVATE
-  GO2_S2_SCENARIO="${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios/s2.yaml"
-  GO2_URDF_PATH="${PROJECT_SOURCE_DIR}/urdf/go2.urdf")
 
 # ROS side (src/, never installed headers): message conversions, the lockstep ack
 # listener, the publishers, the SensorPublisherHook and the SimNodelet, in one library

@@ -13,6 +13,7 @@
 // S2-like building of SyntheticWorld (16 x 360 lidar along a loop path).
 #include <sys/stat.h>
 #include <time.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -29,10 +30,6 @@
 #include "go2_mapping/synthetic_world.h"
 #include "go2_mapping/tree_comparison.h"
 #include "s2_recording.h"
-
-#ifndef GO2_S2_SCENARIO
-#define GO2_S2_SCENARIO "go2_rescue/scenarios/s2.yaml"
-#endif
 
 namespace {
 
@@ -245,7 +242,7 @@ Input syntheticInput(int n_scans, double step_m) {
 int main(int argc, char** argv) {
   go2_mapping_bench::WalkOptions walk;  // 600 poses 0.1 m apart, 12 waypoints, seed 11
   int n_synthetic = 200;
-  std::string scenario = GO2_S2_SCENARIO, scans_file, write_file;
+  std::string scenario, scans_file, write_file;  // scenario: go2_rescue's s2.yaml
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--scans" && i + 1 < argc) {
@@ -286,6 +283,8 @@ int main(int argc, char** argv) {
   } else {
     go2_mapping_bench::S2Recording rec;
     try {
+      if (scenario.empty())
+        scenario = go2_mapping_bench::defaultS2ScenarioPath();
       rec = go2_mapping_bench::recordS2(scenario, walk, 3);
     } catch (const std::exception& e) {
       std::cerr << "bench_mapping: cannot record S2 scans from " << scenario << ": " << e.what()
@@ -341,8 +340,17 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::fprintf(f, "{\n");
-  for (const auto& [k, v] : out)
-    std::fprintf(f, "  \"%s\": %.10g,\n", k.c_str(), v);
+  // The strict tree comparison first (the table reports keys in file order); the
+  // volume-weighted class agreement is the lenient one.
+  const char* first[] = {"voxels_with_different_logodds", "known_voxels", "agreement"};
+  for (const char* k : first) {
+    if (out.count(k))
+      std::fprintf(f, "  \"%s\": %.10g,\n", k, out.at(k));
+  }
+  for (const auto& [k, v] : out) {
+    if (std::find(std::begin(first), std::end(first), k) == std::end(first))
+      std::fprintf(f, "  \"%s\": %.10g,\n", k.c_str(), v);
+  }
   std::fprintf(f,
                "  \"targets\": {\"speedup\": \">= 5\", \"agreement\": \">= 0.995\", "
                "\"ms_2d_update\": \"<= 2\"}\n}\n");

@@ -1,10 +1,13 @@
 #include "s2_recording.h"
 
+#include <go2_params/package_path.h>
 #include <go2_sim_bullet/camera_model.h>
 #include <go2_sim_bullet/lidar_model.h>
 #include <go2_sim_bullet/ray_caster.h>
+#include <go2_sim_bullet/robot_model.h>
 #include <go2_sim_bullet/scenario_loader.h>
 #include <go2_sim_bullet/sensor_bench_world.h>
+#include <go2_sim_bullet/trot_controller.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,12 +19,13 @@
 namespace go2_mapping_bench {
 namespace {
 
-// Go2 geometry (go2_sim_bullet/urdf/go2.urdf and TrotParams::body_height_m):
-// base origin 0.30 m above the floor when walking; lidar_joint xyz 0.22 0 0.11;
-// camera_joint xyz 0.326 0 0.043 (camera_optical_frame: CameraModel::linkToOptical()).
-constexpr double kBaseHeightM = 0.30;
-const Eigen::Vector3d kBaseToLidar(0.22, 0.0, 0.11);
-const Eigen::Vector3d kBaseToCamera(0.326, 0.0, 0.043);
+// Pose of a link fixed to the base (sensor frames), from the URDF.
+Eigen::Isometry3d baseToLink(const go2_sim_bullet::RobotModel& model, const std::string& link) {
+  const int i = model.linkIndex(link);
+  if (i < 0)
+    throw std::runtime_error("URDF has no link '" + link + "'");
+  return model.linkPoseInRoot(i, Eigen::VectorXd::Zero(model.numActuated()));
+}
 
 class Grid {
  public:
@@ -130,9 +134,9 @@ double wrapAngle(double a) {
   return std::atan2(std::sin(a), std::cos(a));
 }
 
-Eigen::Isometry3d baseTransform(const BasePose& p) {
+Eigen::Isometry3d baseTransform(const BasePose& p, double height_m) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(p.x_m, p.y_m, kBaseHeightM);
+  T.translation() = Eigen::Vector3d(p.x_m, p.y_m, height_m);
   T.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).matrix();
   return T;
 }
@@ -235,8 +239,21 @@ std::vector<BasePose> freeSpaceWalk(const go2_sim_bullet::World& world, const Ba
   return poses;
 }
 
-S2Recording recordS2(const std::string& scenario_path, const WalkOptions& opt, int depth_every) {
+std::string defaultS2ScenarioPath() {
+  return go2_params::findPackageFile("go2_rescue", "scenarios/s2.yaml");
+}
+
+std::string defaultUrdfPath() {
+  return go2_params::findPackageFile("go2_sim_bullet", "urdf/go2.urdf");
+}
+
+S2Recording recordS2(const std::string& scenario_path, const WalkOptions& opt, int depth_every,
+                     const std::string& urdf_path) {
   const go2_sim_bullet::Scenario scenario = go2_sim_bullet::ScenarioLoader::loadFile(scenario_path);
+  const go2_sim_bullet::RobotModel model = go2_sim_bullet::RobotModel::fromUrdfFile(urdf_path);
+  const Eigen::Isometry3d T_base_lidar = baseToLink(model, "lidar_link");
+  const Eigen::Isometry3d T_base_optical = baseToLink(model, "camera_optical_frame");
+  const double base_height_m = go2_sim_bullet::TrotParams().body_height_m;  // walking
   S2Recording rec;
   rec.scenario = scenario.name;
   const go2_sim_bullet::Pose2D spawn =
@@ -247,7 +264,7 @@ S2Recording recordS2(const std::string& scenario_path, const WalkOptions& opt, i
   const auto caster = go2_sim_bullet::makeRayCaster(scenario.world);  // default: Embree
   go2_sim_bullet::LidarModel lidar{go2_sim_bullet::LidarConfig()};    // the simulator's defaults
   rec.miss_range_m = lidar.missRange();
-  rec.lidar_height_m = kBaseHeightM + kBaseToLidar.z();
+  rec.lidar_height_m = base_height_m + T_base_lidar.translation().z();
   const go2_sim_bullet::CameraModel camera{go2_sim_bullet::CameraConfig(), scenario.world};
   const auto& k = camera.intrinsics();
   rec.depth_width = k.width;
@@ -260,9 +277,7 @@ S2Recording recordS2(const std::string& scenario_path, const WalkOptions& opt, i
   go2_sim_bullet::LidarScan scan;
   go2_sim_bullet::CameraFrame frame;
   for (size_t n = 0; n < rec.walk.size(); ++n) {
-    const Eigen::Isometry3d T_map_base = baseTransform(rec.walk[n]);
-    Eigen::Isometry3d T_base_lidar = Eigen::Isometry3d::Identity();
-    T_base_lidar.translation() = kBaseToLidar;
+    const Eigen::Isometry3d T_map_base = baseTransform(rec.walk[n], base_height_m);
     const Eigen::Isometry3d T_map_lidar = T_map_base * T_base_lidar;
     lidar.scan(*caster, T_map_lidar, scan);
     rec.hits += scan.hits;
@@ -282,9 +297,7 @@ S2Recording recordS2(const std::string& scenario_path, const WalkOptions& opt, i
 
     if (depth_every > 0 && n % size_t(depth_every) == 0) {
       BenchDepthFrame f;
-      f.T_map_optical = T_map_base;
-      f.T_map_optical.translation() = T_map_base * kBaseToCamera;
-      f.T_map_optical.linear() = T_map_base.linear() * go2_sim_bullet::CameraModel::linkToOptical();
+      f.T_map_optical = T_map_base * T_base_optical;
       camera.render(*caster, f.T_map_optical, frame);
       f.depth = frame.depth_m;
       rec.depth.push_back(std::move(f));

@@ -69,8 +69,17 @@ struct S2Recording {
   double lidar_height_m = 0;
 };
 
+// The shipped files, found through the package path (devel or install space):
+// go2_rescue's scenarios/s2.yaml and go2_sim_bullet's urdf/go2.urdf. Throw
+// std::runtime_error naming the package when it is not found.
+std::string defaultS2ScenarioPath();
+std::string defaultUrdfPath();
+
 // Loads `scenario_path`, walks from its seeded (perturbed) spawn and records
-// scans (and depth frames every depth_every poses; 0 = none). Throws on a bad file.
-S2Recording recordS2(const std::string& scenario_path, const WalkOptions& opt, int depth_every);
+// scans (and depth frames every depth_every poses; 0 = none). The lidar and the
+// camera sit where the URDF `urdf_path` puts lidar_link and camera_optical_frame on
+// the base, the base at TrotParams::body_height_m. Throws on a bad file.
+S2Recording recordS2(const std::string& scenario_path, const WalkOptions& opt, int depth_every,
+                     const std::string& urdf_path = defaultUrdfPath());
 
 }  // namespace go2_mapping_bench

@@ -77,4 +77,56 @@ void MapperConfig::validate() const {
   requireRange("coverage/pixel_stride", c.pixel_stride, 1, 64);
 }
 
+MapperConfig readMapperConfig(const go2_params::ParamSource& s) {
+  MapperConfig m;
+  OccupancyConfig& o = m.occupancy;
+  s.getDouble("resolution", o.resolution_m);
+  s.getDouble("sensor_model/hit", o.prob_hit);
+  s.getDouble("sensor_model/miss", o.prob_miss);
+  s.getDouble("sensor_model/min", o.clamp_min);
+  s.getDouble("sensor_model/max", o.clamp_max);
+  s.getDouble("sensor_model/max_range", o.max_range_m);
+  s.getDouble("pointcloud_min_z", o.pointcloud_min_z_m);
+  s.getDouble("pointcloud_max_z", o.pointcloud_max_z_m);
+  s.getDouble("occupancy_min_z", o.occupancy_min_z_m);
+  s.getDouble("occupancy_max_z", o.occupancy_max_z_m);
+  TerrainConfig& t = m.terrain;
+  s.getDouble("terrain/min_z", t.min_z_m);
+  s.getDouble("terrain/max_z", t.max_z_m);
+  s.getDouble("terrain/step_free_m", t.step_free_m);
+  s.getDouble("terrain/step_max_m", t.step_max_m);
+  s.getDouble("terrain/rough_free_m", t.rough_free_m);
+  s.getDouble("terrain/rough_max_m", t.rough_max_m);
+  s.getDouble("terrain/slope_free_deg", t.slope_free_deg);
+  s.getDouble("terrain/slope_max_deg", t.slope_max_deg);
+  CoverageConfig& c = m.coverage;
+  s.getDouble("coverage/max_range_m", c.max_range_m);
+  s.getDouble("coverage/min_range_m", c.min_range_m);
+  s.getInt("coverage/saturation_count", c.saturation_count);
+  s.getInt("coverage/pixel_stride", c.pixel_stride);
+  s.getBool("coverage/count_ray_cells", c.count_ray_cells);
+  try {
+    m.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(s.fullName("") + ": " + e.what());
+  }
+  return m;
+}
+
+MapperNodeConfig readMapperNodeConfig(const go2_params::ParamSource& s) {
+  MapperNodeConfig p;
+  go2_params::readNonEmpty(s, "frame_id", p.frame_id);
+  s.getString("base_frame_id", p.base_frame_id);
+  go2_params::readBool(s, "filter_ground", p.filter_ground);
+  if (p.filter_ground && p.base_frame_id.empty())
+    go2_params::fail(s, "base_frame_id", "''", "must not be empty when filter_ground is true");
+  go2_params::readPositive(s, "ground_filter/distance", p.ground_filter_distance_m);
+  go2_params::readInRange(s, "ground_filter/plane_z", p.ground_filter_plane_z_m, -1e9, 1e9);
+  go2_params::readInRange(s, "tf_timeout_s", p.tf_timeout_s, 0.0, 10.0);
+  go2_params::readNonNegative(s, "publish_markers_period_s", p.marker_period_s);
+  go2_params::readNonNegative(s, "coverage/publish_period_s", p.coverage_publish_period_s);
+  p.mapper = readMapperConfig(s);
+  return p;
+}
+
 }  // namespace go2_mapping

@@ -1,5 +1,7 @@
 #include "octomap_server.h"
 
+#include <go2_params_ros/ros_param_source.h>
+
 #include <boost/make_shared.hpp>
 #include <cmath>
 #include <stdexcept>
@@ -14,20 +16,6 @@ namespace go2_mapping {
 namespace {
 
 constexpr int kGridChunk = 32;  // published grids grow in chunks of cells
-
-template <typename T>
-void readParam(const ros::NodeHandle& nh, const std::string& name, T* value) {
-  if (!nh.hasParam(name))
-    return;  // keep the default
-  if (!nh.getParam(name, *value)) {
-    throw std::runtime_error("parameter '" + nh.resolveName(name) + "' has the wrong type");
-  }
-}
-
-void require(bool ok, const ros::NodeHandle& nh, const std::string& name, const std::string& why) {
-  if (!ok)
-    throw std::runtime_error("parameter '" + nh.resolveName(name) + "': " + why);
-}
 
 Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t) {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
@@ -83,67 +71,19 @@ void addValue(diagnostic_msgs::DiagnosticStatus* s, const std::string& key, doub
   s->values.push_back(kv);
 }
 
-}  // namespace
-
-ServerParams OctomapServer::readParams(const ros::NodeHandle& pnh) {
-  ServerParams p;
-  readParam(pnh, "frame_id", &p.frame_id);
-  readParam(pnh, "base_frame_id", &p.base_frame_id);
-  readParam(pnh, "filter_ground", &p.filter_ground);
-  readParam(pnh, "ground_filter/distance", &p.ground_filter_distance_m);
-  readParam(pnh, "ground_filter/plane_z", &p.ground_filter_plane_z_m);
-  readParam(pnh, "tf_timeout_s", &p.tf_timeout_s);
-  readParam(pnh, "publish_markers_period_s", &p.marker_period_s);
-  readParam(pnh, "coverage/publish_period_s", &p.coverage_publish_period_s);
-  OccupancyConfig& o = p.mapper.occupancy;
-  readParam(pnh, "resolution", &o.resolution_m);
-  readParam(pnh, "sensor_model/hit", &o.prob_hit);
-  readParam(pnh, "sensor_model/miss", &o.prob_miss);
-  readParam(pnh, "sensor_model/min", &o.clamp_min);
-  readParam(pnh, "sensor_model/max", &o.clamp_max);
-  readParam(pnh, "sensor_model/max_range", &o.max_range_m);
-  readParam(pnh, "pointcloud_min_z", &o.pointcloud_min_z_m);
-  readParam(pnh, "pointcloud_max_z", &o.pointcloud_max_z_m);
-  readParam(pnh, "occupancy_min_z", &o.occupancy_min_z_m);
-  readParam(pnh, "occupancy_max_z", &o.occupancy_max_z_m);
-  TerrainConfig& t = p.mapper.terrain;
-  readParam(pnh, "terrain/min_z", &t.min_z_m);
-  readParam(pnh, "terrain/max_z", &t.max_z_m);
-  readParam(pnh, "terrain/step_free_m", &t.step_free_m);
-  readParam(pnh, "terrain/step_max_m", &t.step_max_m);
-  readParam(pnh, "terrain/rough_free_m", &t.rough_free_m);
-  readParam(pnh, "terrain/rough_max_m", &t.rough_max_m);
-  readParam(pnh, "terrain/slope_free_deg", &t.slope_free_deg);
-  readParam(pnh, "terrain/slope_max_deg", &t.slope_max_deg);
-  CoverageConfig& c = p.mapper.coverage;
-  readParam(pnh, "coverage/max_range_m", &c.max_range_m);
-  readParam(pnh, "coverage/min_range_m", &c.min_range_m);
-  readParam(pnh, "coverage/saturation_count", &c.saturation_count);
-  readParam(pnh, "coverage/pixel_stride", &c.pixel_stride);
-  readParam(pnh, "coverage/count_ray_cells", &c.count_ray_cells);
-
-  require(!p.frame_id.empty(), pnh, "frame_id", "must not be empty");
-  require(!p.filter_ground || !p.base_frame_id.empty(), pnh, "base_frame_id",
-          "must not be empty when filter_ground is true");
-  require(std::isfinite(p.ground_filter_distance_m) && p.ground_filter_distance_m > 0, pnh,
-          "ground_filter/distance", "must be > 0");
-  require(std::isfinite(p.ground_filter_plane_z_m), pnh, "ground_filter/plane_z", "must be finite");
-  require(std::isfinite(p.tf_timeout_s) && p.tf_timeout_s >= 0 && p.tf_timeout_s <= 10, pnh,
-          "tf_timeout_s", "must be in [0, 10]");
-  require(std::isfinite(p.marker_period_s) && p.marker_period_s >= 0, pnh,
-          "publish_markers_period_s", "must be >= 0");
-  require(std::isfinite(p.coverage_publish_period_s) && p.coverage_publish_period_s >= 0, pnh,
-          "coverage/publish_period_s", "must be >= 0");
+// Every parameter, read once; errors become the std::runtime_error the node reports.
+MapperNodeConfig readConfig(const ros::NodeHandle& pnh) {
   try {
-    p.mapper.validate();
+    return readMapperNodeConfig(go2_params::RosParamSource(pnh));
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(pnh.getNamespace() + ": " + e.what());
+    throw std::runtime_error(e.what());
   }
-  return p;
 }
 
+}  // namespace
+
 OctomapServer::OctomapServer(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(nh), pnh_(pnh), params_(readParams(pnh)) {
+    : nh_(nh), pnh_(pnh), params_(readConfig(pnh)) {
   mapper_ = std::make_unique<OccupancyMapper>(params_.mapper);
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
   projected_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("projected_map", 1, true);

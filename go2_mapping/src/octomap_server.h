@@ -2,7 +2,8 @@
 // ROS shell around go2_mapping::OccupancyMapper, named and parameterised like
 // octomap_server where they overlap. Constructed by the nodelet and by the
 // node with the handles they own; throws std::runtime_error naming the
-// parameter when a parameter is missing its type or out of range.
+// parameter when a parameter has the wrong type or is out of range
+// (readMapperNodeConfig over the private handle).
 #include <memory>
 #include <mutex>
 #include <string>
@@ -22,18 +23,6 @@
 
 namespace go2_mapping {
 
-struct ServerParams {
-  std::string frame_id = "map";
-  std::string base_frame_id = "base";
-  bool filter_ground = false;
-  double ground_filter_distance_m = 0.04;  // ground_filter/distance
-  double ground_filter_plane_z_m = 0.0;    // ground_filter/plane_z (in base_frame_id)
-  double tf_timeout_s = 0.2;
-  double marker_period_s = 1.0;            // publish_markers_period_s
-  double coverage_publish_period_s = 0.5;  // coverage/publish_period_s (after depth frames)
-  MapperConfig mapper;
-};
-
 struct ServerCounters {
   uint64_t clouds_received = 0, clouds_inserted = 0, clouds_dropped_tf = 0, clouds_dropped_bad = 0;
   uint64_t depth_received = 0, depth_used = 0, depth_dropped_tf = 0, depth_dropped_no_info = 0,
@@ -44,7 +33,6 @@ struct ServerCounters {
 class OctomapServer {
  public:
   OctomapServer(ros::NodeHandle nh, ros::NodeHandle pnh);
-  static ServerParams readParams(const ros::NodeHandle& pnh);
 
  private:
   void onPoints(const sensor_msgs::PointCloud2ConstPtr& msg);
@@ -60,7 +48,7 @@ class OctomapServer {
   void publishStats();
 
   ros::NodeHandle nh_, pnh_;
-  ServerParams params_;
+  MapperNodeConfig params_;  // readMapperNodeConfig over pnh, once
   std::unique_ptr<OccupancyMapper> mapper_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

@@ -1,5 +1,11 @@
+#include <go2_params/package_path.h>
 #include <go2_params/yaml_param_source.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 using go2_params::YamlParamSource;
 
@@ -88,4 +94,29 @@ TEST(YamlParamSource, ListElementsByIndex) {
   EXPECT_FALSE(s.has("c/0/trigger"));
   EXPECT_FALSE(s.has("c/2/name"));
   EXPECT_EQ(s.keys("c/0").size(), 2u);
+}
+
+TEST(PackagePath, FindsPackagesThroughTheEnvironment) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / ("go2_params_pkg_" + std::to_string(getpid()));
+  fs::create_directories(root / "src" / "pkg_a" / "scenarios");
+  fs::create_directories(root / "install" / "share" / "pkg_b");
+  std::ofstream(root / "src" / "pkg_a" / "package.xml") << "<package><name>pkg_a</name></package>";
+  std::ofstream(root / "src" / "pkg_a" / "scenarios" / "s.yaml") << "x: 1\n";
+  std::ofstream(root / "install" / "share" / "pkg_b" / "package.xml")
+      << "<package><name>pkg_b</name></package>";
+  setenv("ROS_PACKAGE_PATH", (root / "src").c_str(), 1);
+  setenv("CMAKE_PREFIX_PATH", (root / "install").c_str(), 1);
+  EXPECT_EQ(go2_params::findPackageDir("pkg_a"), (root / "src" / "pkg_a").string());
+  EXPECT_EQ(go2_params::findPackageDir("pkg_b"), (root / "install" / "share" / "pkg_b").string());
+  EXPECT_EQ(go2_params::findPackageFile("pkg_a", "scenarios/s.yaml"),
+            (root / "src" / "pkg_a" / "scenarios" / "s.yaml").string());
+  EXPECT_THROW(go2_params::findPackageFile("pkg_a", "scenarios/none.yaml"), std::runtime_error);
+  try {
+    go2_params::findPackageDir("pkg_c");
+    FAIL() << "no throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("pkg_c"), std::string::npos) << e.what();
+  }
+  fs::remove_all(root);
 }

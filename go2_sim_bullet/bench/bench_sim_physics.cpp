@@ -8,6 +8,7 @@
 //   bench_sim_physics [--fall-minutes M] [--fall-seeds N] [--rtf-only] [--rtf-sim-s S]
 //   M: simulated minutes per fall test and seed (default 30); N: command seeds per fall
 //   test (default 3); --rtf-only: speed only; S: simulated seconds per speed run (40).
+#include "go2_params/package_path.h"
 #include "go2_sim_bullet/scenario_loader.h"
 #include "go2_sim_bullet/simulator.h"
 
@@ -140,8 +141,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "--fall-minutes must be > 0\n");
     return 2;
   }
-  const RobotModel model = RobotModel::fromUrdfFile(GO2_URDF_PATH);
-  const Scenario s2 = ScenarioLoader::loadFile(std::string(GO2_SCENARIO_DIR) + "/s2.yaml");
+  // The shipped files through the package path (devel or install space).
+  std::string urdf_path, s2_path;
+  try {
+    urdf_path = go2_params::findPackageFile("go2_sim_bullet", "urdf/go2.urdf");
+    s2_path = go2_params::findPackageFile("go2_rescue", "scenarios/s2.yaml");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_sim_physics: %s\n", e.what());
+    return 1;
+  }
+  const RobotModel model = RobotModel::fromUrdfFile(urdf_path);
+  const Scenario s2 = ScenarioLoader::loadFile(s2_path);
 
   // Best of three runs each (least disturbed), by CPU time and by wall time separately.
   Timing full{1e9, 1e9}, rigid{1e9, 1e9};

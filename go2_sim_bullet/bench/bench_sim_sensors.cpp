@@ -5,6 +5,7 @@
 // (larger: 40 x 30 m, 338 objects) is measured too, keys prefixed "s2like_".
 // Times are the benchmark thread's CPU time, best of 2-5 runs (wall clock only
 // for the 2-thread camera). Writes $GO2_BENCH_DIR/sim_sensors.json (default build/bench).
+#include <go2_params/package_path.h>
 #include <go2_sim_bullet/camera_model.h>
 #include <go2_sim_bullet/embree_ray_caster.h>
 #include <go2_sim_bullet/lidar_model.h>
@@ -293,7 +294,8 @@ FullTiming runFull(const RobotModel& model, const World& world, const SensorSuit
 // thread. Reported from thread CPU time (the machine is shared; the cost on one core),
 // the process CPU time (includes the async camera worker: the one-core cost) and wall.
 void benchFull(const World& world, std::map<std::string, double>& out) {
-  const RobotModel model = RobotModel::fromUrdfFile(GO2_URDF_PATH);
+  const RobotModel model =
+      RobotModel::fromUrdfFile(go2_params::findPackageFile("go2_sim_bullet", "urdf/go2.urdf"));
   const double sim_s = 20.0;
   auto best = [&](const SensorSuiteConfig* cfg) {
     FullTiming b;
@@ -397,11 +399,13 @@ void benchCameraQuick(const World& world, int repeats, bool modes,
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string s2_path = argc > 1 ? argv[1] : GO2_S2_SCENARIO;
+  std::string s2_path = argc > 1 ? argv[1] : "";
   std::map<std::string, double> out;
   World s2;
   bool real_s2 = true;
   try {
+    if (s2_path.empty())  // the shipped S2 through the package path
+      s2_path = go2_params::findPackageFile("go2_rescue", "scenarios/s2.yaml");
     s2 = ScenarioLoader::loadFile(s2_path).world;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_sim_sensors: cannot load %s (%s); using the generated world\n",

@@ -1,7 +1,11 @@
 #pragma once
-// Parameters of the ROS-free mapping core. Names mirror the ROS parameter
-// names (octomap_server's where they overlap); validate() throws
-// std::invalid_argument naming the offending parameter.
+// Parameters of the ROS-free mapping core and of the mapper node. Names mirror the
+// ROS parameter names (octomap_server's where they overlap); validate() and the
+// readers throw std::invalid_argument naming the offending parameter. The readers
+// take any go2_params::ParamSource: the node's private NodeHandle, or a YAML file of
+// the same names (config/octomap_server.yaml; the in-process mission runner).
+#include <go2_params/param_source.h>
+
 #include <limits>
 #include <string>
 
@@ -47,5 +51,23 @@ struct MapperConfig {
   // Throws std::invalid_argument("<parameter>: <reason>") on the first bad value.
   void validate() const;
 };
+
+// The node's own parameters around the core (names in the README).
+struct MapperNodeConfig {
+  std::string frame_id = "map";
+  std::string base_frame_id = "base";
+  bool filter_ground = false;
+  double ground_filter_distance_m = 0.04;  // ground_filter/distance
+  double ground_filter_plane_z_m = 0.0;    // ground_filter/plane_z (in base_frame_id)
+  double tf_timeout_s = 0.2;
+  double marker_period_s = 1.0;            // publish_markers_period_s
+  double coverage_publish_period_s = 0.5;  // coverage/publish_period_s (after depth frames)
+  MapperConfig mapper;
+};
+
+// Reads (unset: the defaults above) and validates the core's parameters.
+MapperConfig readMapperConfig(const go2_params::ParamSource& source);
+// The same plus the node's parameters.
+MapperNodeConfig readMapperNodeConfig(const go2_params::ParamSource& source);
 
 }  // namespace go2_mapping

@@ -9,7 +9,7 @@
 
 #include "go2_mapping/occupancy_mapper.h"
 #include "go2_mapping/tree_comparison.h"
-#include "s2_recording.h"
+#include "s2_recording.h"  // bench/
 
 namespace {
 
@@ -24,7 +24,8 @@ bool insideClearance(const go2_sim_bullet::WorldObject& o, const Eigen::Vector2d
 }
 
 TEST(S2Recording, WalkStaysInFreeSpaceAndIsContinuous) {
-  const auto scenario = go2_sim_bullet::ScenarioLoader::loadFile(GO2_S2_SCENARIO);
+  const auto scenario =
+      go2_sim_bullet::ScenarioLoader::loadFile(go2_mapping_bench::defaultS2ScenarioPath());
   WalkOptions opt;
   opt.poses = 400;
   go2_mapping_bench::WalkInfo info;
@@ -51,8 +52,8 @@ TEST(S2Recording, WalkStaysInFreeSpaceAndIsContinuous) {
 TEST(S2Recording, DeterministicMissesBeyondMaxRangeAndFastInsertMatchesOctomap) {
   WalkOptions opt;
   opt.poses = 15;
-  const auto a = recordS2(GO2_S2_SCENARIO, opt, 0);
-  const auto b = recordS2(GO2_S2_SCENARIO, opt, 0);
+  const auto a = recordS2(go2_mapping_bench::defaultS2ScenarioPath(), opt, 0);
+  const auto b = recordS2(go2_mapping_bench::defaultS2ScenarioPath(), opt, 0);
   ASSERT_EQ(a.scans.size(), 15u);
   ASSERT_EQ(b.scans.size(), a.scans.size());
   EXPECT_NEAR(a.lidar_height_m, 0.41, 1e-9);
