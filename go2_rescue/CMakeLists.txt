@@ -3,6 +3,25 @@ project(go2_rescue)
 
 add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib go2_msgs std_msgs)
+
+# ---- Evaluator (issue 12): go2_rescue_eval Python package, scripts/evaluate, nosetests ----
+# (catkin_python_setup must precede catkin_package, so the whole block sits here.)
+catkin_python_setup()
+# lib/go2_rescue = CATKIN_PACKAGE_BIN_DESTINATION, which catkin_package() defines only later
+catkin_install_python(PROGRAMS scripts/evaluate DESTINATION lib/${PROJECT_NAME})
+if(CATKIN_ENABLE_TESTING)
+  if(NOT NOSETESTS)  # catkin would skip the tests silently
+    message(FATAL_ERROR "nosetests3 not found: install python3-nose (scripts/install_deps.sh)")
+  endif()
+  # Unit tests on constructed result files and a fake runner (test/fake_mission_runner).
+  catkin_add_nosetests(test/test_eval_stats.py)
+  catkin_add_nosetests(test/test_eval_trials.py)
+  catkin_add_nosetests(test/test_eval_results.py)
+  catkin_add_nosetests(test/test_eval_tables.py)
+  catkin_add_nosetests(test/test_eval_process.py TIMEOUT 400)
+  # Not listed yet: test/test_eval_smoke.py (2 real trials; needs mission_runner).
+endif()
+# ---- end of the evaluator block ----
 catkin_package()
 
 catkin_install_python(PROGRAMS scripts/generate_scenario
