@@ -18,7 +18,7 @@ JOBS    ?= $(shell nproc)
 LAUNCHER := $(shell command -v ccache >/dev/null 2>&1 && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 CXX_SOURCES = $(shell git ls-files --cached --others --exclude-standard -- '*.cpp' '*.h' '*.hpp' 2>/dev/null)
 
-.PHONY: deps configure build test run bench format lint check-format clean
+.PHONY: deps configure build test run bench format lint check-format clean evaluate evaluate-extra
 
 deps:
 	@bash scripts/install_deps.sh
@@ -42,6 +42,27 @@ run: build
 
 bench: build
 	@bash scripts/run_bench.sh $(BUILD) $(DEVEL)
+
+# The study (go2_rescue/README.md, "Evaluation"); resumable: a rerun skips finished trials.
+#   make evaluate        the paper's study: S1, S2 x sa ig nf ra x 20 runs -> build/study, docs/results.md
+#   make evaluate-extra  10 generated hard worlds x 4 methods x 3 runs, and sa's ablation on S2 x 10 runs
+EVALUATE = set +u; source $(DEVEL)/setup.bash; set -u; rosrun go2_rescue evaluate
+STUDY_DIRS = $(BUILD)/study $(BUILD)/study_extra $(BUILD)/study_ablation
+EXTRA_SEEDS ?= 101 102 103 104 105 106 107 108 109 110
+
+evaluate: build
+	$(EVALUATE) --scenarios s1 s2 --methods sa ig nf ra --runs 20 --jobs $(JOBS) --out $(BUILD)/study \
+	  --name "Paper study: S1 and S2" --docs docs/results.md --report-dirs $(wordlist 2,3,$(STUDY_DIRS))
+
+evaluate-extra: build
+	@mkdir -p $(BUILD)/worlds
+	@set +u; source $(DEVEL)/setup.bash; set -u; for s in $(EXTRA_SEEDS); do \
+	  rosrun go2_rescue generate_scenario --difficulty hard --seed $$s -o $(BUILD)/worlds/hard_$$s.yaml || exit 1; done
+	$(EVALUATE) --scenarios $(foreach s,$(EXTRA_SEEDS),$(BUILD)/worlds/hard_$(s).yaml) --methods sa ig nf ra --runs 3 \
+	  --jobs $(JOBS) --out $(BUILD)/study_extra --name "Generalisation: 10 generated hard worlds (seeds $(EXTRA_SEEDS))"
+	$(EVALUATE) --scenarios s2 --ablate --runs 10 --jobs $(JOBS) --out $(BUILD)/study_ablation \
+	  --name "Ablation of sa on S2"
+	$(EVALUATE) --docs-only --out $(BUILD)/study --report-dirs $(wordlist 2,3,$(STUDY_DIRS)) --docs docs/results.md
 
 format:
 	clang-format -i $(CXX_SOURCES)

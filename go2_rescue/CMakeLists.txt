@@ -19,6 +19,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_eval_results.py)
   catkin_add_nosetests(test/test_eval_tables.py)
   catkin_add_nosetests(test/test_eval_process.py TIMEOUT 400)
+  # --backend slurm on a real one-node cluster (scripts/slurm_local_cluster.sh); fails when it cannot start.
+  catkin_add_nosetests(test/test_eval_slurm.py TIMEOUT 400)
   # Not listed yet: test/test_eval_smoke.py (2 real trials; needs mission_runner).
 endif()
 # ---- end of the evaluator block ----

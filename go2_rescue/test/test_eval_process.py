@@ -71,7 +71,7 @@ class Executor(unittest.TestCase):
         self.assertLess(wall, 30.0)
         calls = logged(self.log)
         self.assertEqual(len(calls), 2)
-        for _, pid in calls:
+        for _, pid, _ in calls:
             self.assertFalse(alive(int(pid)), "hung runner %s still alive after the kill" % pid)
         hist = json.load(open(os.path.join(E.trial_dir(self.out, self.trial("hang")), "attempts.json")))
         self.assertEqual(len(hist), 2)
@@ -204,7 +204,7 @@ class Cli(unittest.TestCase):
         self.assertEqual(proc.returncode, 130, err[-2000:])
         self.assertIn("rerun the same command to resume", err)
         calls = logged(self.log)
-        for _, pid in calls:
+        for _, pid, _ in calls:
             self.assertFalse(alive(int(pid)), "runner %s survived Ctrl-C" % pid)
         finished = {os.path.basename(os.path.dirname(c[0])) for c in calls
                     if os.path.exists(c[0])}

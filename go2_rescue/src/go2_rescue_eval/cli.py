@@ -282,7 +282,9 @@ def _main(ns):
         return 0
     out = os.path.abspath(ns.out)
     os.makedirs(out, exist_ok=True)
-    executor = execution.TrialExecutor(runner=ns.runner, runner_exe=ns.runner_exe, timeout_s=ns.trial_timeout_s,
+    needs_runner = not ns.collect  # fail before any trial (or Slurm submission) when it is missing
+    runner_exe = execution.resolve_runner(ns.runner, ns.runner_exe) if needs_runner else ns.runner_exe
+    executor = execution.TrialExecutor(runner=ns.runner, runner_exe=runner_exe, timeout_s=ns.trial_timeout_s,
                                        retries=ns.retries, budget_s=ns.budget_s)
     if ns.trial:
         index = trials_mod.trial_index(trials)
@@ -315,7 +317,10 @@ def _main(ns):
         if ns.backend == "slurm":
             from . import slurm
             todo = [t for t in trials if execution.existing_result(out, t)[0] is None]
-            slurm.run_array(todo, out, study_argv(ns, scenarios), jobs=ns.jobs, partition=ns.slurm_partition)
+            try:
+                slurm.run_array(todo, out, study_argv(ns, scenarios), jobs=ns.jobs, partition=ns.slurm_partition)
+            except KeyboardInterrupt:
+                interrupted = True  # the array was cancelled; finished trials stay
             n_run = len(todo)
         else:
             outcomes, interrupted = run_local(trials, executor, out, ns.jobs)

@@ -80,6 +80,31 @@ def read_attempts(out_dir, trial):
         return []
 
 
+def resolve_runner(runner, runner_exe=None):
+    """Checks, before any trial starts, that the runner exists; returns the executable to
+    call (None for roslaunch, which resolves mission.launch itself). ValueError says what is
+    missing."""
+    if runner_exe:
+        path = shutil.which(runner_exe) or (runner_exe if os.access(runner_exe, os.X_OK) else None)
+        if not path:
+            raise ValueError("--runner-exe %s: not an executable" % runner_exe)
+        return os.path.abspath(path)
+    if runner == "ros":
+        if shutil.which("roslaunch") is None:
+            raise ValueError("--runner ros: roslaunch not found (source devel/setup.bash)")
+        return None
+    try:
+        found = subprocess.run(["catkin_find", "--libexec", "go2_rescue", "mission_runner"], capture_output=True,
+                               text=True, timeout=60).stdout.split()
+    except (OSError, subprocess.SubprocessError) as e:
+        raise ValueError("cannot look for mission_runner (catkin_find: %s); source devel/setup.bash" % e)
+    exe = [p for p in found if os.access(p, os.X_OK)]
+    if not exe:
+        raise ValueError("mission_runner not found (catkin_find --libexec go2_rescue mission_runner: nothing): "
+                         "build it (make build) or pass --runner-exe")
+    return exe[0]
+
+
 class TrialExecutor:
     """Runs trials as child processes in their own sessions, so a kill reaches every node."""
 
@@ -112,7 +137,7 @@ class TrialExecutor:
         env["ROS_LOG_DIR"] = os.path.join(tdir, "ros_home", "log")
         out = os.path.join(tdir, results.RESULT_NAME)
         if self.runner == "inprocess":
-            exe = [self.runner_exe] if self.runner_exe else ["rosrun", "go2_rescue", "mission_runner"]
+            exe = [self.runner_exe] if self.runner_exe else ["rosrun", "go2_rescue", "mission_runner"]  # resolved in cli
             argv = exe + ["--scenario", trial.scenario.path, "--method", trial.method,
                           "--seed", str(trial.seed), "--spawn-seed", str(trial.spawn_seed), "--out", out]
             if self.budget_s is not None:
