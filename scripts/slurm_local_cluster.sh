@@ -29,6 +29,7 @@ fail() {
   for f in "$DIR"/log/*.log; do
     [ -f "$f" ] && { echo "--- tail $f" >&2; tail -15 "$f" >&2; }
   done
+  [ "$cmd" = start ] && stop  # nothing half-started stays behind
   exit 1
 }
 
