@@ -23,6 +23,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_eval_slurm.py TIMEOUT 400)
   # Not listed yet: test/test_eval_smoke.py (2 real trials; needs mission_runner).
 endif()
+# Not installed yet (make bench would fail until mission_runner exists):
+# catkin_install_python(PROGRAMS bench/bench_study DESTINATION lib/${PROJECT_NAME})
 # ---- end of the evaluator block ----
 catkin_package()
 

@@ -29,13 +29,13 @@ class Seeds(unittest.TestCase):
         self.assertEqual(len(set(spawn)), 200)
         self.assertNotEqual(T.spawn_seed("s1", 3), T.spawn_seed("s2", 3))
         self.assertNotEqual(T.spawn_seed("s1", 3), T.noise_seed("s1", 3))
-        self.assertTrue(all(0 <= s < 2 ** 31 for s in spawn))
+        self.assertTrue(all(0 <= s < 1000000 for s in spawn))
 
     def test_stable_across_machines(self):
-        # sha256("go2_rescue/spawn/s1/0")[:4] & 0x7fffffff: a fixed number, not Python's salted hash()
+        # sha256("go2_rescue/spawn/s1/0")[:8] mod 1e6: a fixed number, not Python's salted hash()
         import hashlib
         d = hashlib.sha256(b"go2_rescue/spawn/s1/0").digest()
-        self.assertEqual(T.spawn_seed("s1", 0), int.from_bytes(d[:4], "big") & 0x7FFFFFFF)
+        self.assertEqual(T.spawn_seed("s1", 0), int.from_bytes(d[:8], "big") % 1000000)
         self.assertEqual(T.spawn_seed("s1", 0), T.spawn_seed("s1", 0))
 
     def test_ablation_shares_the_seeds_of_sa(self):

@@ -101,6 +101,9 @@ def summarise(df, reference=REFERENCE, methods=None, resamples=stats.BOOTSTRAP_R
                 row[col + "_mean"] = _mean(vals)
                 row[col + "_lo"], row[col + "_hi"] = stats.bootstrap_mean_ci(vals, resamples=resamples)
                 row[col + "_n"] = sum(1 for v in vals if v is not None)
+            for t in EXPLORED_AT_S:  # issue 14: mean explored area at fixed times (runs with curves)
+                vals = _col(mdf, "explored_m2_at_%ds" % t)
+                row["explored_m2_at_%ds_mean" % t] = _mean(vals)
             if m != reference and len(ref):
                 pairs = mdf.set_index("run").join(ref, how="inner", lsuffix="", rsuffix="_ref")
                 p, b, c = stats.mcnemar_exact(list(pairs["completed_ref"].astype(bool)),

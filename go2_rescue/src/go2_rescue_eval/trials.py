@@ -20,16 +20,18 @@ SA_CLASS = "SituationAwareScorer"
 _ID_SAFE = re.compile(r"[^A-Za-z0-9_-]+")
 
 
-def derive_seed(scenario_name: str, run: int, purpose: str) -> int:
-    """Stable 31-bit seed from (scenario name, run index, purpose); purpose is 'spawn' or 'noise'.
+SEED_RANGE = 1000000  # seeds in [0, 1e6): inside mission_runner's accepted [0, 2e6]
 
-    SHA-256 of a fixed text, so it is the same on every machine and Python version (unlike
-    hash()), and distinct purposes give independent streams.
+
+def derive_seed(scenario_name: str, run: int, purpose: str) -> int:
+    """Stable seed in [0, SEED_RANGE) from (scenario name, run index, purpose); purpose is
+    'spawn' or 'noise'. SHA-256 of a fixed text, so it is the same on every machine and
+    Python version (unlike hash()), and distinct purposes give independent streams.
     """
     if run < 0:
         raise ValueError("run index must be >= 0 (got %d)" % run)
     text = "go2_rescue/%s/%s/%d" % (purpose, scenario_name, run)
-    return int.from_bytes(hashlib.sha256(text.encode("utf-8")).digest()[:4], "big") & 0x7FFFFFFF
+    return int.from_bytes(hashlib.sha256(text.encode("utf-8")).digest()[:8], "big") % SEED_RANGE
 
 
 def spawn_seed(scenario_name: str, run: int) -> int:
