@@ -105,6 +105,18 @@ class Executor(unittest.TestCase):
         self.assertEqual(o.status, "infra")
         self.assertIn("cannot start /nonexistent/mission_runner", o.reason)
 
+    def test_ros_runner_stops_a_lingering_launch_after_its_result(self):
+        ex = E.TrialExecutor(runner="ros", runner_exe=os.path.join(evalfix.HERE, "fake_roslaunch"), timeout_s=60.0,
+                             budget_s=50, env=dict(os.environ, FAKE_RUNNER_LOG=self.log))
+        ex.result_grace_s = 1.0
+        t0 = time.monotonic()
+        o = ex.run(self.trial("sa"), self.out)
+        self.assertEqual(o.status, "done", o.reason)
+        self.assertLess(time.monotonic() - t0, 30.0)
+        self.assertEqual(o.result["budget_s"], 50)
+        for _, pid, _ in logged(self.log):
+            self.assertFalse(alive(int(pid)))
+
     def test_private_ros_environment(self):
         t = self.trial("sa")
         argv, env = E.TrialExecutor(runner="ros").command(t, "/tmp/x")
@@ -244,6 +256,21 @@ class Cli(unittest.TestCase):
         r = self.run_cli("--trial", "nope")
         self.assertEqual(r.returncode, 2)
         self.assertIn("unknown trial id nope", r.stderr)
+
+    def test_sigterm_stops_a_single_trial_and_its_runner(self):
+        proc = subprocess.Popen(self.argv("--methods", "hang", "--trial", "s1.hang.r00", runs=1), env=self.env,
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and not logged(self.log):
+            time.sleep(0.1)
+        calls = logged(self.log)
+        self.assertEqual(len(calls), 1)
+        proc.send_signal(signal.SIGTERM)
+        out, err = proc.communicate(timeout=30)
+        self.assertEqual(proc.returncode, 130, err)
+        self.assertIn("s1.hang.r00: interrupted", out)
+        self.assertFalse(alive(int(calls[0][1])), "runner survived SIGTERM of evaluate --trial")
+        self.assertEqual(len(logged(self.log)), 1)  # an interruption is not retried
 
     def test_bad_arguments_exit_2_with_reason(self):
         r = self.run_cli("--scenarios", "/nonexistent.yaml")

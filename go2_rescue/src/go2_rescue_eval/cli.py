@@ -291,16 +291,24 @@ def _main(ns):
         unknown = [i for i in ns.trial if i not in index]
         if unknown:
             raise ValueError("unknown trial id %s (see --list-trials with the same options)" % ", ".join(unknown))
+        # Ctrl-C / SIGTERM (scancel, GNU parallel's kill) stop the runner's whole process group
+        old = {s: signal.signal(s, lambda signum, frame: executor.stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
         worst = 0
-        for tid in ns.trial:
-            t = index[tid]
-            doc, _ = execution.existing_result(out, t)
-            if doc is not None:
-                print("%s: skipped (valid result exists): %s" % (tid, doc["outcome"]))
-                continue
-            o = executor.run(t, out)
-            print("%s: %s%s" % (tid, o.status, ": " + (o.result["outcome"] if o.result else o.reason)))
-            worst = max(worst, {"done": 0, "infra": 1, "interrupted": 130, "bad_input": 2}[o.status])
+        try:
+            for tid in ns.trial:
+                t = index[tid]
+                doc, _ = execution.existing_result(out, t)
+                if doc is not None:
+                    print("%s: skipped (valid result exists): %s" % (tid, doc["outcome"]))
+                    continue
+                o = executor.run(t, out)
+                print("%s: %s%s" % (tid, o.status, ": " + (o.result["outcome"] if o.result else o.reason)), flush=True)
+                worst = max(worst, {"done": 0, "infra": 1, "bad_input": 2, "interrupted": 130}[o.status])
+                if o.status == "interrupted":
+                    break
+        finally:
+            for s, h in old.items():
+                signal.signal(s, h)
         return worst
     meta = load_study_json(out)
     meta.update({"name": ns.name or meta.get("name") or os.path.basename(out),

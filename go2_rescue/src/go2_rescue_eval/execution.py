@@ -120,6 +120,7 @@ class TrialExecutor:
             raise ValueError("--budget-s must be > 0 (got %s)" % budget_s)
         self.runner = runner
         self.runner_exe = runner_exe
+        self.result_grace_s = RESULT_GRACE_S
         self.timeout_s = float(timeout_s)
         self.retries = retries
         self.budget_s = budget_s
@@ -255,8 +256,8 @@ class TrialExecutor:
                 if seen_result_at is None:
                     if existing_result(out_dir, trial)[0] is not None:
                         seen_result_at = now
-                elif now - seen_result_at > RESULT_GRACE_S:
-                    return "ok", "launch stopped %.0f s after its complete result" % RESULT_GRACE_S
+                elif now - seen_result_at > self.result_grace_s:
+                    return "ok", "launch stopped %.0f s after its complete result" % self.result_grace_s
 
     def run(self, trial, out_dir):
         """Runs a trial (one retry for infrastructure failures); appends to attempts.json."""
