@@ -100,5 +100,37 @@ class Tables(unittest.TestCase):
         self.assertEqual(A.fmt_p(0.04567), "0.046")
 
 
+class Report(unittest.TestCase):
+    def test_ranking_statement_comes_from_the_data(self):
+        from go2_rescue_eval import report
+        spec = {"sa": [(True, 300 + k, 50, 300 + k) for k in range(8)],
+                "nf": [(k == 0, 600 + 3 * k, 80, 600) for k in range(8)]}
+        df = frame(spec)
+        summary = A.summarise(df, resamples=2000)
+        text = "\n".join(report.comparison(summary, df, paper=True))
+        self.assertIn("1. sa 8/8 (100 %), 2. nf 1/8 (12 %)", text)
+        # 7 discordant pairs all for sa: p = 2/128; times all lower for sa: p = 2/256
+        self.assertIn("completion (p 0.016, sa higher)", text)
+        self.assertIn("mission time (p 0.008, sa lower on average)", text)
+        self.assertIn("sa ranks first in 1 of 1 scenario(s) (s1)", text)
+        self.assertNotIn("paper's shifts", "\n".join(report.comparison(summary, df, paper=False)))
+        self.assertNotIn("The paper proposes", "\n".join(report.comparison(summary, df, paper=False)))
+
+    def test_pooled_rows_pair_within_scenarios(self):
+        s2 = T.Scenario("s2", "/x/s2.yaml", "s2")
+        rows = []
+        for scen in (S1, s2):
+            for m, ok in (("sa", True), ("nf", False)):
+                for k in range(3):
+                    t = T.Trial(scen, T.Variant(m, m), k, seed=k, spawn_seed=k)
+                    d = valid_result(scenario=scen.name, method=m, seed=k, spawn_seed=k,
+                                     outcome="COMPLETED" if ok else "TIMED_OUT")
+                    rows.append(A.trial_row(t, "done", d))
+        summary = A.summarise(A.trials_frame(rows), resamples=2000, pooled_label="all")
+        nf_all = summary[(summary["scenario"] == "all") & (summary["method"] == "nf")].iloc[0]
+        self.assertEqual((nf_all["n"], nf_all["pairs"], nf_all["discordant_ref_only"]), (6, 6, 6))
+        self.assertAlmostEqual(nf_all["p_completion"], 2 / 64)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -70,20 +70,25 @@ def _col(df, name):
     return [None if pd.isna(v) else v for v in df[name]] if name in df else [None] * len(df)
 
 
-def summarise(df, reference=REFERENCE, methods=None, resamples=stats.BOOTSTRAP_RESAMPLES):
+def summarise(df, reference=REFERENCE, methods=None, resamples=stats.BOOTSTRAP_RESAMPLES, pooled_label=None):
     """One row per (scenario, method) over the trials with a result: completion k/n with its
     Wilson interval, the means with bootstrap intervals, and the paired tests of the method
-    against `reference` over the same (scenario, run) pairs."""
+    against `reference` over the same (scenario, run) pairs. With pooled_label, one more row
+    per method pools every scenario (pairs are still (scenario, run))."""
+    df = df.assign(pair=df["scenario"].astype(str) + "/" + df["run"].astype(str))
     done = df[df["status"] == "done"] if "status" in df else df
     if methods is None:
         methods = list(dict.fromkeys(df["method"]))
+    groups = [(scen, df["scenario"] == scen) for scen in dict.fromkeys(df["scenario"])]
+    if pooled_label:
+        groups.append((pooled_label, pd.Series(True, index=df.index)))
     out = []
-    for scen in dict.fromkeys(df["scenario"]):
-        sdf = done[done["scenario"] == scen]
-        ref = sdf[sdf["method"] == reference].set_index("run")
+    for scen, sel in groups:
+        sdf = done[sel[done.index]]
+        ref = sdf[sdf["method"] == reference].set_index("pair")
         for m in methods:
             mdf = sdf[sdf["method"] == m]
-            allm = df[(df["scenario"] == scen) & (df["method"] == m)]
+            allm = df[sel & (df["method"] == m)]
             if len(allm) == 0:
                 continue
             n = len(mdf)
@@ -105,7 +110,7 @@ def summarise(df, reference=REFERENCE, methods=None, resamples=stats.BOOTSTRAP_R
                 vals = _col(mdf, "explored_m2_at_%ds" % t)
                 row["explored_m2_at_%ds_mean" % t] = _mean(vals)
             if m != reference and len(ref):
-                pairs = mdf.set_index("run").join(ref, how="inner", lsuffix="", rsuffix="_ref")
+                pairs = mdf.set_index("pair").join(ref, how="inner", lsuffix="", rsuffix="_ref")
                 p, b, c = stats.mcnemar_exact(list(pairs["completed_ref"].astype(bool)),
                                               list(pairs["completed"].astype(bool)))
                 row.update({"pairs": len(pairs), "p_completion": p, "discordant_ref_only": b,

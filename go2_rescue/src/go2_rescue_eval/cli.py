@@ -215,7 +215,9 @@ def analyse(trials, out, ns, scenarios, variants, figures=True):
     rows, docs = collect(trials, out)
     df = analysis.trials_frame(rows)
     labels = [v.label for v in variants]
-    summary = analysis.summarise(df, methods=labels)
+    # many scenarios (the generated worlds): also one row per method over all of them
+    pooled = "all %d scenarios" % len(scenarios) if len(scenarios) > 2 else None
+    summary = analysis.summarise(df, methods=labels, pooled_label=pooled)
     df.to_csv(os.path.join(out, "trials.csv"), index=False)
     summary.to_csv(os.path.join(out, "summary.csv"), index=False)
     with open(os.path.join(out, "table.md"), "w") as f:
@@ -346,6 +348,7 @@ def _main(ns):
     save_study_json(out, meta)
     df, summary, figs = analyse(trials, out, ns, scenarios, variants, figures=not ns.no_figures)
     meta["analysed"] = time.strftime("%Y-%m-%dT%H:%M:%S%z")
+    meta["pooled_label"] = "all %d scenarios" % len(scenarios) if len(scenarios) > 2 else None
     meta["figures"] = {name: [os.path.relpath(p, out) for p in paths] for name, paths in figs}
     save_study_json(out, meta)
     counts = df["status"].value_counts().to_dict()

@@ -81,8 +81,9 @@ def timing(meta, df):
     return lines
 
 
-def comparison(summary, df):
-    """The ranking statement and the paired-test statement, generated from the data."""
+def comparison(summary, df, pooled_label=None, paper=True):
+    """The ranking statement and the paired-test statement, generated from the data (a pooled
+    row is ranked too but not counted as a scenario)."""
     lines = []
     ranks = analysis.ranking(summary)
     first = []
@@ -94,21 +95,30 @@ def comparison(summary, df):
         lines.append("- **%s**, ranked by completion, then mean victims, then mean mission time (ties share "
                      "a rank): %s." % (scen, desc))
         if REF in order:
-            pos = dict(ranked)[REF]
-            first.append((scen, pos, len(order)))
+            if scen != pooled_label:
+                first.append((scen, dict(ranked)[REF], len(order)))
             tests = []
             for m in order:
                 if m == REF:
                     continue
-                r = sdf.loc[m]
-                sig = [name for name, col in (("completion", "p_completion"), ("first-victim time", "p_first_victim_time_s"),
-                                              ("mission time", "p_mission_time_s"), ("path length", "p_path_length_m"))
-                       if _isnum(r.get(col)) and r.get(col) < 0.05]
+                r, ref = sdf.loc[m], sdf.loc[REF]
+                sig = []
+                if _isnum(r.get("p_completion")) and r["p_completion"] < 0.05:
+                    more = r["discordant_ref_only"] > r["discordant_other_only"]
+                    sig.append("completion (p %s, sa %s)" % (analysis.fmt_p(r["p_completion"]),
+                                                              "higher" if more else "lower"))
+                for name, col in (("first-victim time", "first_victim_time_s"), ("mission time", "mission_time_s"),
+                                  ("path length", "path_length_m")):
+                    p = r.get("p_" + col)
+                    if _isnum(p) and p < 0.05:
+                        lower = ref[col + "_mean"] < r[col + "_mean"]
+                        sig.append("%s (p %s, sa %s on average)" % (name, analysis.fmt_p(p),
+                                                                   "lower" if lower else "higher"))
                 tests.append("%s vs sa: %s" % (m, "differs at the 5 %% level in %s" % ", ".join(sig) if sig
                                                else "no paired test below 5 %"))
             if tests:
                 lines.append("  Paired tests: " + "; ".join(tests) + ".")
-    if first:
+    if first and paper:
         top = [s for s, p, _ in first if p == 1]
         lines.append("")
         lines.append("The paper proposes sa (situation-aware prioritisation) and compares it with the same three "
@@ -128,9 +138,9 @@ def comparison(summary, df):
                           % (scen, L.sum() / t.sum() if t.sum() > 0 else float("nan"), L.mean(), t.mean()))
         lines.append("")
         lines.append("Absolute times depend on the robot and simulator more than on the method: averaged over all "
-                     "methods and runs, our simulated Go2 covered %s. A faster or slower robot than the paper's "
-                     "shifts every method's times together, so rankings and paired differences carry over better "
-                     "than seconds." % "; ".join(speeds))
+                     "methods and runs, our simulated Go2 covered %s.%s" % ("; ".join(speeds), (
+                         " A faster or slower robot than the paper's shifts every method's times together, so "
+                         "rankings and paired differences carry over better than seconds.") if paper else ""))
     return lines
 
 
@@ -197,7 +207,10 @@ def study_section(study_dir, docs_dir):
                   "result for every method, all from the same start; walls, boxes, rubble (hatched) from the "
                   "scenario file; victims as red stars.)", ""]
     if REF in set(summary["method"]) and len(set(summary["method"])) > 1:
-        lines += ["### Ranking and comparison with the paper", ""] + comparison(summary, df) + [""]
+        # the paper's scenarios are S1 and S2: only a study of those is compared with it
+        paper = {"s1", "s2"} <= {s["name"] for s in meta.get("scenarios", [])}
+        lines += ["### Ranking%s" % (" and comparison with the paper" if paper else ""), ""]
+        lines += comparison(summary, df, meta.get("pooled_label"), paper) + [""]
     return lines
 
 
