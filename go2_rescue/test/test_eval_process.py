@@ -252,7 +252,7 @@ class Cli(unittest.TestCase):
         calls = logged(self.log)
         self.assertEqual(len(calls), 1)
         doc = json.load(open(os.path.join(self.out, "trials", "s2.sa-w_rescue0.r01", "result.json")))
-        self.assertEqual(doc["params"]["sets"], ["SituationAwareScorer/w_rescue=0"])
+        self.assertEqual(doc["params"]["sets"], ["planner/SituationAwareScorer/w_rescue=0"])
         r = self.run_cli("--trial", "nope")
         self.assertEqual(r.returncode, 2)
         self.assertIn("unknown trial id nope", r.stderr)

@@ -48,7 +48,7 @@ class Seeds(unittest.TestCase):
                                          "sa-w_terrain0", "sa-w_distance0"]))
         v = [t for t in ts if t.variant.label == "sa-w_rescue0"][0]
         self.assertEqual(v.method, "sa")
-        self.assertEqual(v.overrides, (("SituationAwareScorer/w_rescue", "0"),))
+        self.assertEqual(v.overrides, (("planner/SituationAwareScorer/w_rescue", "0"),))
 
     def test_first_run_offsets_the_seeds(self):
         a = T.build_trials([scen("s1")], T.base_variants(["sa"]), 4)
@@ -71,7 +71,7 @@ class TrialList(unittest.TestCase):
 
     def test_global_sets_follow_the_variant(self):
         ts = T.build_trials([scen("s1")], T.ablation_variants()[:1], 1, T.parse_sets(["a/b=1"]))
-        self.assertEqual(ts[0].overrides, (("SituationAwareScorer/w_info", "0"), ("a/b", "1")))
+        self.assertEqual(ts[0].overrides, (("planner/SituationAwareScorer/w_info", "0"), ("a/b", "1")))
 
     def test_parse_sets(self):
         self.assertEqual(T.parse_sets(["k=v=w"]), (("k", "v=w"),))

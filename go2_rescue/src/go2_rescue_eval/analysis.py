@@ -48,6 +48,10 @@ def trial_row(trial, status, doc=None, rpath=None, attempts=()):
         for t in EXPLORED_AT_S:
             row["explored_m2_at_%ds" % t] = results.curve_value_at(curves, "explored_m2", t)
         row["has_curves"] = bool(curves)
+        params = doc.get("params") if isinstance(doc.get("params"), dict) else {}
+        w = params.get("weights")
+        row["weights"] = ";".join("%s=%g" % (k, v) for k, v in sorted(w.items()) if isinstance(v, (int, float))) \
+            if isinstance(w, dict) else ""
         b = results.bundle_path(rpath, doc) if rpath else None
         row["bundle"] = b or ""
         row["result_file"] = rpath or ""

@@ -181,7 +181,14 @@ def study_section(study_dir, docs_dir):
     if abl:
         lines.append("- Ablation: " + "; ".join("%s = sa with %s" % (m["label"], ", ".join("%s=%s" % tuple(o) for o in m["overrides"]))
                                                 for m in abl) + ".")
-    lines += accounting(meta, df) + timing(meta, df) + [""]
+    lines += accounting(meta, df) + timing(meta, df)
+    if "weights" in df:
+        used = df[df["status"] == "done"].groupby("method", sort=False)["weights"].agg(
+            lambda w: sorted(set(str(x) for x in w.dropna() if str(x))))
+        shown = ["%s: %s" % (m, " | ".join("`%s`" % x for x in ws)) for m, ws in used.items() if ws]
+        if shown:
+            lines.append("- Weights in the result files (`params.weights`): " + "; ".join(shown) + ".")
+    lines.append("")
     lines += ["### Table", "", table,
               "Completion as k/n (%%) with the Wilson 95 %% interval; means with seeded percentile-bootstrap 95 %% "
               "intervals (%d resamples); first-victim time over runs with at least one victim (n shown when "

@@ -17,6 +17,8 @@ SHIPPED_SCENARIOS = ("s1", "s2")
 # sa's five weights; --ablate sets each to zero in turn.
 ABLATION_WEIGHTS = ("w_info", "w_observation", "w_rescue", "w_terrain", "w_distance")
 SA_CLASS = "SituationAwareScorer"
+# mission_runner's --set keys start with the config section; the scorer weights are in 'planner'
+ABLATION_PREFIX = "planner/"
 _ID_SAFE = re.compile(r"[^A-Za-z0-9_-]+")
 
 
@@ -92,7 +94,7 @@ def base_variants(methods: List[str]) -> List[Variant]:
 
 
 def ablation_variants() -> List[Variant]:
-    return [Variant(label="sa-%s0" % w, method="sa", overrides=(("%s/%s" % (SA_CLASS, w), "0"),))
+    return [Variant(label="sa-%s0" % w, method="sa", overrides=(("%s%s/%s" % (ABLATION_PREFIX, SA_CLASS, w), "0"),))
             for w in ABLATION_WEIGHTS]
 
 
@@ -139,7 +141,7 @@ def parse_sets(items: Optional[List[str]]) -> Tuple[Tuple[str, str], ...]:
     out = []
     for it in items or []:
         if "=" not in it or it.startswith("="):
-            raise ValueError("--set %s: expected key=value (e.g. SituationAwareScorer/w_rescue=0)" % it)
+            raise ValueError("--set %s: expected key=value (e.g. planner/SituationAwareScorer/w_rescue=0)" % it)
         k, v = it.split("=", 1)
         out.append((k, v))
     return tuple(out)
