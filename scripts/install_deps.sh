@@ -20,6 +20,8 @@ PKGS=(
   python3-rosparam python3-cv-bridge librosbag-dev libdiagnostic-msgs-dev python3-diagnostic-msgs
   nlohmann-json3-dev
   xvfb python3-numpy python3-scipy python3-matplotlib python3-yaml
+  # evaluator (go2_rescue/scripts/evaluate): tables, progress bar, tests, cluster backends
+  python3-pandas python3-tqdm python3-nose parallel slurmctld slurmd slurm-client munge
 )
 
 missing=()
