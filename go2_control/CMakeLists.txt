@@ -7,7 +7,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib tf2 tf2_ros nav_msgs
-  geometry_msgs sensor_msgs diagnostic_msgs go2_msgs go2_params)
+  geometry_msgs sensor_msgs diagnostic_msgs go2_msgs go2_params go2_lockstep)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(

@@ -18,6 +18,7 @@
   <depend>pluginlib</depend>
   <depend>go2_msgs</depend>
   <depend>go2_params</depend>
+  <depend>go2_lockstep</depend>
   <depend>eigen</depend>
   <build_depend>go2_sim_bullet</build_depend>
   <test_depend>go2_sim_bullet</test_depend>

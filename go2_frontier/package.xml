@@ -17,6 +17,7 @@
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>go2_msgs</depend>
+  <depend>go2_lockstep</depend>
   <depend>go2_params</depend>
   <depend>rosgraph_msgs</depend>
   <depend>std_msgs</depend>

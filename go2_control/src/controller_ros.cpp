@@ -74,6 +74,38 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
     cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   }
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  status_topic_ = status_pub_.getTopic();
+  if (lockstep_) {
+    // Every input waits in its inbox for the step whose watermark admits it.
+    scans_inclusive_ = true;
+    ls_queue_ = std::make_unique<go2_lockstep::WatermarkQueue>(
+        [this](const go2_lockstep::Watermark& w) { return lockstepReady(w); },
+        [this](const go2_lockstep::Watermark& w) { lockstepStep(w); });
+    ls_client_ = std::make_unique<go2_lockstep::LockstepClient>(
+        nh_, consumer_name_, [this](const go2_lockstep::Watermark& w) {
+          std::lock_guard<std::mutex> lock(gate_mutex_);
+          ls_queue_->push(w);
+        });
+    auto inbox = [this, hints](auto& box, const std::string& topic, auto* tag) {
+      using Msg = std::remove_pointer_t<decltype(tag)>;
+      const boost::function<void(const typename Msg::ConstPtr&)> cb =
+          [this, &box](const typename Msg::ConstPtr& m) {
+            std::lock_guard<std::mutex> lock(gate_mutex_);
+            box.push(static_cast<std::int64_t>(m->header.stamp.toNSec()), m);
+            ls_queue_->poll();
+          };
+      return nh_.subscribe<Msg>(topic, 1000, cb, ros::VoidConstPtr(), hints);
+    };
+    plan_sub_ = inbox(plan_in_, "plan", static_cast<nav_msgs::Path*>(nullptr));
+    points_sub_ = inbox(points_in_, "points", static_cast<sensor_msgs::PointCloud2*>(nullptr));
+    projected_sub_ =
+        inbox(map_in_, "projected_map", static_cast<nav_msgs::OccupancyGrid*>(nullptr));
+    terrain_sub_ =
+        inbox(terrain_in_, "terrain_map", static_cast<nav_msgs::OccupancyGrid*>(nullptr));
+    connect_timer_ =
+        nh_.createWallTimer(ros::WallDuration(0.02), &ControllerRos::startWhenConnected, this);
+    return;
+  }
   plan_sub_ = nh_.subscribe("plan", 5, &ControllerRos::onPlan, this, hints);
   points_sub_ = nh_.subscribe("points", 5, &ControllerRos::onPoints, this, hints);
   projected_sub_ = nh_.subscribe<nav_msgs::OccupancyGrid>(
@@ -97,8 +129,43 @@ void ControllerRos::startWhenConnected(const ros::WallTimerEvent&) {
     return;
   }
   connect_timer_.stop();
-  odom_sub_ =
-      nh_.subscribe("odom", 50, &ControllerRos::onOdom, this, ros::TransportHints().tcpNoDelay());
+  odom_sub_ = nh_.subscribe<nav_msgs::Odometry>(
+      "odom", 1000,
+      [this](const nav_msgs::Odometry::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(gate_mutex_);
+        odom_in_.push(static_cast<std::int64_t>(m->header.stamp.toNSec()), m);
+        ls_queue_->poll();
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+}
+
+bool ControllerRos::lockstepReady(const go2_lockstep::Watermark& w) const {
+  return odom_in_.ready(w.stamp_ns) && plan_in_.ready(w.stampOf(plan_sub_.getTopic())) &&
+         points_in_.ready(w.stampOf(points_sub_.getTopic())) &&
+         map_in_.ready(w.stampOf(projected_sub_.getTopic())) &&
+         terrain_in_.ready(w.stampOf(terrain_sub_.getTopic()));
+}
+
+// Step k: exactly the inputs the watermark of k admits, then the answer to odom t_k.
+void ControllerRos::lockstepStep(const go2_lockstep::Watermark& w) {
+  const std::int64_t plan_before = plan_in_.currentStamp();
+  if (const nav_msgs::Path::ConstPtr* p = plan_in_.take(w.stampOf(plan_sub_.getTopic()))) {
+    if (plan_in_.currentStamp() != plan_before)
+      onPlan(*p);
+  }
+  points_in_.drain(
+      w.stampOf(points_sub_.getTopic()),
+      [this](std::int64_t, const sensor_msgs::PointCloud2::ConstPtr& m) { onPoints(m); });
+  for (const bool terrain : {false, true}) {
+    auto& box = terrain ? terrain_in_ : map_in_;
+    const std::int64_t before = box.currentStamp();
+    const auto* g = box.take(w.stampOf((terrain ? terrain_sub_ : projected_sub_).getTopic()));
+    if (g && box.currentStamp() != before)
+      onGrid(*g, terrain);
+  }
+  const nav_msgs::Odometry::ConstPtr* odom = odom_in_.take(w.stamp_ns);
+  if (odom && static_cast<std::int64_t>((*odom)->header.stamp.toNSec()) == w.stamp_ns)
+    answer(*odom);
 }
 
 void ControllerRos::onPlan(const nav_msgs::Path::ConstPtr& msg) {
@@ -169,7 +236,9 @@ std::shared_ptr<const Grid2D> ControllerRos::takeGrid(bool terrain, const ros::T
 }
 
 void ControllerRos::takeScans(const ros::Time& stamp) {
-  while (!pending_scans_.empty() && pending_scans_.front()->header.stamp < stamp) {
+  while (!pending_scans_.empty() &&
+         (pending_scans_.front()->header.stamp < stamp ||
+          (scans_inclusive_ && pending_scans_.front()->header.stamp == stamp))) {
     const sensor_msgs::PointCloud2::ConstPtr msg = pending_scans_.front();
     pending_scans_.pop_front();
     // Fields: x, y, z (float32) required, intensity (float32) optional.
@@ -233,6 +302,10 @@ void ControllerRos::takeScans(const ros::Time& stamp) {
 }
 
 void ControllerRos::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
+  answer(msg);
+}
+
+void ControllerRos::answer(const nav_msgs::Odometry::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++counters_.odom_received;
   const ros::Time stamp = msg->header.stamp;
@@ -285,9 +358,12 @@ void ControllerRos::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
     in.pose.x_m = std::numeric_limits<double>::quiet_NaN();
     out = ctl_->update(in);
   }
-  if (out.has_preempted) {
+  if (out.has_preempted && !lockstep_) {
     status_pub_.publish(toMsg(out.preempted, stamp, config_.map_frame));
   }
+  // Lockstep: one status per step, stamped with the odom (strictly increasing stamps; the
+  // watermark announces it). A PREEMPTED status of a replaced plan is implied by the new
+  // plan's ACTIVE status there.
   status_pub_.publish(toMsg(out.status, stamp, config_.map_frame));
   if (lockstep_) {
     auto cmd = boost::make_shared<geometry_msgs::TwistStamped>();

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <go2_control/controller.h>
+#include <go2_lockstep_ros/lockstep_client.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
@@ -40,6 +41,12 @@ class ControllerRos {
 
  private:
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
+  // One control step for this odom: status, then the command.
+  void answer(const nav_msgs::Odometry::ConstPtr& msg);
+  // Lockstep watermark (go2_sim_bullet/README.md): step k is answered once every input the
+  // watermark of k announces has arrived, with exactly those inputs.
+  bool lockstepReady(const go2_lockstep::Watermark& w) const;
+  void lockstepStep(const go2_lockstep::Watermark& w);
   void onPlan(const nav_msgs::Path::ConstPtr& msg);
   void onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg);
   void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg, bool terrain);
@@ -72,6 +79,15 @@ class ControllerRos {
   // Per grid kind: the grid in use and the newest one (used once an odom is newer).
   std::shared_ptr<const Grid2D> grid_active_[2], grid_pending_[2];
   NodeCounters counters_;
+  bool scans_inclusive_ = false;  // lockstep: the scan stamped at the odom's time is used too
+  std::unique_ptr<go2_lockstep::LockstepClient> ls_client_;
+  std::unique_ptr<go2_lockstep::WatermarkQueue> ls_queue_;
+  std::mutex gate_mutex_;  // the inboxes and the queue (lockstep)
+  go2_lockstep::StampedInbox<nav_msgs::Odometry::ConstPtr> odom_in_;
+  go2_lockstep::StampedInbox<nav_msgs::Path::ConstPtr> plan_in_;
+  go2_lockstep::StampedInbox<sensor_msgs::PointCloud2::ConstPtr> points_in_;
+  go2_lockstep::StampedInbox<nav_msgs::OccupancyGrid::ConstPtr> map_in_, terrain_in_;
+  std::string status_topic_;
   ros::Time last_stats_;
 };
 

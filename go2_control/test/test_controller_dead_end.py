@@ -10,6 +10,7 @@ import rospy
 import rostest
 from go2_msgs.msg import ControllerStatus, SimStatus
 from nav_msgs.msg import Odometry, Path
+from go2_msgs.msg import LockstepAck, TopicStamp
 from std_msgs.msg import Header
 
 from controller_test_util import Latest, make_path, wait_for_connections
@@ -27,14 +28,16 @@ class DeadEndTest(unittest.TestCase):
         status = Latest("controller/status", ControllerStatus)
         sim = Latest("sim/status", SimStatus)
         pub = rospy.Publisher("plan", Path, queue_size=1, latch=True)
-        ack = rospy.Publisher("sim/lockstep_ack", Header, queue_size=10, tcp_nodelay=True)
+        ack = rospy.Publisher("sim/lockstep_ack", LockstepAck, queue_size=10, tcp_nodelay=True)
         path = make_path([(7.02, 2.0), (4.0, 2.0), GOAL], rospy.Time(0, 5))
         pub.publish(path)
         # Hold step 0 until the plan can reach the controller and our ack the sim.
         self.assertTrue(wait_for_connections(pub, 60.0), "the controller did not subscribe to plan")
         self.assertTrue(wait_for_connections(ack, 60.0), "the sim did not subscribe to acks")
         self.assertTrue(wait_for_connections(status.sub, 60.0), "no controller/status publisher")
-        ack.publish(Header(stamp=rospy.Time(0), frame_id="tester"))
+        # The plan is our output: the watermark announces it from step 1 on (lockstep protocol).
+        ack.publish(LockstepAck(header=Header(stamp=rospy.Time(0), frame_id="tester"),
+                                outputs=[TopicStamp(topic=pub.resolved_name, stamp=path.header.stamp)]))
 
         def final(msgs):
             return any(s.plan_stamp == path.header.stamp and s.state in (

@@ -8,6 +8,7 @@ import rospy
 import rostest
 from go2_msgs.msg import ControllerStatus
 from nav_msgs.msg import Odometry, Path
+from go2_msgs.msg import LockstepAck, TopicStamp
 from std_msgs.msg import Header
 
 from controller_test_util import Latest, make_path, wait_for_connections
@@ -32,7 +33,7 @@ class LockstepTest(unittest.TestCase):
             r = {"odom": Latest(ns + "/odom", Odometry),
                  "status": Latest(ns + "/controller/status", ControllerStatus),
                  "plan": rospy.Publisher(ns + "/plan", Path, queue_size=1, latch=True),
-                 "ack": rospy.Publisher(ns + "/sim/lockstep_ack", Header, queue_size=10,
+                 "ack": rospy.Publisher(ns + "/sim/lockstep_ack", LockstepAck, queue_size=10,
                                         tcp_nodelay=True)}
             # Applied by the controller at the first odom stamped >= 1 s: the same step in
             # both runs, whenever the message arrives before it.
@@ -41,7 +42,10 @@ class LockstepTest(unittest.TestCase):
         for ns, r in runs.items():
             self.assertTrue(wait_for_connections(r["plan"], 60.0), ns + ": no plan subscriber")
             self.assertTrue(wait_for_connections(r["ack"], 60.0), ns + ": no ack subscriber")
-            r["ack"].publish(Header(stamp=rospy.Time(0), frame_id="tester"))
+            # The plan is our output: announced by the watermark from step 1 on.
+            r["ack"].publish(LockstepAck(
+                header=Header(stamp=rospy.Time(0), frame_id="tester"),
+                outputs=[TopicStamp(topic=r["plan"].resolved_name, stamp=rospy.Time(1, 0))]))
         for ns, r in runs.items():
             self.assertTrue(r["odom"].wait(lambda m: len(m) >= STEPS, 150.0),
                             "%s: only %d odoms" % (ns, len(r["odom"].msgs)))

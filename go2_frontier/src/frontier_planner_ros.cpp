@@ -49,18 +49,42 @@ FrontierPlannerRos::FrontierPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   frontiers_pub_ = nh_.advertise<go2_msgs::FrontierArray>("frontiers", 2, true);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 2, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("frontier_markers", 2, true);
-  map_sub_ = nh_.subscribe("projected_map", 2, &FrontierPlannerRos::onMap, this);
-  coverage_sub_ = nh_.subscribe("coverage_map", 2, &FrontierPlannerRos::onCoverage, this);
-  terrain_sub_ = nh_.subscribe("terrain_map", 2, &FrontierPlannerRos::onTerrain, this);
-  cues_sub_ = nh_.subscribe("victims/cues", 5, &FrontierPlannerRos::onCues, this);
-  status_sub_ = nh_.subscribe("controller/status", 20, &FrontierPlannerRos::onStatus, this);
   if (config_.lockstep) {
-    // Periodic lockstep consumer "planner": answer only once the simulator
-    // listens to the acks (an ack published before the connection is lost).
-    ack_pub_ = nh_.advertise<std_msgs::Header>("sim/lockstep_ack", 10);
-    ack_wait_timer_ = nh_.createWallTimer(ros::WallDuration(0.02),
-                                          &FrontierPlannerRos::waitForAckSubscriber, this);
+    // Periodic lockstep consumer "planner": inputs wait in inboxes for the watermark of
+    // the step that may use them; cycles run at multiples of the period (sim time).
+    ls_queue_ = std::make_unique<go2_lockstep::WatermarkQueue>(
+        [this](const go2_lockstep::Watermark& w) { return lockstepReady(w); },
+        [this](const go2_lockstep::Watermark& w) { lockstepStep(w); });
+    auto inbox = [this](auto& box, const std::string& topic, auto* tag) {
+      using Msg = std::remove_pointer_t<decltype(tag)>;
+      const boost::function<void(const typename Msg::ConstPtr&)> cb =
+          [this, &box](const typename Msg::ConstPtr& m) {
+            std::lock_guard<std::mutex> lock(gate_mutex_);
+            box.push(static_cast<int64_t>(m->header.stamp.toNSec()), m);
+            ls_queue_->poll();
+          };
+      return nh_.subscribe<Msg>(topic, 1000, cb, ros::VoidConstPtr(),
+                                ros::TransportHints().tcpNoDelay());
+    };
+    map_sub_ = inbox(map_in_, "projected_map", static_cast<nav_msgs::OccupancyGrid*>(nullptr));
+    coverage_sub_ =
+        inbox(coverage_in_, "coverage_map", static_cast<nav_msgs::OccupancyGrid*>(nullptr));
+    terrain_sub_ =
+        inbox(terrain_in_, "terrain_map", static_cast<nav_msgs::OccupancyGrid*>(nullptr));
+    cues_sub_ = inbox(cues_in_, "victims/cues", static_cast<go2_msgs::VictimCueArray*>(nullptr));
+    status_sub_ =
+        inbox(status_in_, "controller/status", static_cast<go2_msgs::ControllerStatus*>(nullptr));
+    ls_client_ = std::make_unique<go2_lockstep::LockstepClient>(
+        nh_, "planner", [this](const go2_lockstep::Watermark& w) {
+          std::lock_guard<std::mutex> lock(gate_mutex_);
+          ls_queue_->push(w);
+        });
   } else {
+    map_sub_ = nh_.subscribe("projected_map", 2, &FrontierPlannerRos::onMap, this);
+    coverage_sub_ = nh_.subscribe("coverage_map", 2, &FrontierPlannerRos::onCoverage, this);
+    terrain_sub_ = nh_.subscribe("terrain_map", 2, &FrontierPlannerRos::onTerrain, this);
+    cues_sub_ = nh_.subscribe("victims/cues", 5, &FrontierPlannerRos::onCues, this);
+    status_sub_ = nh_.subscribe("controller/status", 20, &FrontierPlannerRos::onStatus, this);
     timer_ = nh_.createTimer(ros::Duration(1.0 / config_.planner_frequency_hz),
                              &FrontierPlannerRos::onTimer, this);
   }
@@ -218,25 +242,36 @@ void FrontierPlannerRos::onTimer(const ros::TimerEvent&) {
   planCycle("timer", ros::Time::now(), false);
 }
 
-void FrontierPlannerRos::waitForAckSubscriber(const ros::WallTimerEvent&) {
-  if (ack_pub_.getNumSubscribers() == 0) {
-    ROS_INFO_THROTTLE_NAMED(10.0, "frontier_planner",
-                            "frontier_planner: lockstep: waiting for a subscriber of %s",
-                            ack_pub_.getTopic().c_str());
-    return;
-  }
-  ack_wait_timer_.stop();
-  clock_sub_ = nh_.subscribe("/clock", 50, &FrontierPlannerRos::onClock, this);
+bool FrontierPlannerRos::lockstepReady(const go2_lockstep::Watermark& w) const {
+  if (w.stamp_ns % period_ns_ != 0)
+    return true;  // not a cycle of ours: nothing to wait for
+  return map_in_.ready(w.stampOf(map_sub_.getTopic())) &&
+         coverage_in_.ready(w.stampOf(coverage_sub_.getTopic())) &&
+         terrain_in_.ready(w.stampOf(terrain_sub_.getTopic())) &&
+         cues_in_.ready(w.stampOf(cues_sub_.getTopic())) &&
+         status_in_.ready(w.stampOf(status_sub_.getTopic()));
 }
 
-void FrontierPlannerRos::onClock(const rosgraph_msgs::Clock::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  const int64_t index = static_cast<int64_t>(msg->clock.toNSec()) / period_ns_;
-  if (index <= last_cycle_index_) {
+// A cycle at t_k (a multiple of the period): the maps, cues and controller statuses the
+// watermark of k admits (statuses in order), then plan, publish, acknowledge.
+void FrontierPlannerRos::lockstepStep(const go2_lockstep::Watermark& w) {
+  if (w.stamp_ns % period_ns_ != 0)
     return;
-  }
-  last_cycle_index_ = index;
-  planCycle("lockstep", fromNs(index * period_ns_), true);
+  auto takeNew = [&](auto& box, const ros::Subscriber& sub, auto apply) {
+    const int64_t before = box.currentStamp();
+    const auto* m = box.take(w.stampOf(sub.getTopic()));
+    if (m && box.currentStamp() != before)
+      apply(*m);
+  };
+  takeNew(map_in_, map_sub_, [this](const auto& m) { onMap(m); });
+  takeNew(coverage_in_, coverage_sub_, [this](const auto& m) { onCoverage(m); });
+  takeNew(terrain_in_, terrain_sub_, [this](const auto& m) { onTerrain(m); });
+  takeNew(cues_in_, cues_sub_, [this](const auto& m) { onCues(m); });
+  status_in_.drain(w.stampOf(status_sub_.getTopic()),
+                   [this](int64_t, const go2_msgs::ControllerStatus::ConstPtr& m) { onStatus(m); });
+  std::lock_guard<std::mutex> lock(mutex_);
+  last_cycle_index_ = w.stamp_ns / period_ns_;
+  planCycle("lockstep", fromNs(w.stamp_ns), true);
 }
 
 bool FrontierPlannerRos::lookupRobot(const ros::Time& stamp, bool wait_for_stamp,
@@ -342,10 +377,9 @@ void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, boo
     if (ran && config_.visualize) {
       publishMarkers(step.cycle);
     }
-    std_msgs::Header ack;
-    ack.stamp = now;
-    ack.frame_id = "planner";
-    ack_pub_.publish(ack);
+    ls_client_->published(plan_pub_.getTopic(), plan_stamp_sent_);
+    ls_client_->published(frontiers_pub_.getTopic(), now);
+    ls_client_->acknowledge(now);
     return;
   }
   if (ran) {
@@ -373,6 +407,7 @@ void FrontierPlannerRos::publishPlan(const Plan& plan) {
     ps.pose.orientation = yawQuaternion(d.squaredNorm() > 0.0 ? std::atan2(d.y(), d.x()) : 0.0);
   }
   plan_pub_.publish(path);
+  plan_stamp_sent_ = path->header.stamp;
 }
 
 void FrontierPlannerRos::publishFrontiers(const ros::Time& now, const MissionStep* step) {

@@ -9,6 +9,7 @@
 #include <go2_frontier/frontier_mission.h>
 #include <go2_frontier/frontier_planner_config.h>
 #include <go2_frontier/frontier_scorer.h>
+#include <go2_lockstep_ros/lockstep_client.h>
 #include <go2_msgs/ControllerStatus.h>
 #include <go2_msgs/FrontierArray.h>
 #include <go2_msgs/VictimCueArray.h>
@@ -40,8 +41,6 @@ class FrontierPlannerRos {
   void onCues(const go2_msgs::VictimCueArray::ConstPtr& msg);
   void onStatus(const go2_msgs::ControllerStatus::ConstPtr& msg);
   void onTimer(const ros::TimerEvent&);
-  void onClock(const rosgraph_msgs::Clock::ConstPtr& msg);
-  void waitForAckSubscriber(const ros::WallTimerEvent&);
   // One cycle at sim time `now`; `lockstep`: wait for the pose at `now`,
   // publish plan and frontiers whatever happens, then acknowledge `now`.
   void planCycle(const char* reason, const ros::Time& now, bool lockstep);
@@ -63,10 +62,9 @@ class FrontierPlannerRos {
   tf2_ros::TransformListener tf_listener_;
 
   std::mutex mutex_;  // nodelet callbacks may run on several threads
-  ros::Subscriber map_sub_, coverage_sub_, terrain_sub_, cues_sub_, status_sub_, clock_sub_;
-  ros::Publisher frontiers_pub_, plan_pub_, markers_pub_, ack_pub_;
+  ros::Subscriber map_sub_, coverage_sub_, terrain_sub_, cues_sub_, status_sub_;
+  ros::Publisher frontiers_pub_, plan_pub_, markers_pub_;
   ros::Timer timer_;
-  ros::WallTimer ack_wait_timer_;
 
   OccupancyGrid map_, coverage_, terrain_;
   bool have_map_ = false, have_coverage_ = false, have_terrain_ = false;
@@ -74,6 +72,17 @@ class FrontierPlannerRos {
 
   int64_t period_ns_ = 1000000000;  // planning period in sim time
   int64_t last_cycle_index_ = -1;   // lockstep: last multiple of the period handled
+  // Lockstep watermark (go2_sim_bullet/README.md): a cycle at a multiple of the period uses
+  // exactly the inputs the watermark of that step admits.
+  std::unique_ptr<go2_lockstep::LockstepClient> ls_client_;
+  ros::Time plan_stamp_sent_;  // stamp (id) of the last plan published
+  std::unique_ptr<go2_lockstep::WatermarkQueue> ls_queue_;
+  std::mutex gate_mutex_;
+  go2_lockstep::StampedInbox<nav_msgs::OccupancyGrid::ConstPtr> map_in_, coverage_in_, terrain_in_;
+  go2_lockstep::StampedInbox<go2_msgs::VictimCueArray::ConstPtr> cues_in_;
+  go2_lockstep::StampedInbox<go2_msgs::ControllerStatus::ConstPtr> status_in_;
+  bool lockstepReady(const go2_lockstep::Watermark& w) const;
+  void lockstepStep(const go2_lockstep::Watermark& w);
 
   // counters for bad input (logged throttled)
   uint64_t tf_failures_ = 0;

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """rostest of the frontier planner as a periodic lockstep consumer.
 
-The test is the simulator: it publishes /clock every 0.1 s of sim time and the
-robot's tf (map -> base) stamped with it right after, and at every multiple of
-the planner's period (0.5 s) waits for the planner's ack on sim/lockstep_ack.
+The test is the simulator: every 0.1 s of sim time it publishes the lockstep
+watermark (go2_msgs/LockstepWatermark: the map's stamp, and the controller status
+once one exists), /clock and the robot's tf (map -> base) stamped with it, and at
+every multiple of the planner's period (0.5 s) waits for the planner's ack
+(go2_msgs/LockstepAck on sim/lockstep_ack, listing its plan and frontiers stamps).
 The planner must ack exactly those times (frame_id "planner"), publish `plan`
 and `frontiers` in every cycle (the plan re-sent with its unchanged stamp while
 the goal stays), stamp frontiers with the cycle's sim time, and make the
@@ -17,10 +19,9 @@ import rospy
 import rostest
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
-from go2_msgs.msg import ControllerStatus, FrontierArray
+from go2_msgs.msg import ControllerStatus, FrontierArray, LockstepAck, LockstepWatermark, TopicStamp
 from nav_msgs.msg import OccupancyGrid, Path
 from rosgraph_msgs.msg import Clock
-from std_msgs.msg import Header
 
 RES = 0.1
 W, H = 160, 80
@@ -52,7 +53,7 @@ class Recorder(object):
     def __init__(self):
         self.cond = threading.Condition()
         self.acks, self.plans, self.frontiers = [], [], []
-        rospy.Subscriber("sim/lockstep_ack", Header, self._cb, callback_args=self.acks,
+        rospy.Subscriber("sim/lockstep_ack", LockstepAck, self._cb, callback_args=self.acks,
                          queue_size=100)
         rospy.Subscriber("plan", Path, self._cb, callback_args=self.plans, queue_size=100)
         rospy.Subscriber("frontiers", FrontierArray, self._cb, callback_args=self.frontiers,
@@ -82,12 +83,15 @@ class LockstepTest(unittest.TestCase):
         map_pub = rospy.Publisher("projected_map", OccupancyGrid, queue_size=1, latch=True)
         status_pub = rospy.Publisher("controller/status", ControllerStatus, queue_size=5)
         tf_pub = tf2_ros.TransformBroadcaster()
-        map_pub.publish(corridor())
+        wm_pub = rospy.Publisher("sim/lockstep_watermark", LockstepWatermark, queue_size=100)
+        grid = corridor()
+        map_pub.publish(grid)
+        status_stamp = None
         # The planner subscribes to /clock only once its ack publisher is connected.
         end = time.monotonic() + 30.0
         while (clock_pub.get_num_connections() == 0 or status_pub.get_num_connections() == 0 or
-               map_pub.get_num_connections() == 0):
-            self.assertLess(time.monotonic(), end, "the planner never subscribed to /clock")
+               map_pub.get_num_connections() == 0 or wm_pub.get_num_connections() == 0):
+            self.assertLess(time.monotonic(), end, "the planner never subscribed to its inputs")
             rec.wait(lambda: False, 0.01)  # poll the connection count
 
         first_goal = None
@@ -96,6 +100,13 @@ class LockstepTest(unittest.TestCase):
         for k in range(0, 41):  # 0 .. 4 s of sim time
             t_ns = k * STEP_NS
             stamp = rospy.Time(*divmod(t_ns, 1000000000))
+            wm = LockstepWatermark()
+            wm.header.stamp = stamp
+            wm.step = k
+            wm.topics.append(TopicStamp(topic="/projected_map", stamp=grid.header.stamp))
+            if status_stamp is not None:
+                wm.topics.append(TopicStamp(topic="/controller/status", stamp=status_stamp))
+            wm_pub.publish(wm)
             clock_pub.publish(Clock(clock=stamp))
             tf = TransformStamped()
             tf.header.stamp = stamp
@@ -111,8 +122,11 @@ class LockstepTest(unittest.TestCase):
             ok = rec.wait(lambda: len(rec.acks) >= n, 15.0)
             self.assertTrue(ok, "no ack of %.1f s" % (t_ns * 1e-9))
             ack = rec.acks[n - 1]
-            self.assertEqual(ack.frame_id, "planner")
-            self.assertEqual(ack.stamp.to_nsec(), t_ns, "ack stamp is not the cycle's sim time")
+            self.assertEqual(ack.header.frame_id, "planner")
+            self.assertEqual(ack.header.stamp.to_nsec(), t_ns, "ack stamp is not the cycle's sim time")
+            outs = dict((o.topic, o.stamp.to_nsec()) for o in ack.outputs)
+            self.assertEqual(outs.get("/frontiers"), t_ns, "the ack does not announce the frontiers")
+            self.assertIn("/plan", outs)
             # plan and frontiers of this cycle (published before the ack)
             ok = rec.wait(lambda: len(rec.plans) >= n and len(rec.frontiers) >= n, 10.0)
             self.assertTrue(ok, "plan / frontiers missing in the cycle at %.1f s" % (t_ns * 1e-9))
@@ -152,12 +166,13 @@ class LockstepTest(unittest.TestCase):
                 st.plan_stamp = plan.header.stamp
                 st.message = "test: blocked"
                 status_pub.publish(st)
+                status_stamp = stamp  # announced by the next boundary's watermark
                 aborted_at = n
         self.assertEqual(len(rec.acks), 9)
         self.assertIsNotNone(replanned_at, "no new plan after ABORTED")
         stamps = sorted(set(p.header.stamp.to_nsec() for p in rec.plans if p.poses))
         self.assertEqual(len(stamps), 2, stamps)  # the first plan and the replan
-        self.assertTrue(all(a.stamp.to_nsec() % PERIOD_NS == 0 for a in rec.acks))
+        self.assertTrue(all(a.header.stamp.to_nsec() % PERIOD_NS == 0 for a in rec.acks))
 
 
 if __name__ == "__main__":

@@ -29,6 +29,11 @@ void LockstepClient::onWatermark(const go2_msgs::LockstepWatermark::ConstPtr& ms
 }
 
 void LockstepClient::acknowledge(const ros::Time& stamp, const std::string& consumer) {
+  // An ack published before the simulator's subscription exists would be lost (and the
+  // simulator would wait for it until its timeout): only the first ones can wait here.
+  if (!connected() && !waitConnected(10.0))
+    ROS_WARN("lockstep: %s: nobody subscribes to %s yet", consumer.c_str(),
+             ack_pub_.getTopic().c_str());
   auto ack = boost::make_shared<go2_msgs::LockstepAck>();
   ack->header.stamp = stamp;
   ack->header.frame_id = consumer;

@@ -15,3 +15,18 @@ supervisor:
 
 runner:
   lockstep_period_s: 0.02     # the lockstep period (sim/lockstep/period_s in the ROS graph)
+
+# The simulator node (go2_sim_bullet/README.md). Lockstep: who the simulation waits for.
+# The planner's period must be 1 / planner/planner_frequency.
+sim:
+  lockstep:
+    period_s: 0.02
+    timeout_s: 30.0            # wall clock a step may wait (a loaded machine runs several missions)
+    startup_timeout_s: 120.0
+    exit_on_timeout: false     # the supervisor ends the mission FAILED, naming the silent consumer
+    required_consumers:
+      - {name: controller, period_s: 0.02, outputs: [controller/status]}
+      - {name: planner, period_s: 1.0}
+      - {name: mapper, trigger: points}
+      - {name: mapper_coverage, trigger: camera}
+      - {name: victims, trigger: camera}

@@ -13,7 +13,7 @@
   <arg name="headless" default="false" doc="true: no rviz, no robot_state_publisher"/>
   <arg name="rviz" default="$(eval not headless)"/>
   <arg name="lockstep" default="true" doc="deterministic lockstep (every consumer acks)"/>
-  <arg name="rtf" default="0" doc="real-time factor; 0 = as fast as possible"/>
+  <arg name="rtf" default="$(eval 0 if headless else 1)" doc="real-time factor; 0 = as fast as possible"/>
   <arg name="record" default="false" doc="rosbag of the mission's low-rate topics"/>
   <arg name="output_dir" default="$(optenv ROS_HOME /tmp)/go2_rescue/last_mission"/>
   <arg name="budget_s" default="-1" doc="time budget [s of sim time]; -1 = the scenario's"/>
@@ -23,7 +23,14 @@
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find go2_sim_bullet)/urdf/go2.urdf"/>
-  <!-- Every component's private parameters (sections named after the nodes). -->
+  <!-- Each component's package defaults into its private namespace, then mission.yaml, whose
+       sections are named after the nodes (sim, mapper, planner, controller, victims,
+       supervisor): the same layering the in-process runner applies. -->
+  <rosparam command="load" ns="mapper" file="$(find go2_mapping)/config/octomap_server.yaml"/>
+  <rosparam command="load" ns="planner" file="$(find go2_frontier)/config/frontier_planner.yaml"/>
+  <rosparam command="load" ns="planner" file="$(arg methods)"/>
+  <rosparam command="load" ns="controller" file="$(find go2_control)/config/controller.yaml"/>
+  <rosparam command="load" ns="victims" file="$(find go2_victims)/config/victims.yaml"/>
   <rosparam command="load" file="$(arg config)"/>
 
   <!-- Runs while roslaunch reads this file, before any node starts: a missing or malformed
@@ -35,7 +42,7 @@
     <param name="num_worker_threads" value="4"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="go2_sim" output="screen" required="true"
+  <node pkg="nodelet" type="nodelet" name="sim" output="screen" required="true"
         args="load go2_sim_bullet/SimNodelet $(arg manager)">
     <param name="scenario" value="$(arg scenario)"/>
     <param name="real_time_factor" value="$(arg rtf)"/>
@@ -44,14 +51,13 @@
     <param name="lockstep/enabled" value="$(arg lockstep)"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="octomap_server" output="screen" required="true"
+  <node pkg="nodelet" type="nodelet" name="mapper" output="screen" required="true"
         args="load go2_mapping/OctomapServerNodelet $(arg manager)">
-    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="lockstep/enabled" value="$(arg lockstep)"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="frontier_planner" output="screen" required="true"
+  <node pkg="nodelet" type="nodelet" name="planner" output="screen" required="true"
         args="load go2_frontier/FrontierPlannerNodelet $(arg manager)">
-    <rosparam command="load" file="$(arg methods)"/>
     <param name="scorer" value="$(eval {'sa': 'go2_frontier/SituationAwareScorer', 'ig': 'go2_frontier/InformationGainScorer', 'nf': 'go2_frontier/NearestFrontierScorer', 'ra': 'go2_frontier/RiskAwareScorer'}.get(method, method))"/>
     <param name="lockstep" value="$(arg lockstep)"/>
   </node>
@@ -66,15 +72,15 @@
     <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 
-  <node pkg="go2_rescue" type="mission_supervisor_node" name="mission_supervisor"
-        output="screen" required="true">
+  <node pkg="nodelet" type="nodelet" name="supervisor" output="screen" required="true"
+        args="load go2_rescue/SupervisorNodelet $(arg manager)">
     <param name="scenario" value="$(arg scenario)"/>
     <param name="method" value="$(arg method)"/>
     <param name="seed" value="$(arg seed)" type="int"/>
     <param name="spawn_seed" value="$(arg spawn_seed)" type="int"/>
     <param name="budget_s" value="$(arg budget_s)" type="double"/>
     <param name="output_dir" value="$(arg output_dir)"/>
-    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="lockstep/enabled" value="$(arg lockstep)"/>
     <param name="rtf" value="$(arg rtf)" type="double"/>
   </node>
 

@@ -57,6 +57,7 @@ void SimNodelet::init() {
     addHook(sensors_);
   }
   pub_ = std::make_unique<SimPublishers>(nh, config_);
+  pub_->publishFixedFrames(sim_->model());
   cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimNodelet::onCmdVel, this);
   reset_srv_ = nh.advertiseService("sim/reset", &SimNodelet::onReset, this);
   pub_->publishGroundTruth(sim_->timeS(), scenario_);

@@ -31,6 +31,11 @@ class SimPublishers {
   // `rtf`: measured sim s per wall s; `message` replaces the state name (errors).
   void publishStatus(const Simulator& sim, double rtf, const std::string& message = "");
   void publishGroundTruth(double t_s, const Scenario& scenario);
+  // The URDF's fixed joints whose parent is rigidly attached to the root (the sensor
+  // frames: base -> lidar_link, camera_link -> camera_optical_frame, imu_link, ...) as
+  // static tf, so the stack needs no robot_state_publisher (which the mission runs only
+  // with rviz, for the legs).
+  void publishFixedFrames(const RobotModel& model);
 
  private:
   const SimNodeConfig& config_;

@@ -1,5 +1,7 @@
 #include "victim_node.h"
 
+#include <go2_msgs/LockstepAck.h>
+
 #include <go2_msgs/VictimArray.h>
 #include <go2_msgs/VictimCueArray.h>
 #include <go2_params_ros/ros_param_source.h>
@@ -98,7 +100,7 @@ VictimNode::VictimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
   if (params_.lockstep) {
     // Protocol rule 4: answer only once the sim listens to our acks, so subscribe to the
     // camera only when the ack topic has a subscriber (never blocks onInit()).
-    ack_pub_ = nh_.advertise<std_msgs::Header>(
+    ack_pub_ = nh_.advertise<go2_msgs::LockstepAck>(
         "sim/lockstep_ack", 100,
         boost::bind(&VictimNode::onAckConnect, this, boost::placeholders::_1),
         ros::SubscriberStatusCallback());
@@ -174,9 +176,17 @@ void VictimNode::onFrame(const sensor_msgs::ImageConstPtr& rgb,
   publish(stamp);
   publishStats(stamp);
   if (params_.lockstep) {
-    std_msgs::Header ack;
-    ack.stamp = stamp;
-    ack.frame_id = params_.lockstep_name;
+    // go2_msgs/LockstepAck: the frame is done, and cues and tracks stamped with it are out
+    // (the watermark announces them to the planner and the supervisor).
+    go2_msgs::LockstepAck ack;
+    ack.header.stamp = stamp;
+    ack.header.frame_id = params_.lockstep_name;
+    for (const ros::Publisher* p : {&cues_pub_, &tracks_pub_}) {
+      go2_msgs::TopicStamp t;
+      t.topic = p->getTopic();
+      t.stamp = stamp;
+      ack.outputs.push_back(t);
+    }
     ack_pub_.publish(ack);
     count("acks");
   }

@@ -12,7 +12,7 @@ from geometry_msgs.msg import TwistStamped
 from go2_msgs.msg import Victim, VictimArray
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo
-from std_msgs.msg import Header
+from go2_msgs.msg import LockstepAck
 
 STEPS = 200  # 4 s of sim time at 0.02 s per step
 WALL_TIMEOUT_S = 90.0
@@ -31,7 +31,7 @@ class Run:
                                        queue_size=10, tcp_nodelay=True)
         rospy.Subscriber(self.ns + "camera/color/camera_info", CameraInfo, self.on_info,
                          queue_size=100, tcp_nodelay=True)
-        rospy.Subscriber(self.ns + "sim/lockstep_ack", Header, self.on_ack, queue_size=100,
+        rospy.Subscriber(self.ns + "sim/lockstep_ack", LockstepAck, self.on_ack, queue_size=100,
                          tcp_nodelay=True)
         rospy.Subscriber(self.ns + "victims/tracks", VictimArray, self.on_tracks,
                          queue_size=100, tcp_nodelay=True)
@@ -48,9 +48,9 @@ class Run:
             self.frames.append(msg.header.stamp.to_nsec())
 
     def on_ack(self, msg):
-        if msg.frame_id == "victims":
+        if msg.header.frame_id == "victims":
             with self.lock:
-                self.acks.append(msg.stamp.to_nsec())
+                self.acks.append(msg.header.stamp.to_nsec())
 
     def on_tracks(self, msg):
         content = tuple((v.id, v.state, v.position.x, v.position.y, v.position.z, v.confidence,
