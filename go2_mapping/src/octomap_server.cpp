@@ -111,11 +111,21 @@ bool OctomapServer::lookup(const std::string& target, const std::string& source,
                            const ros::Time& stamp, Eigen::Isometry3d* out) {
   // Lockstep: the simulator publishes the transform of a scan's stamp right after the scan
   // and waits for us, so wait longer rather than drop (a drop would depend on the load).
-  const double tf_timeout_s =
-      params_.lockstep ? std::max(params_.tf_timeout_s, 5.0) : params_.tf_timeout_s;
+  // The wait is on the wall clock: tf2's own timeout sleeps in sim time, which stands still
+  // while the simulator waits for this acknowledgement.
   try {
-    const geometry_msgs::TransformStamped t =
-        tf_buffer_.lookupTransform(target, source, stamp, ros::Duration(tf_timeout_s));
+    if (params_.lockstep) {
+      const ros::WallTime deadline =
+          ros::WallTime::now() + ros::WallDuration(std::max(params_.tf_timeout_s, 5.0));
+      std::string error;
+      while (!tf_buffer_.canTransform(target, source, stamp, &error)) {
+        if (ros::WallTime::now() > deadline || !ros::ok())
+          throw tf2::TransformException(error);
+        ros::WallDuration(0.0005).sleep();
+      }
+    }
+    const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(
+        target, source, stamp, ros::Duration(params_.lockstep ? 0.0 : params_.tf_timeout_s));
     *out = toEigen(t.transform);
     return true;
   } catch (const tf2::TransformException& e) {

@@ -20,6 +20,7 @@
   <arg name="config" default="$(find go2_rescue)/config/mission.yaml"/>
   <arg name="methods" default="$(find go2_rescue)/config/methods.yaml"/>
   <arg name="manager" default="mission_manager"/>
+  <arg name="manager_prefix" default="" doc="e.g. 'gdb -batch -ex run -ex bt --args' to debug"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find go2_sim_bullet)/urdf/go2.urdf"/>
@@ -38,7 +39,7 @@
   <param name="mission_check" command="rosrun go2_rescue check_mission --scenario $(arg scenario) --method $(arg method)"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
-        required="true">
+        required="true" launch-prefix="$(arg manager_prefix)">
     <param name="num_worker_threads" value="4"/>
   </node>
 

@@ -17,7 +17,8 @@ LockstepAckListener::LockstepAckListener(const ros::NodeHandle& nh, LockstepBarr
   sub_ = nh_.subscribe(topic, 100, &LockstepAckListener::onAck, this,
                        ros::TransportHints().tcpNoDelay());
   watermark_pub_ =
-      ros::NodeHandle(nh).advertise<go2_msgs::LockstepWatermark>("sim/lockstep_watermark", 100);
+      ros::NodeHandle(nh).advertise<go2_msgs::LockstepWatermark>("sim/lockstep_watermark", 100,
+                                                                 true);  // latched: late consumers
   spinner_ = std::make_unique<ros::AsyncSpinner>(1, &queue_);
   spinner_->start();
 }
