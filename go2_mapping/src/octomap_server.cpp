@@ -94,13 +94,17 @@ OctomapServer::OctomapServer(ros::NodeHandle nh, ros::NodeHandle pnh)
   stats_pub_ = pnh_.advertise<diagnostic_msgs::DiagnosticStatus>("stats", 1, true);
   reset_srv_ = pnh_.advertiseService("reset", &OctomapServer::onReset, this);
   save_srv_ = pnh_.advertiseService("save_map", &OctomapServer::onSaveMap, this);
-  points_sub_ = nh_.subscribe("points", 2, &OctomapServer::onPoints, this);
-  depth_sub_ = nh_.subscribe("camera/depth/image_raw", 2, &OctomapServer::onDepth, this);
-  info_sub_ = nh_.subscribe("camera/color/camera_info", 1, &OctomapServer::onCameraInfo, this);
-  if (params_.lockstep) {
+  if (params_.lockstep) {  // before the subscriptions: their callbacks acknowledge
     lockstep_ =
         std::make_unique<go2_lockstep::LockstepClient>(nh_, params_.lockstep_points_consumer);
   }
+  // Lockstep: the simulator waits for each scan and frame, so nothing queues up; the depth
+  // frames' camera_info may, and none may be dropped.
+  const uint32_t queue = params_.lockstep ? 100 : 2;
+  points_sub_ = nh_.subscribe("points", queue, &OctomapServer::onPoints, this);
+  depth_sub_ = nh_.subscribe("camera/depth/image_raw", queue, &OctomapServer::onDepth, this);
+  info_sub_ = nh_.subscribe("camera/color/camera_info", params_.lockstep ? 100 : 1,
+                            &OctomapServer::onCameraInfo, this);
   publishStats();
   ROS_INFO("octomap_server: resolution %.3f m, frame '%s', max range %.1f m",
            params_.mapper.occupancy.resolution_m, params_.frame_id.c_str(),
