@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib tf2 tf2_ros tf2_geometry_msgs nav_msgs geometry_msgs
-  visualization_msgs go2_msgs go2_params rosgraph_msgs std_msgs)
+  visualization_msgs go2_msgs go2_params rosgraph_msgs std_msgs diagnostic_msgs)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(

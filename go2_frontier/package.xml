@@ -20,6 +20,7 @@
   <depend>go2_params</depend>
   <depend>rosgraph_msgs</depend>
   <depend>std_msgs</depend>
+  <depend>diagnostic_msgs</depend>
   <depend>eigen</depend>
   <!-- record_s2_map_sequence (developer tool for test/data) only -->
   <test_depend>go2_mapping</test_depend>

@@ -49,6 +49,7 @@ FrontierPlannerRos::FrontierPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   frontiers_pub_ = nh_.advertise<go2_msgs::FrontierArray>("frontiers", 2, true);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 2, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("frontier_markers", 2, true);
+  stats_pub_ = pnh_.advertise<diagnostic_msgs::DiagnosticStatus>("stats", 1, true);
   map_sub_ = nh_.subscribe("projected_map", 2, &FrontierPlannerRos::onMap, this);
   coverage_sub_ = nh_.subscribe("coverage_map", 2, &FrontierPlannerRos::onCoverage, this);
   terrain_sub_ = nh_.subscribe("terrain_map", 2, &FrontierPlannerRos::onTerrain, this);
@@ -279,6 +280,7 @@ void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, boo
   bool ran = false;
   Eigen::Vector2d robot_m;
   if (!have_map_) {
+    ++cycles_without_map_;
     ROS_WARN_THROTTLE_NAMED(10.0, "frontier_planner",
                             "frontier_planner: waiting for projected_map");
   } else if (lookupRobot(now, lockstep, robot_m)) {
@@ -294,6 +296,11 @@ void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, boo
     step = mission_->step(in);
     ran = true;
     const CycleResult& result = step.cycle;
+    non_finite_features_ += static_cast<uint64_t>(std::max(0, result.non_finite_features));
+    plans_ += step.new_plan ? 1 : 0;
+    if (step.switch_reason != GoalSwitchReason::kNone) {
+      ++switches_[toString(step.switch_reason)];
+    }
     ROS_DEBUG_NAMED("frontier_planner", "frontier_planner: cycle (%s): %zu candidates, %d dropped",
                     reason, result.candidates.size(), result.unreachable_dropped);
     if (result.goal_timed_out) {
@@ -313,6 +320,7 @@ void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, boo
               : "none");
     }
     if (step.state == MissionState::kRobotBlocked) {
+      ++robot_blocked_cycles_;
       ROS_WARN_THROTTLE_NAMED(5.0, "frontier_planner",
                               "frontier_planner: robot at (%.2f, %.2f) is not on a traversable "
                               "cell (within start_search_radius_m); not planning",
@@ -328,6 +336,7 @@ void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, boo
                      result.open_unreachable);
     }
     if (step.astar_failed) {
+      ++astar_failures_;
       ROS_WARN_NAMED("frontier_planner", "frontier_planner: A* found no path to the goal");
     }
     if (step.new_plan && !lockstep) {
@@ -342,6 +351,7 @@ void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, boo
     if (ran && config_.visualize) {
       publishMarkers(step.cycle);
     }
+    publishStats();
     std_msgs::Header ack;
     ack.stamp = now;
     ack.frame_id = "planner";
@@ -354,6 +364,36 @@ void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, boo
       publishMarkers(step.cycle);
     }
   }
+  publishStats();
+}
+
+void FrontierPlannerRos::publishStats() {
+  diagnostic_msgs::DiagnosticStatus s;
+  s.name = pnh_.getNamespace();
+  s.hardware_id = config_.scorer;
+  s.message = toString(mission_->state());
+  const bool bad =
+      tf_failures_ + bad_maps_ + bad_cues_ + astar_failures_ + non_finite_features_ > 0;
+  s.level = bad ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
+  auto add = [&s](const std::string& key, uint64_t v) {
+    diagnostic_msgs::KeyValue kv;
+    kv.key = key;
+    kv.value = std::to_string(v);
+    s.values.push_back(kv);
+  };
+  add("cycles", cycles_);
+  add("cycles_without_map", cycles_without_map_);
+  add("tf_failures", tf_failures_);
+  add("bad_maps", bad_maps_);
+  add("bad_cues", bad_cues_);
+  add("astar_failures", astar_failures_);
+  add("robot_blocked_cycles", robot_blocked_cycles_);
+  add("non_finite_features", non_finite_features_);
+  add("plans", plans_);
+  for (const auto& kv : switches_) {
+    add("switches_" + kv.first, kv.second);
+  }
+  stats_pub_.publish(s);
 }
 
 void FrontierPlannerRos::publishPlan(const Plan& plan) {

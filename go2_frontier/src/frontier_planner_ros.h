@@ -6,6 +6,7 @@
 // parameter on bad configuration.
 #pragma once
 
+#include <diagnostic_msgs/DiagnosticStatus.h>
 #include <go2_frontier/frontier_mission.h>
 #include <go2_frontier/frontier_planner_config.h>
 #include <go2_frontier/frontier_scorer.h>
@@ -20,6 +21,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <map>
 #include <memory>
 #include <mutex>
 #include <pluginlib/class_loader.hpp>
@@ -50,6 +52,7 @@ class FrontierPlannerRos {
   void publishPlan(const Plan& plan);
   void publishFrontiers(const ros::Time& now, const MissionStep* step);
   void publishMarkers(const CycleResult& result);
+  void publishStats();
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
@@ -64,7 +67,7 @@ class FrontierPlannerRos {
 
   std::mutex mutex_;  // nodelet callbacks may run on several threads
   ros::Subscriber map_sub_, coverage_sub_, terrain_sub_, cues_sub_, status_sub_, clock_sub_;
-  ros::Publisher frontiers_pub_, plan_pub_, markers_pub_, ack_pub_;
+  ros::Publisher frontiers_pub_, plan_pub_, markers_pub_, ack_pub_, stats_pub_;
   ros::Timer timer_;
   ros::WallTimer ack_wait_timer_;
 
@@ -75,11 +78,17 @@ class FrontierPlannerRos {
   int64_t period_ns_ = 1000000000;  // planning period in sim time
   int64_t last_cycle_index_ = -1;   // lockstep: last multiple of the period handled
 
-  // counters for bad input (logged throttled)
+  // counters (~stats; bad input is also logged, throttled)
   uint64_t tf_failures_ = 0;
   uint64_t bad_maps_ = 0;
   uint64_t bad_cues_ = 0;
   uint64_t cycles_ = 0;
+  uint64_t cycles_without_map_ = 0;
+  uint64_t astar_failures_ = 0;
+  uint64_t robot_blocked_cycles_ = 0;
+  uint64_t non_finite_features_ = 0;
+  uint64_t plans_ = 0;                        // new plans made
+  std::map<std::string, uint64_t> switches_;  // goal switches by reason
 };
 
 }  // namespace go2_frontier

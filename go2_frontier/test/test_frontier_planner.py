@@ -16,6 +16,7 @@ import rospy
 import rostest
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
+from diagnostic_msgs.msg import DiagnosticStatus
 from go2_msgs.msg import ControllerStatus, FrontierArray, VictimCue, VictimCueArray
 from nav_msgs.msg import OccupancyGrid, Path
 from visualization_msgs.msg import Marker, MarkerArray
@@ -109,6 +110,7 @@ class FrontierPlannerTest(unittest.TestCase):
         cls.frontiers = Latest("frontiers", FrontierArray)
         cls.plan = Latest("plan", Path)
         cls.markers = Latest("frontier_markers", MarkerArray)
+        cls.stats = Latest("frontier_planner/stats", DiagnosticStatus)
         cls.map_pub = rospy.Publisher("projected_map", OccupancyGrid, queue_size=1, latch=True)
         cls.cue_pub = rospy.Publisher("victims/cues", VictimCueArray, queue_size=1, latch=True)
         cls.status_pub = rospy.Publisher("controller/status", ControllerStatus, queue_size=5,
@@ -222,6 +224,21 @@ class FrontierPlannerTest(unittest.TestCase):
                                   abs(p.poses[-1].pose.position.x - 7.5) < 0.1 and
                                   abs(p.poses[-1].pose.position.y - 4.0) < 0.1, 10.0)
             self.assertIsNotNone(home, "return_to_start: no plan back to the start")
+
+    def test_5_bad_map_is_counted_and_skipped(self):
+        def count(m, key):
+            return int({kv.key: kv.value for kv in m.values}.get(key, "-1"))
+        before = self.stats.wait(lambda m: count(m, "cycles") > 0, 10.0)
+        self.assertIsNotNone(before, "no ~stats")
+        self.assertEqual(count(before, "bad_maps"), 0)
+        bad = corridor(closed=True)
+        bad.data = bad.data[:-1]  # data size != width * height
+        self.map_pub.publish(bad)
+        after = self.stats.wait(lambda m: count(m, "bad_maps") >= 1, 10.0)
+        self.assertIsNotNone(after, "malformed map not counted on ~stats")
+        # still planning on the last good map
+        later = self.stats.wait(lambda m: count(m, "cycles") > count(after, "cycles"), 10.0)
+        self.assertIsNotNone(later, "the planner stopped cycling after a bad map")
 
     def test_4_unknown_scorer_fails_with_the_list(self):
         env = dict(os.environ)
