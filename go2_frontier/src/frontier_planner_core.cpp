@@ -67,6 +67,39 @@ const OccupancyGrid& FrontierPlannerCore::withFootprintCleared(const OccupancyGr
   return copied ? footprint_map_ : map;
 }
 
+void FrontierPlannerCore::markFreeComponent(const OccupancyGrid& map, int start_cell) {
+  // 4-connected flood fill over known-free cells (no clearance test; 4- not
+  // 8-connected so that a diagonal gap between two wall cells does not leak).
+  if (component_.size() != static_cast<size_t>(map.size())) {
+    component_.assign(map.size(), 0);
+    component_stamp_ = 0;
+  }
+  ++component_stamp_;
+  const int threshold = params_.planner.occupied_threshold;
+  auto free = [&map, threshold](int c) { return map[c] >= 0 && map[c] < threshold; };
+  if (start_cell < 0 || !free(start_cell)) {
+    return;
+  }
+  const int w = map.width();
+  const int h = map.height();
+  std::vector<int> stack{start_cell};
+  component_[start_cell] = component_stamp_;
+  while (!stack.empty()) {
+    const int c = stack.back();
+    stack.pop_back();
+    const int x = c % w;
+    const int y = c / w;
+    const int next[4] = {x > 0 ? c - 1 : -1, x + 1 < w ? c + 1 : -1, y > 0 ? c - w : -1,
+                         y + 1 < h ? c + w : -1};
+    for (int n : next) {
+      if (n >= 0 && component_[n] != component_stamp_ && free(n)) {
+        component_[n] = component_stamp_;
+        stack.push_back(n);
+      }
+    }
+  }
+}
+
 CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
   CycleResult result;
   if (!in.map || in.map->empty()) {
@@ -86,12 +119,21 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
   const double near_blacklist_m =
       params_.extractor.goal_search_radius_m + params_.selector.blacklist_radius_m;
   std::vector<Eigen::Vector2d> lost_m;  // frontiers that exist but are unreachable
+  if (!unreachable.empty()) {
+    markFreeComponent(map, planner_.startCell());
+  }
   for (const FrontierCluster& u : unreachable) {
     lost_m.push_back(u.centroid_m);
     const auto& bl = selector_.blacklist();
-    if (std::none_of(bl.begin(), bl.end(), [&](const Eigen::Vector2d& b) {
-          return (b - u.centroid_m).norm() <= near_blacklist_m;
-        })) {
+    const bool at_blacklisted = std::any_of(bl.begin(), bl.end(), [&](const Eigen::Vector2d& b) {
+      return (b - u.centroid_m).norm() <= near_blacklist_m;
+    });
+    // Open: joined to the robot by known-free cells, i.e. only too narrow for the
+    // planner's footprint. A pocket closed in by obstacles (e.g. inside a crate
+    // mapped before its faces) or seen beyond a wall is not.
+    const bool joined = std::any_of(u.cells.begin(), u.cells.end(),
+                                    [this](int c) { return component_[c] == component_stamp_; });
+    if (!at_blacklisted && joined) {
       ++result.open_unreachable;
     }
   }

@@ -116,7 +116,7 @@ TEST(FrontierMission, FinishedOnlyWhenTheMapIsClosed) {
   EXPECT_FALSE(s.exploration_finished);
 }
 
-TEST(FrontierMission, FrontiersBehindAnImpassableWallAreNotFinished) {
+TEST(FrontierMission, FrontiersBehindATooNarrowPassageAreNotFinished) {
   MissionParams mp;
   mp.finished_after_cycles = 1;
   FrontierPlannerParams p;
@@ -124,14 +124,32 @@ TEST(FrontierMission, FrontiersBehindAnImpassableWallAreNotFinished) {
   FrontierMission m(p, mp, nf());
   OccupancyGrid map = closedCorridor();
   map.fillBox({9.0, 3.0}, {11.0, 5.0}, OccupancyGrid::kUnknown);  // east part unknown again
-  map.fillBox({8.0, 3.0}, {8.2, 5.0}, 100);                       // and walled off
-  map.fillBox({8.2, 3.0}, {9.0, 5.0}, 0);                         // free strip beyond the wall
+  map.fillBox({8.0, 3.0}, {8.2, 5.0}, 100);                       // a wall across ...
+  map.fillBox({8.0, 3.9}, {8.2, 4.1}, 0);                         // ... with a 0.2 m slot
+  map.fillBox({8.2, 3.0}, {9.0, 5.0}, 0);                         // free strip beyond it
   const MissionStep s = m.step(at(map, 1.0));
   EXPECT_EQ(s.state, MissionState::kNoReachableFrontier);
   EXPECT_FALSE(s.exploration_finished);
   EXPECT_GT(s.cycle.open_unreachable, 0);
   ASSERT_TRUE(s.new_plan);
   EXPECT_TRUE(s.plan.poses_m.empty());  // stop: nothing reachable to go to
+}
+
+TEST(FrontierMission, AnEnclosedPocketDoesNotHoldOffFinished) {
+  MissionParams mp;
+  mp.finished_after_cycles = 1;
+  FrontierMission m(FrontierPlannerParams{}, mp, nf());
+  OccupancyGrid map = closedCorridor();
+  // e.g. the inside of a crate mapped before its faces: free cells around an
+  // unknown core, closed in by occupied cells -- a frontier nobody can reach.
+  map.fillBox({9.0, 3.4}, {10.2, 4.6}, 100);
+  map.fillBox({9.1, 3.5}, {10.1, 4.5}, 0);
+  map.fillBox({9.3, 3.7}, {9.9, 4.3}, OccupancyGrid::kUnknown);
+  const MissionStep s = m.step(at(map, 1.0));
+  EXPECT_GT(s.cycle.unreachable_dropped, 0);
+  EXPECT_EQ(s.cycle.open_unreachable, 0);
+  EXPECT_TRUE(s.exploration_finished);
+  EXPECT_EQ(s.state, MissionState::kFinished);
 }
 
 TEST(FrontierMission, ReturnsToTheStartWhenFinished) {

@@ -16,7 +16,8 @@
 // plan in force, when the kept goal drifted by more than goal_replan_shift_m, or
 // when there was no plan; a goal held although unreachable keeps its plan.
 // Finished: no reachable, non-blacklisted frontier for finished_after_cycles
-// cycles *and* no frontier that exists but is unreachable (open_unreachable);
+// cycles *and* no frontier joined to the robot by known-free cells but too
+// narrow for the footprint (CycleResult::open_unreachable);
 // with frontiers left but none reachable the state is kNoReachableFrontier
 // (not finished). Either way the plan becomes the empty plan (or, when
 // finished with return_to_start, one plan back to the first robot position).

@@ -73,8 +73,10 @@ struct CycleResult {
   double plan_cost_m = 0.0;
   int clusters_found = 0;
   int unreachable_dropped = 0;
-  // Frontier clusters that exist but have no reachable goal (not counting those
-  // at a blacklisted goal): > 0 means the map is not closed.
+  // Frontier clusters without a reachable goal that are joined to the robot by
+  // known-free cells (a passage too narrow for the footprint), not counting
+  // those at a blacklisted goal: > 0 means the map is not closed. Pockets
+  // closed in by obstacles, or seen beyond a wall, do not count.
   int open_unreachable = 0;
   int held = 0;  // candidates held although unreachable
   int non_finite_features = 0;
@@ -106,6 +108,8 @@ class FrontierPlannerCore {
   };
   const OccupancyGrid& withFootprintCleared(const OccupancyGrid& map,
                                             const Eigen::Vector2d& robot_m);
+  // component_[c] == component_stamp_ for the known-free cells 4-connected to start_cell.
+  void markFreeComponent(const OccupancyGrid& map, int start_cell);
 
   FrontierPlannerParams params_;
   std::shared_ptr<const FrontierScorer> scorer_;
@@ -117,6 +121,8 @@ class FrontierPlannerCore {
   OccupancyGrid footprint_map_;                 // the map with the footprint cleared, when needed
   std::unordered_map<int, double> gain_cache_;  // I per goal cell of the last cycle
   std::vector<Remembered> remembered_;          // last cycle's candidates (holds)
+  std::vector<int> component_;                  // markFreeComponent's stamps
+  int component_stamp_ = 0;
 };
 
 }  // namespace go2_frontier
