@@ -4,6 +4,7 @@
 // the Go2 footprint, reachability and D do not flicker from map to map, and the
 // goal choice does not flip-flop. The landed planner's parameters are run on the
 // same maps to show what the tests would catch.
+#include <go2_frontier/frontier_mission.h>
 #include <go2_frontier/situation_aware_scorer.h>
 #include <gtest/gtest.h>
 
@@ -109,4 +110,31 @@ TEST(S2Sequence, DeterministicOverTheSequence) {
   const GoalStability b = goalsOverSequence(sequence(), FrontierPlannerParams(), sa());
   EXPECT_EQ(a.switches, b.switches);
   EXPECT_EQ(a.reasons, b.reasons);
+}
+
+TEST(S2Sequence, MissionOverTheSequence) {
+  // The mission logic on real maps: never "finished" while S2 is being
+  // explored, plan ids strictly increasing, every plan starts at the robot.
+  FrontierMission mission(FrontierPlannerParams(), MissionParams(), sa());
+  int64_t last_id = 0;
+  int plans = 0;
+  for (size_t k = 0; k < sequence().size(); ++k) {
+    CycleInput in;
+    in.map = &sequence()[k].map;
+    in.robot_m = sequence()[k].robot_m;
+    in.now_s = 0.5 * static_cast<double>(k);
+    const MissionStep s = mission.step(in);
+    EXPECT_FALSE(s.exploration_finished) << "map " << k;
+    EXPECT_EQ(s.state, MissionState::kExploring) << "map " << k;
+    if (s.new_plan) {
+      ++plans;
+      EXPECT_GT(s.plan.stamp_ns, last_id);
+      last_id = s.plan.stamp_ns;
+      ASSERT_FALSE(s.plan.poses_m.empty());
+      EXPECT_LT((s.plan.poses_m.front() - in.robot_m).norm(), 0.15);
+    } else {
+      EXPECT_EQ(s.plan.stamp_ns, last_id);
+    }
+  }
+  EXPECT_GT(plans, 1);
 }
