@@ -265,7 +265,10 @@ bool FrontierPlannerRos::lookupRobot(const ros::Time& stamp, bool wait_for_stamp
                                      ros::Duration(config_.tf_timeout_s));
     }
     robot_m = Eigen::Vector2d(t.transform.translation.x, t.transform.translation.y);
-    return robot_m.allFinite();
+    if (!robot_m.allFinite()) {
+      throw tf2::TransformException("the transform is not finite");
+    }
+    return true;
   } catch (const tf2::TransformException& e) {
     ++tf_failures_;
     ROS_WARN_THROTTLE_NAMED(
@@ -352,9 +355,9 @@ void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, boo
       publishMarkers(step.cycle);
     }
     publishStats();
-    std_msgs::Header ack;
-    ack.stamp = now;
-    ack.frame_id = "planner";
+    auto ack = boost::make_shared<std_msgs::Header>();
+    ack->stamp = now;
+    ack->frame_id = "planner";
     ack_pub_.publish(ack);
     return;
   }
@@ -368,7 +371,8 @@ void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, boo
 }
 
 void FrontierPlannerRos::publishStats() {
-  diagnostic_msgs::DiagnosticStatus s;
+  auto stats = boost::make_shared<diagnostic_msgs::DiagnosticStatus>();
+  diagnostic_msgs::DiagnosticStatus& s = *stats;
   s.name = pnh_.getNamespace();
   s.hardware_id = config_.scorer;
   s.message = toString(mission_->state());
@@ -393,7 +397,7 @@ void FrontierPlannerRos::publishStats() {
   for (const auto& kv : switches_) {
     add("switches_" + kv.first, kv.second);
   }
-  stats_pub_.publish(s);
+  stats_pub_.publish(stats);
 }
 
 void FrontierPlannerRos::publishPlan(const Plan& plan) {
