@@ -138,3 +138,68 @@ TEST(S2Sequence, MissionOverTheSequence) {
   }
   EXPECT_GT(plans, 1);
 }
+
+TEST(S2Sequence, SingleCellChangesAtThePinchesChangeNeitherReachabilityNorD) {
+  // On recorded maps: every cell on an obstacle edge within 0.8 m of pillar_w,
+  // drum_ns or pillar_e is flipped (free edge cell -> occupied, occupied edge
+  // cell -> free), one at a time; the target beyond that pinch must stay
+  // reachable with D within 0.3 m. The landed planner fails this.
+  struct Pinch {
+    Eigen::Vector2d centre, beyond;
+  };
+  const Pinch pinches[] = {
+      {{10.0, 10.0}, {11.0, 10.0}}, {{14.0, 6.5}, {14.0, 5.6}}, {{20.5, 10.0}, {21.5, 10.0}}};
+  auto run = [&](const GridPlannerParams& params, int* checked) {
+    int failures = 0;
+    for (size_t k = 21; k < sequence().size(); k += 24) {
+      const OccupancyGrid& base = sequence()[k].map;
+      GridPlanner planner(params);
+      planner.setMap(base);
+      if (!planner.computeDistancesFrom(kStart)) {
+        continue;
+      }
+      for (const Pinch& p : pinches) {
+        const double d0 = distanceTo(planner, p.beyond);
+        if (!std::isfinite(d0)) {
+          continue;  // not mapped (or not passable) here yet
+        }
+        int cx = 0;
+        int cy = 0;
+        base.worldToCell(p.centre, cx, cy);
+        for (int y = cy - 8; y <= cy + 8; ++y) {
+          for (int x = cx - 8; x <= cx + 8; ++x) {
+            if (!base.inBounds(x - 1, y - 1) || !base.inBounds(x + 1, y + 1)) {
+              continue;
+            }
+            const bool occ = base.at(x, y) >= 50;
+            const bool free = base.at(x, y) >= 0 && !occ;
+            bool edge = false;
+            for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+              const int8_t n = base.at(x + dx, y + dy);
+              edge = edge || (occ && n >= 0 && n < 50) || (free && n >= 50);
+            }
+            if (!edge) {
+              continue;
+            }
+            OccupancyGrid changed = base;
+            changed.at(x, y) = occ ? 0 : 100;
+            GridPlanner q(params);
+            q.setMap(changed);
+            ++*checked;
+            const double d = q.computeDistancesFrom(kStart) ? distanceTo(q, p.beyond) : INFINITY;
+            failures += std::isfinite(d) && std::abs(d - d0) <= 0.3 ? 0 : 1;
+          }
+        }
+      }
+    }
+    return failures;
+  };
+  int checked = 0;
+  EXPECT_EQ(run(GridPlannerParams(), &checked), 0);
+  EXPECT_GT(checked, 200);
+  int legacy_checked = 0;
+  const int legacy_failures = run(legacyParams().planner, &legacy_checked);
+  std::printf("single-cell flips: %d checked; landed planner: %d of %d failed\n", checked,
+              legacy_failures, legacy_checked);
+  EXPECT_GT(legacy_failures, 0);
+}
