@@ -86,6 +86,7 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
           std::lock_guard<std::mutex> lock(gate_mutex_);
           ls_queue_->push(w);
         });
+    ls_client_->start();
     auto inbox = [this, hints](auto& box, const std::string& topic, auto* tag) {
       using Msg = std::remove_pointer_t<decltype(tag)>;
       const boost::function<void(const typename Msg::ConstPtr&)> cb =

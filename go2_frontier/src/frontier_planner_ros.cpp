@@ -80,6 +80,7 @@ FrontierPlannerRos::FrontierPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
           std::lock_guard<std::mutex> lock(gate_mutex_);
           ls_queue_->push(w);
         });
+    ls_client_->start();
   } else {
     map_sub_ = nh_.subscribe("projected_map", 2, &FrontierPlannerRos::onMap, this);
     coverage_sub_ = nh_.subscribe("coverage_map", 2, &FrontierPlannerRos::onCoverage, this);

@@ -16,11 +16,14 @@ Watermark fromMsg(const go2_msgs::LockstepWatermark& msg) {
 }
 
 LockstepClient::LockstepClient(ros::NodeHandle& nh, std::string name, WatermarkCallback cb)
-    : name_(std::move(name)), on_watermark_(std::move(cb)) {
+    : name_(std::move(name)), on_watermark_(std::move(cb)), nh_(nh) {
   ack_pub_ = nh.advertise<go2_msgs::LockstepAck>("sim/lockstep_ack", 100);
-  if (on_watermark_) {
-    watermark_sub_ = nh.subscribe("sim/lockstep_watermark", 100, &LockstepClient::onWatermark, this,
-                                  ros::TransportHints().tcpNoDelay());
+}
+
+void LockstepClient::start() {
+  if (on_watermark_ && !watermark_sub_) {
+    watermark_sub_ = nh_.subscribe("sim/lockstep_watermark", 100, &LockstepClient::onWatermark,
+                                   this, ros::TransportHints().tcpNoDelay());
   }
 }
 

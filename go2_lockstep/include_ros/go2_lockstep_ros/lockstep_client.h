@@ -23,7 +23,10 @@ class LockstepClient {
   using WatermarkCallback = std::function<void(const Watermark&)>;
   // `name`: the consumer name registered with the simulator (~lockstep/required_consumers).
   // `on_watermark` may be empty (triggered consumers that read only the simulator's data).
+  // The watermark subscription starts with start(), once the owner can take callbacks (the
+  // watermark is latched, so the first one may arrive at once, on another thread).
   LockstepClient(ros::NodeHandle& nh, std::string name, WatermarkCallback on_watermark = {});
+  void start();
 
   const std::string& name() const { return name_; }
   // Call right after publishing a message on an output topic that other consumers read;
@@ -49,6 +52,7 @@ class LockstepClient {
   OutputLedger ledger_;
   WatermarkCallback on_watermark_;
   ros::Publisher ack_pub_;
+  ros::NodeHandle nh_;
   ros::Subscriber watermark_sub_;
   std::uint32_t acks_ = 0;
 };

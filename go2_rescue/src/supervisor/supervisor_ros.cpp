@@ -158,6 +158,7 @@ SupervisorRos::SupervisorRos(ros::NodeHandle nh, ros::NodeHandle pnh)
           pending_.push_back(w);
           tryProcess();
         });
+    lockstep_client_->start();
   }
   ROS_INFO("supervisor: %s with %s (%s), seed %d, spawn seed %lld, budget %.0f s -> %s/result.json",
            info_.scenario.c_str(), info_.method.c_str(), lockstep_ ? "lockstep" : "free-running",
