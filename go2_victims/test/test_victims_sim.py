@@ -87,13 +87,35 @@ class VictimsSimTest(unittest.TestCase):
         err = math.hypot(conf[0].position.x - gt.x, conf[0].position.y - gt.y)
         self.assertLess(err, 0.4, "confirmed at (%.2f, %.2f), truth (%.2f, %.2f)" % (
             conf[0].position.x, conf[0].position.y, gt.x, gt.y))
-        # Before the confirmation the track was a tentative cue for R(f).
+        # Ten more frames: still one confirmation, the same one (never twice).
         with self.lock:
-            tentative = [c for m in self.cues for c in m.cues if c.id == conf[0].id]
-        self.assertTrue(tentative, "the track never appeared on victims/cues")
-        self.assertTrue(all(0.0 <= c.confidence <= 1.0 for c in tentative))
+            n0 = len(self.tracks)
+        self.event.clear()
+        self.assertTrue(self.wait(lambda: len(self.tracks) >= n0 + 10))
+        with self.lock:
+            later = self.confirmed(self.tracks[-1])
+        self.assertEqual([(v.id, v.confirmed_stamp) for v in later],
+                         [(conf[0].id, conf[0].confirmed_stamp)])
+        self.check_cues_match_tracks(5)
         self.assertIsNotNone(self.stats)
         self.assertGreater(self.stats["frames_processed"], 5)
+
+    def check_cues_match_tracks(self, min_frames):
+        """victims/cues of a frame = its TENTATIVE tracks (same stamp), confidence in [0, 1]
+        (the first frames may have gone by before this test subscribed)."""
+        with self.lock:
+            cues = {m.header.stamp: m for m in self.cues}
+            tracks = list(self.tracks)
+        matched = 0
+        for t in tracks:
+            if t.header.stamp not in cues:
+                continue
+            matched += 1
+            tentative = sorted((v.id, v.confidence) for v in t.victims if v.state == Victim.TENTATIVE)
+            got = sorted((c.id, c.confidence) for c in cues[t.header.stamp].cues)
+            self.assertEqual(got, tentative, "cues at %.2f s" % t.header.stamp.to_sec())
+            self.assertTrue(all(0.0 <= c[1] <= 1.0 for c in got))
+        self.assertGreaterEqual(matched, min_frames, "%d cue and %d track messages" % (len(cues), len(tracks)))
 
     def check_distractor(self, observe_s, target):
         ok = self.wait(lambda: self.tracks and self.tracks[-1].header.stamp.to_sec() >= observe_s)
@@ -108,9 +130,7 @@ class VictimsSimTest(unittest.TestCase):
                 if math.hypot(v.position.x - target[0], v.position.y - target[1]) < 1.0]
         self.assertEqual(len(near), 1, str(msgs[-1]))
         self.assertEqual(near[0].state, Victim.REJECTED, str(near[0]))
-        # Seen as a (weak) cue first, not any more once rejected.
-        ids = [c.id for m in cues for c in m.cues]
-        self.assertIn(near[0].id, ids)
+        self.check_cues_match_tracks(10)
         self.assertNotIn(near[0].id, [c.id for c in cues[-1].cues])
 
 
