@@ -51,7 +51,7 @@ target_include_directories(bench_victims PRIVATE test)
 target_include_directories(bench_victims SYSTEM PRIVATE ${go2_sim_bullet_INCLUDE_DIRS})
 target_link_libraries(bench_victims go2_victims_core ${go2_sim_bullet_LIBRARIES})
 target_compile_definitions(bench_victims PRIVATE GO2_SCENARIO_DIR="${GO2_SCENARIO_DIR}"
-  GO2_GENERATOR="${GO2_GENERATOR}")
+  GO2_GENERATOR="${GO2_GENERATOR}" GO2_VICTIMS_CONFIG="${PROJECT_SOURCE_DIR}/config/victims.yaml")
 
 install(TARGETS go2_victims_core go2_victims_nodelet victim_node bench_victims
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

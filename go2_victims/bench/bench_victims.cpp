@@ -3,7 +3,10 @@
 // along scripted drives of a standing Go2 base (poses set directly, no physics) past every
 // victim and distractor of S1, S2 and 10 generated worlds (medium and hard, seeds below).
 // Writes $GO2_BENCH_DIR/victims.json (default build/bench).
-//   bench_victims [--verbose]
+//   bench_victims [--verbose] [--config victims.yaml] [--out name] [--first-seed N]
+// --config: the detector/tracker parameters (default: the shipped config/victims.yaml, read
+// with readVictimConfig as the node does); --out: the JSON's name (default victims);
+// --first-seed: the generated worlds use seeds N..N+4 (default 101; others for held-out runs).
 // Drive per object: a straight, collision-free line (0.35 m robot clearance) passing the
 // object at a closest distance cycling through 1, 2, 3, 1.5, 2.5, 4 m, from up to 5 m
 // before the closest point to up to 2 m after it, 0.5 m/s, camera 10 Hz, the base facing
@@ -12,9 +15,11 @@
 // its drives in sequence (sim time continues, 2 s between drives), so an object seen again
 // in another drive must not be counted twice. Ground truth per frame: the camera's
 // per-pixel object index.
+#include <go2_params/yaml_param_source.h>
 #include <go2_sim_bullet/camera_model.h>
 #include <go2_sim_bullet/ray_caster.h>
 #include <go2_sim_bullet/scenario_loader.h>
+#include <go2_victims/victim_config.h>
 #include <go2_victims/victim_detector.h>
 #include <go2_victims/victim_tracker.h>
 #include <sys/stat.h>
@@ -34,6 +39,9 @@
 
 #ifndef GO2_SCENARIO_DIR
 #define GO2_SCENARIO_DIR "go2_rescue/scenarios"
+#endif
+#ifndef GO2_VICTIMS_CONFIG
+#define GO2_VICTIMS_CONFIG "go2_victims/config/victims.yaml"
 #endif
 #ifndef GO2_GENERATOR
 #define GO2_GENERATOR "go2_rescue/scripts/generate_scenario"
@@ -398,17 +406,37 @@ Scenario generated(const std::string& difficulty, int seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool verbose = argc > 1 && std::strcmp(argv[1], "--verbose") == 0;
+  bool verbose = false;
+  std::string config_path = GO2_VICTIMS_CONFIG, out_name = "victims";
+  int first_seed = 101;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--verbose") == 0) {
+      verbose = true;
+    } else if (std::strcmp(argv[i], "--config") == 0 && i + 1 < argc) {
+      config_path = argv[++i];
+    } else if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
+      out_name = argv[++i];
+    } else if (std::strcmp(argv[i], "--first-seed") == 0 && i + 1 < argc) {
+      first_seed = std::atoi(argv[++i]);
+    } else {
+      std::fprintf(
+          stderr,
+          "usage: bench_victims [--verbose] [--config yaml] [--out name] [--first-seed N]\n");
+      return 2;
+    }
+  }
+  const go2_victims::VictimConfig config =
+      go2_victims::readVictimConfig(go2_params::YamlParamSource::fromFile(config_path));
   std::vector<Scenario> worlds;
   worlds.push_back(go2_sim_bullet::ScenarioLoader::loadFile(GO2_SCENARIO_DIR "/s1.yaml"));
   worlds.push_back(go2_sim_bullet::ScenarioLoader::loadFile(GO2_SCENARIO_DIR "/s2.yaml"));
   for (const char* d : {"medium", "hard"}) {
-    for (int seed : {101, 102, 103, 104, 105}) {
+    for (int seed = first_seed; seed < first_seed + 5; ++seed) {
       worlds.push_back(generated(d, seed));
     }
   }
-  const go2_victims::DetectorConfig dcfg;
-  const go2_victims::TrackerConfig tcfg;
+  const go2_victims::DetectorConfig& dcfg = config.detector;
+  const go2_victims::TrackerConfig& tcfg = config.tracker;
   Timing timing;
   WorldResult all;
   std::vector<double> ttc;
@@ -445,6 +473,7 @@ int main(int argc, char** argv) {
   };
   std::map<std::string, double> out;
   out["worlds"] = static_cast<double>(worlds.size());
+  out["first_seed"] = first_seed;
   out["frames"] = static_cast<double>(timing.frames);
   out["drives"] = all.drives;
   out["undrivable_objects"] = all.undrivable;
@@ -484,7 +513,7 @@ int main(int argc, char** argv) {
   const char* env = std::getenv("GO2_BENCH_DIR");
   const std::string dir = env && *env ? env : "build/bench";
   ::mkdir(dir.c_str(), 0755);
-  const std::string path = dir + "/victims.json";
+  const std::string path = dir + "/" + out_name + ".json";
   FILE* f = std::fopen(path.c_str(), "w");
   if (f == nullptr) {
     std::fprintf(stderr, "bench_victims: cannot write %s\n", path.c_str());
