@@ -13,7 +13,7 @@ catkin_package(
   DEPENDS YAMLCPP)
 
 # ROS-free core: ParamSource, YamlParamSource, validation helpers.
-add_library(go2_params src/param_source.cpp src/yaml_param_source.cpp)
+add_library(go2_params src/param_source.cpp src/yaml_param_source.cpp src/package_path.cpp)
 target_include_directories(go2_params PUBLIC include ${YAMLCPP_INCLUDE_DIRS})
 target_link_libraries(go2_params ${YAMLCPP_LIBRARIES})
 set_target_properties(go2_params PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -31,5 +31,5 @@ install(DIRECTORY include_ros/go2_params_ros/ DESTINATION ${CATKIN_GLOBAL_INCLUD
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_go2_params test/test_param_source.cpp)
-  target_link_libraries(test_go2_params go2_params)
+  target_link_libraries(test_go2_params go2_params ${GTEST_MAIN_LIBRARIES})
 endif()

@@ -1,5 +1,7 @@
 #include "octomap_server.h"
 
+#include <go2_params_ros/ros_param_source.h>
+
 #include <boost/make_shared.hpp>
 #include <cmath>
 #include <stdexcept>
@@ -14,20 +16,6 @@ namespace go2_mapping {
 namespace {
 
 constexpr int kGridChunk = 32;  // published grids grow in chunks of cells
-
-template <typename T>
-void readParam(const ros::NodeHandle& nh, const std::string& name, T* value) {
-  if (!nh.hasParam(name))
-    return;  // keep the default
-  if (!nh.getParam(name, *value)) {
-    throw std::runtime_error("parameter '" + nh.resolveName(name) + "' has the wrong type");
-  }
-}
-
-void require(bool ok, const ros::NodeHandle& nh, const std::string& name, const std::string& why) {
-  if (!ok)
-    throw std::runtime_error("parameter '" + nh.resolveName(name) + "': " + why);
-}
 
 Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t) {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
@@ -83,67 +71,19 @@ void addValue(diagnostic_msgs::DiagnosticStatus* s, const std::string& key, doub
   s->values.push_back(kv);
 }
 
-}  // namespace
-
-ServerParams OctomapServer::readParams(const ros::NodeHandle& pnh) {
-  ServerParams p;
-  readParam(pnh, "frame_id", &p.frame_id);
-  readParam(pnh, "base_frame_id", &p.base_frame_id);
-  readParam(pnh, "filter_ground", &p.filter_ground);
-  readParam(pnh, "ground_filter/distance", &p.ground_filter_distance_m);
-  readParam(pnh, "ground_filter/plane_z", &p.ground_filter_plane_z_m);
-  readParam(pnh, "tf_timeout_s", &p.tf_timeout_s);
-  readParam(pnh, "publish_markers_period_s", &p.marker_period_s);
-  readParam(pnh, "coverage/publish_period_s", &p.coverage_publish_period_s);
-  OccupancyConfig& o = p.mapper.occupancy;
-  readParam(pnh, "resolution", &o.resolution_m);
-  readParam(pnh, "sensor_model/hit", &o.prob_hit);
-  readParam(pnh, "sensor_model/miss", &o.prob_miss);
-  readParam(pnh, "sensor_model/min", &o.clamp_min);
-  readParam(pnh, "sensor_model/max", &o.clamp_max);
-  readParam(pnh, "sensor_model/max_range", &o.max_range_m);
-  readParam(pnh, "pointcloud_min_z", &o.pointcloud_min_z_m);
-  readParam(pnh, "pointcloud_max_z", &o.pointcloud_max_z_m);
-  readParam(pnh, "occupancy_min_z", &o.occupancy_min_z_m);
-  readParam(pnh, "occupancy_max_z", &o.occupancy_max_z_m);
-  TerrainConfig& t = p.mapper.terrain;
-  readParam(pnh, "terrain/min_z", &t.min_z_m);
-  readParam(pnh, "terrain/max_z", &t.max_z_m);
-  readParam(pnh, "terrain/step_free_m", &t.step_free_m);
-  readParam(pnh, "terrain/step_max_m", &t.step_max_m);
-  readParam(pnh, "terrain/rough_free_m", &t.rough_free_m);
-  readParam(pnh, "terrain/rough_max_m", &t.rough_max_m);
-  readParam(pnh, "terrain/slope_free_deg", &t.slope_free_deg);
-  readParam(pnh, "terrain/slope_max_deg", &t.slope_max_deg);
-  CoverageConfig& c = p.mapper.coverage;
-  readParam(pnh, "coverage/max_range_m", &c.max_range_m);
-  readParam(pnh, "coverage/min_range_m", &c.min_range_m);
-  readParam(pnh, "coverage/saturation_count", &c.saturation_count);
-  readParam(pnh, "coverage/pixel_stride", &c.pixel_stride);
-  readParam(pnh, "coverage/count_ray_cells", &c.count_ray_cells);
-
-  require(!p.frame_id.empty(), pnh, "frame_id", "must not be empty");
-  require(!p.filter_ground || !p.base_frame_id.empty(), pnh, "base_frame_id",
-          "must not be empty when filter_ground is true");
-  require(std::isfinite(p.ground_filter_distance_m) && p.ground_filter_distance_m > 0, pnh,
-          "ground_filter/distance", "must be > 0");
-  require(std::isfinite(p.ground_filter_plane_z_m), pnh, "ground_filter/plane_z", "must be finite");
-  require(std::isfinite(p.tf_timeout_s) && p.tf_timeout_s >= 0 && p.tf_timeout_s <= 10, pnh,
-          "tf_timeout_s", "must be in [0, 10]");
-  require(std::isfinite(p.marker_period_s) && p.marker_period_s >= 0, pnh,
-          "publish_markers_period_s", "must be >= 0");
-  require(std::isfinite(p.coverage_publish_period_s) && p.coverage_publish_period_s >= 0, pnh,
-          "coverage/publish_period_s", "must be >= 0");
+// Every parameter, read once; errors become the std::runtime_error the node reports.
+MapperNodeConfig readConfig(const ros::NodeHandle& pnh) {
   try {
-    p.mapper.validate();
+    return readMapperNodeConfig(go2_params::RosParamSource(pnh));
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(pnh.getNamespace() + ": " + e.what());
+    throw std::runtime_error(e.what());
   }
-  return p;
 }
 
+}  // namespace
+
 OctomapServer::OctomapServer(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(nh), pnh_(pnh), params_(readParams(pnh)) {
+    : nh_(nh), pnh_(pnh), params_(readConfig(pnh)) {
   mapper_ = std::make_unique<OccupancyMapper>(params_.mapper);
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
   projected_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("projected_map", 1, true);
@@ -157,6 +97,10 @@ OctomapServer::OctomapServer(ros::NodeHandle nh, ros::NodeHandle pnh)
   points_sub_ = nh_.subscribe("points", 2, &OctomapServer::onPoints, this);
   depth_sub_ = nh_.subscribe("camera/depth/image_raw", 2, &OctomapServer::onDepth, this);
   info_sub_ = nh_.subscribe("camera/color/camera_info", 1, &OctomapServer::onCameraInfo, this);
+  if (params_.lockstep) {
+    lockstep_ =
+        std::make_unique<go2_lockstep::LockstepClient>(nh_, params_.lockstep_points_consumer);
+  }
   publishStats();
   ROS_INFO("octomap_server: resolution %.3f m, frame '%s', max range %.1f m",
            params_.mapper.occupancy.resolution_m, params_.frame_id.c_str(),
@@ -165,9 +109,13 @@ OctomapServer::OctomapServer(ros::NodeHandle nh, ros::NodeHandle pnh)
 
 bool OctomapServer::lookup(const std::string& target, const std::string& source,
                            const ros::Time& stamp, Eigen::Isometry3d* out) {
+  // Lockstep: the simulator publishes the transform of a scan's stamp right after the scan
+  // and waits for us, so wait longer rather than drop (a drop would depend on the load).
+  const double tf_timeout_s =
+      params_.lockstep ? std::max(params_.tf_timeout_s, 5.0) : params_.tf_timeout_s;
   try {
     const geometry_msgs::TransformStamped t =
-        tf_buffer_.lookupTransform(target, source, stamp, ros::Duration(params_.tf_timeout_s));
+        tf_buffer_.lookupTransform(target, source, stamp, ros::Duration(tf_timeout_s));
     *out = toEigen(t.transform);
     return true;
   } catch (const tf2::TransformException& e) {
@@ -177,7 +125,18 @@ bool OctomapServer::lookup(const std::string& target, const std::string& source,
   }
 }
 
+void OctomapServer::acknowledge(const std::string& consumer, const ros::Time& stamp) {
+  if (lockstep_)
+    lockstep_->acknowledge(stamp, consumer);
+}
+
 void OctomapServer::onPoints(const sensor_msgs::PointCloud2ConstPtr& msg) {
+  // Lockstep: every scan is acknowledged once handled, inserted or dropped.
+  struct AckOnExit {
+    OctomapServer* self;
+    ros::Time stamp;
+    ~AckOnExit() { self->acknowledge(self->params_.lockstep_points_consumer, stamp); }
+  } ack_on_exit{this, msg->header.stamp};
   Eigen::Isometry3d T_map_sensor, T_base_sensor;
   const bool have_tf =
       lookup(params_.frame_id, msg->header.frame_id, msg->header.stamp, &T_map_sensor) &&
@@ -236,17 +195,46 @@ void OctomapServer::onPoints(const sensor_msgs::PointCloud2ConstPtr& msg) {
   counters_.last_insert_ms = (t1 - t0).toSec() * 1e3;
   counters_.last_layers_ms = (ros::WallTime::now() - t1).toSec() * 1e3;
   ++counters_.clouds_inserted;
-  publishMaps(msg->header.stamp, true, true);
+  // Lockstep: coverage_map goes out with depth frames only, so that every map topic has
+  // strictly increasing stamps (the watermark selects messages by stamp).
+  publishMaps(msg->header.stamp, true, !params_.lockstep);
   publishMarkers(msg->header.stamp);
   publishStats();
 }
 
 void OctomapServer::onCameraInfo(const sensor_msgs::CameraInfoConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  camera_info_ = msg;
+  std::deque<sensor_msgs::ImageConstPtr> ready;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    camera_info_ = msg;
+    while (!pending_depth_.empty() && pending_depth_.front()->header.stamp <= msg->header.stamp) {
+      ready.push_back(pending_depth_.front());
+      pending_depth_.pop_front();
+    }
+  }
+  for (const auto& d : ready)
+    processDepth(d);
 }
 
 void OctomapServer::onDepth(const sensor_msgs::ImageConstPtr& msg) {
+  if (params_.lockstep) {
+    // The frame's camera_info travels on another connection: wait for it, so that whether a
+    // frame is used never depends on the delivery order.
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!camera_info_ || camera_info_->header.stamp < msg->header.stamp) {
+      pending_depth_.push_back(msg);
+      return;
+    }
+  }
+  processDepth(msg);
+}
+
+void OctomapServer::processDepth(const sensor_msgs::ImageConstPtr& msg) {
+  struct AckOnExit {
+    OctomapServer* self;
+    ros::Time stamp;
+    ~AckOnExit() { self->acknowledge(self->params_.lockstep_camera_consumer, stamp); }
+  } ack_on_exit{this, msg->header.stamp};
   Eigen::Isometry3d T_map_camera;
   const bool have_tf =
       lookup(params_.frame_id, msg->header.frame_id, msg->header.stamp, &T_map_camera);
@@ -282,6 +270,10 @@ void OctomapServer::onDepth(const sensor_msgs::ImageConstPtr& msg) {
   mapper_->integrateDepth(reinterpret_cast<const float*>(msg->data.data()), int(msg->step / 4), k,
                           T_map_camera);
   ++counters_.depth_used;
+  if (params_.lockstep) {  // every frame, stamped with it (sim time only)
+    publishMaps(msg->header.stamp, false, true);
+    return;
+  }
   const ros::WallTime now = ros::WallTime::now();
   if ((now - last_coverage_).toSec() >= params_.coverage_publish_period_s) {
     last_coverage_ = now;
@@ -319,6 +311,8 @@ void OctomapServer::publishMaps(const ros::Time& stamp, bool projection_and_terr
     m->header.stamp = stamp;
     m->info.map_load_time = stamp;
     pub.publish(boost::make_shared<nav_msgs::OccupancyGrid>(*m));
+    if (lockstep_)
+      lockstep_->published(pub.getTopic(), stamp);
   };
   if (projection_and_terrain) {
     fillGrid(&projected_msg_, grid, region, [&](int x, int y) { return mapper_->projected(x, y); });

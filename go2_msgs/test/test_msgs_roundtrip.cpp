@@ -157,7 +157,15 @@ TEST(MsgsRoundTrip, FrontierArray) {
   m.selected_id = 7;
   m.exploration_finished = true;
   m.frontiers = {frontier(7), frontier(9)};
+  m.goal_switch_reason = "better_score";
+  m.plan_stamp = ros::Time(12, 345);
+  m.mission_state = "exploring";
+  m.unreachable_frontiers = 2;
   const auto r = roundTrip(m);
+  EXPECT_EQ(r.goal_switch_reason, "better_score");
+  EXPECT_EQ(r.plan_stamp, ros::Time(12, 345));
+  EXPECT_EQ(r.mission_state, "exploring");
+  EXPECT_EQ(r.unreachable_frontiers, 2u);
   EXPECT_EQ(r.method, m.method);
   EXPECT_EQ(r.selected_id, 7);
   EXPECT_TRUE(r.exploration_finished);
@@ -188,11 +196,23 @@ TEST(MsgsRoundTrip, FrontierArray) {
   expectSameBytes(m, r);
 }
 
+TEST(MsgsRoundTrip, ControllerStatusPlanStampIsThePlanId) {
+  go2_msgs::ControllerStatus m;
+  m.state = go2_msgs::ControllerStatus::RECOVERING;
+  m.plan_stamp = ros::Time(301, 1);  // a plan made 1 ns after another at 301 s
+  const auto r = roundTrip(m);
+  EXPECT_EQ(r.state, 5u);
+  EXPECT_EQ(r.plan_stamp.toNSec(), 301000000001ull);
+  expectSameBytes(m, r);
+}
+
 TEST(MsgsRoundTrip, ControllerStatus) {
   go2_msgs::ControllerStatus m;
   m.header = header(6);
   m.state = go2_msgs::ControllerStatus::ABORTED;
+  EXPECT_EQ(go2_msgs::ControllerStatus::RECOVERING, 5);
   m.plan_seq = 42;
+  m.plan_stamp = ros::Time(12, 345678901);
   m.goal = pose(3, 4);
   m.distance_to_goal_m = 2.5;
   m.path_length_m = 17.25;
@@ -200,6 +220,7 @@ TEST(MsgsRoundTrip, ControllerStatus) {
   const auto r = roundTrip(m);
   EXPECT_EQ(r.state, go2_msgs::ControllerStatus::ABORTED);
   EXPECT_EQ(r.plan_seq, 42u);
+  EXPECT_EQ(r.plan_stamp, ros::Time(12, 345678901));
   EXPECT_DOUBLE_EQ(r.goal.position.y, 4.0);
   EXPECT_DOUBLE_EQ(r.distance_to_goal_m, 2.5);
   EXPECT_DOUBLE_EQ(r.path_length_m, 17.25);
@@ -241,12 +262,14 @@ TEST(MsgsRoundTrip, SimStatus) {
   m.header = header(8);
   m.state = go2_msgs::SimStatus::FALLEN;
   m.fall_count = 3;
+  m.collision_count = 7;
   m.sim_time_s = 99.5;
   m.real_time_factor = 51.0;
   m.message = "trunk tilt 52 deg";
   const auto r = roundTrip(m);
   EXPECT_EQ(r.state, go2_msgs::SimStatus::FALLEN);
   EXPECT_EQ(r.fall_count, 3u);
+  EXPECT_EQ(r.collision_count, 7u);
   EXPECT_DOUBLE_EQ(r.sim_time_s, 99.5);
   EXPECT_DOUBLE_EQ(r.real_time_factor, 51.0);
   EXPECT_EQ(r.message, "trunk tilt 52 deg");
