@@ -1,11 +1,9 @@
 #include "victim_node.h"
 
 #include <go2_msgs/LockstepAck.h>
-
 #include <go2_msgs/VictimArray.h>
 #include <go2_msgs/VictimCueArray.h>
 #include <go2_params_ros/ros_param_source.h>
-#include <std_msgs/Header.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <Eigen/Geometry>

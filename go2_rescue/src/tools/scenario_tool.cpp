@@ -28,6 +28,8 @@ const char* kindName(go2_sim_bullet::ObjectKind k) {
       return "victim";
     case ObjectKind::Distractor:
       return "distractor";
+    case ObjectKind::VictimHead:
+      return "victim_head";
   }
   return "unknown";
 }
