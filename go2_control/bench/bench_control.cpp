@@ -10,6 +10,8 @@
 //       5 walled-off goals (a closed room, straight plan through its wall): abort_correct
 //       (ABORTED with a reason within the ladder bound).
 //   bench_control [--s2 path] [--trials N] [--quiet]
+//   bench_control --dead-end test/dead_end.yaml [--trials N]: only the rostest's dead end with
+//       perturbed spawns (prints the outcomes, writes no JSON).
 #include <go2_control/controller.h>
 #include <go2_sim_bullet/scenario_loader.h>
 #include <go2_sim_bullet/sensor_suite.h>
@@ -190,20 +192,41 @@ int main(int argc, char** argv) {
   std::string s2_path = GO2_S2_SCENARIO;
   int trials = 20, walled_trials = 5;
   bool quiet = false;
+  std::string dead_end;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--s2") && i + 1 < argc) {
       s2_path = argv[++i];
     } else if (!std::strcmp(argv[i], "--trials") && i + 1 < argc) {
       trials = std::atoi(argv[++i]);
       walled_trials = std::max(1, trials / 4);
+    } else if (!std::strcmp(argv[i], "--dead-end") && i + 1 < argc) {
+      dead_end = argv[++i];
     } else if (!std::strcmp(argv[i], "--quiet")) {
       quiet = true;
     } else {
-      std::fprintf(stderr, "usage: bench_control [--s2 path] [--trials N] [--quiet]\n");
+      std::fprintf(stderr,
+                   "usage: bench_control [--s2 path] [--trials N] [--quiet] [--dead-end yaml]\n");
       return 2;
     }
   }
   const go2_control::ControllerConfig cfg;  // the shipped defaults (= config/controller.yaml)
+  if (!dead_end.empty()) {  // the rostest's dead end (test/dead_end.yaml), perturbed spawns
+    const sim::Scenario de = sim::ScenarioLoader::loadFile(dead_end);
+    for (int i = 0; i < trials; ++i) {
+      std::mt19937 rng(3000 + i);
+      std::uniform_real_distribution<double> u(-1.0, 1.0);
+      ClosedLoop d(de.world, de.spawn.x_m + 0.03 * u(rng), de.spawn.y_m + 0.05 * u(rng),
+                   0.15 * u(rng), cfg);
+      std::vector<Eigen::Vector2d> pts;
+      for (int k = 0; k <= 45; ++k)
+        pts.emplace_back(7.02 - 0.1 * k, 2.0);
+      d.setPlan(pts);
+      const ControllerState s = d.runPlan(60.0);
+      std::printf("dead end %d: %s, collisions %u, %s\n", i, go2_control::toString(s),
+                  d.sim().collisionCount(), d.last().status.message.c_str());
+    }
+    return 0;
+  }
   const sim::Scenario s2 = sim::ScenarioLoader::loadFile(s2_path);
   const go2_control_bench::GridPlanner s2_planner(s2.world);
   std::vector<double> all_cycles, all_cycles_wall;

@@ -276,12 +276,30 @@ Twist2D Controller::track(const ControllerInput& in, ControllerDiagnostics& diag
   const Eigen::Vector2d l = toLocal(in.pose, la);
   const double angle = std::atan2(l.y(), l.x());
   Twist2D t;
+  if (std::abs(angle) <= config_.rotate_to_heading_angle_rad) {
+    reversing_ = false;
+  }
   if (std::abs(angle) > config_.rotate_to_heading_angle_rad) {
     diag.rotating_to_heading = true;
     t.wz_radps = std::clamp(config_.heading_gain * angle, -config_.rotate_to_heading_wz_radps,
                             config_.rotate_to_heading_wz_radps);
     const Twist2D turn = collisionScaled(t, diag, config_.footprint_padding_m);
-    if (!config_.allow_reversing || diag.collision_factor >= 1.0 || l.x() >= 0.0) {
+    if (!config_.allow_reversing || l.x() >= 0.0) {
+      return turn;
+    }
+    // Can it turn all the way to face the lookahead? (Not only the next second: in a
+    // narrow dead end a turn that starts free can jam half way.)
+    // Once backing up, it keeps backing up until the whole turn is free with an extra
+    // margin (no flip-flopping between the two in a tight spot).
+    const double r_eff = obstacles_.speedMeasure(Twist2D{0.0, 0.0, 1.0});
+    const double margin = config_.footprint_padding_m + (reversing_ ? 0.05 : 0.0);
+    const bool turn_free =
+        diag.collision_factor >= 1.0 &&
+        std::isinf(obstacles_.firstContactDistance(
+            Twist2D{0.0, 0.0, std::copysign(1.0, angle)},
+            r_eff * std::abs(angle) + config_.stop_distance_m, config_.collision_step_m, margin));
+    if (turn_free) {
+      reversing_ = false;
       return turn;
     }
     // Turning is obstructed and the path is behind: back up along it if that is freer.
@@ -293,7 +311,8 @@ Twist2D Controller::track(const ControllerInput& in, ControllerDiagnostics& diag
       r.wz_radps = std::copysign(config_.max_wz_radps, r.wz_radps);
     }
     const Twist2D back = collisionScaled(r, rev_diag, config_.recovery_padding_m);
-    if (rev_diag.collision_factor > diag.collision_factor) {
+    if (rev_diag.collision_factor > 0.0) {
+      reversing_ = true;
       rev_diag.rotating_to_heading = false;
       rev_diag.reversing = true;
       diag = rev_diag;
@@ -562,7 +581,14 @@ ControllerOutput Controller::update(const ControllerInput& in) {
   }
 
   Twist2D desired;
-  if (state_ == ControllerState::Active) {
+  if (state_ == ControllerState::Active && !have_scan_) {
+    // Blind: no obstacle information yet. Hold still (the stuck timer does not run).
+    message_ = "waiting for the first lidar scan";
+    progress_time_s_ = in.time_s;
+  } else if (state_ == ControllerState::Active) {
+    if (message_ == "waiting for the first lidar scan") {
+      message_ = "tracking";
+    }
     desired = track(in, out.diag);
     if (state_ == ControllerState::Active) {
       if (proj_.arc_m > progress_anchor_m_ + config_.progress_distance_m) {
@@ -588,6 +614,12 @@ ControllerOutput Controller::update(const ControllerInput& in) {
   out.diag.recovery_step = stepName();
   out.diag.desired = desired;
   out.cmd = rateLimited(desired, dt);
+  // The acceleration limits blend the previous command into the new one; the blend is
+  // checked too (with the small recovery padding), so no command ever drives into a point.
+  if (state_ == ControllerState::Active || state_ == ControllerState::Recovering) {
+    ControllerDiagnostics d;
+    out.cmd = collisionScaled(out.cmd, d, config_.recovery_padding_m);
+  }
   last_cmd_ = out.cmd;
   out.status = makeStatus();
   return out;

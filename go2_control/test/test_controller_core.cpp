@@ -500,6 +500,22 @@ TEST(ControllerStates, GoalSeenInsideAnObstacleWhileDrivingAborts) {
   EXPECT_NE(h.last.status.message.find("inside an obstacle"), std::string::npos);
 }
 
+TEST(ControllerStates, HoldsStillUntilTheFirstScan) {
+  Controller ctl{ControllerConfig()};
+  ControllerInput in;
+  in.plan = straightPlan(0, 0, 3, 0, 1);
+  for (int i = 0; i < 10; ++i) {
+    in.time_s = i * kDt;
+    const ControllerOutput o = ctl.update(in);
+    EXPECT_EQ(o.status.state, ControllerState::Active);
+    EXPECT_DOUBLE_EQ(o.cmd.vx_mps, 0.0);
+    EXPECT_EQ(o.status.message, "waiting for the first lidar scan");
+  }
+  in.scan = std::make_shared<ObstacleScan>();  // an empty scan: nothing around
+  in.time_s = 10 * kDt;
+  EXPECT_GT(ctl.update(in).cmd.vx_mps, 0.0);
+}
+
 // ---------------------------------------------------------------- bad input, determinism
 TEST(ControllerInputs, NonFinitePoseIsCountedAndStops) {
   Harness h;

@@ -8,6 +8,7 @@ import unittest
 
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticStatus
 from go2_msgs.msg import ControllerStatus, SimStatus
 from nav_msgs.msg import Odometry, Path
 from std_msgs.msg import Header
@@ -22,13 +23,27 @@ class DeadEndTest(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("test_controller_dead_end")
 
+    @staticmethod
+    def transitions(statuses, odoms):
+        """(sim time, state, message, x, y, yaw) at each change of the controller's status."""
+        pose = {o.header.stamp: o.pose.pose for o in odoms}
+        out = []
+        for st in statuses:
+            if not out or out[-1][1:3] != (st.state, st.message):
+                p = pose.get(st.header.stamp)
+                xy = (round(p.position.x, 2), round(p.position.y, 2),
+                      round(2 * math.atan2(p.orientation.z, p.orientation.w), 2)) if p else ()
+                out.append((round(st.header.stamp.to_sec(), 2), st.state, st.message) + xy)
+        return out
+
     def test_escapes(self):
         odom = Latest("odom", Odometry)
         status = Latest("controller/status", ControllerStatus)
         sim = Latest("sim/status", SimStatus)
+        stats = Latest("controller/stats", DiagnosticStatus)
         pub = rospy.Publisher("plan", Path, queue_size=1, latch=True)
         ack = rospy.Publisher("sim/lockstep_ack", Header, queue_size=10, tcp_nodelay=True)
-        path = make_path([(7.02, 2.0), (4.0, 2.0), GOAL], rospy.Time(0, 5))
+        path = make_path([(7.02, 2.0), (4.0, 2.0), GOAL], rospy.Time(1, 0))  # applied at step 50
         pub.publish(path)
         # Hold step 0 until the plan can reach the controller and our ack the sim.
         self.assertTrue(wait_for_connections(pub, 60.0), "the controller did not subscribe to plan")
@@ -43,7 +58,9 @@ class DeadEndTest(unittest.TestCase):
         self.assertTrue(status.wait(final, 150.0), "no REACHED/ABORTED within 150 s wall")
         mine = [s for s in status.msgs if s.plan_stamp == path.header.stamp]
         end = [s for s in mine if s.state in (ControllerStatus.REACHED, ControllerStatus.ABORTED)][0]
-        self.assertEqual(end.state, ControllerStatus.REACHED, end.message)
+        diag = ["%s=%s" % (kv.key, kv.value) for kv in stats.msgs[-1].values] if stats.msgs else []
+        self.assertEqual(end.state, ControllerStatus.REACHED, "%s; stats %s; controller %s" % (
+            end.message, " ".join(diag), self.transitions(status.msgs, odom.msgs)))
         self.assertLess(end.header.stamp.to_sec(), 60.0)  # sim time
         # every odom answered after our ack (we listen to controller/status by then) has
         # its status (same stamp)
@@ -56,7 +73,10 @@ class DeadEndTest(unittest.TestCase):
         # no collision on the way out
         self.assertTrue(sim.wait(lambda m: len(m) > 0 and m[-1].header.stamp >= end.header.stamp,
                                  60.0))
-        self.assertEqual(sim.msgs[-1].collision_count, 0)
+        transitions = self.transitions(status.msgs, odom.msgs)
+        hits = sorted(set((round(m.header.stamp.to_sec(), 1), m.collision_count) for m in sim.msgs))
+        self.assertEqual(sim.msgs[-1].collision_count, 0, "collisions %s; controller %s" %
+                         ([h for h in hits if h[1] > 0][:5], transitions))
         self.assertEqual(sim.msgs[-1].fall_count, 0)
 
 

@@ -13,6 +13,7 @@
 // the current goal continues it (no PREEMPTED, recovery count kept); another goal
 // PREEMPTs the current plan; an empty plan cancels (IDLE); a plan in another frame, with
 // non-finite poses or with its goal inside an obstacle is ABORTED at once with the reason.
+// Until the first lidar scan arrives an ACTIVE plan is held (zero command): no driving blind.
 #pragma once
 
 #include "go2_control/controller_config.h"
@@ -94,6 +95,7 @@ class Controller {
   std::deque<Eigen::Vector2d> trail_;  // past positions, newest last
   std::int64_t last_scan_stamp_ns_ = 0;
   bool have_scan_ = false;
+  bool reversing_ = false;  // backing up along the path (sticky, see track())
   Twist2D last_cmd_;
   double now_s_ = 0.0;
 };

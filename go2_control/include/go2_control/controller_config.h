@@ -34,13 +34,13 @@ struct ControllerConfig {
   // the robot slows down and stops stop_distance_m short of any point.
   double collision_lookahead_s = 1.0, collision_step_m = 0.03, stop_distance_m = 0.10;
   // Reversing along the path (at most backoff_speed_mps) when the path is behind and
-  // turning in place is blocked while backing up is not.
+  // turning in place all the way to face it is blocked while backing up is not.
   bool allow_reversing = true;
   // Footprint of the Go2 (trunk + legs) centred footprint_offset_x_m ahead of base.
   double footprint_length_m = 0.70, footprint_width_m = 0.36, footprint_offset_x_m = 0.0;
   double footprint_padding_m = 0.05;
   // Padding of the slow recovery moves (back-off, turn in place, reversing along the path).
-  double recovery_padding_m = 0.02;
+  double recovery_padding_m = 0.03;
   // Obstacle points: height band above the ground (base is base_height_m above it),
   // range, 2-D cell for de-duplication, scans remembered (fixed in map).
   double base_height_m = 0.322, obstacle_min_height_m = 0.08, obstacle_max_height_m = 1.0;
