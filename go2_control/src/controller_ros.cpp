@@ -63,6 +63,8 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   if (src.has("consumer_name"))
     go2_params::readNonEmpty(src, "consumer_name", consumer_name_);
   go2_params::readPositive(src, "stats_period_s", stats_period_s_);
+  go2_params::readNonNegative(src, "lockstep_scan_period_s", lockstep_scan_period_s_);
+  go2_params::readPositive(src, "lockstep_scan_wait_s", lockstep_scan_wait_s_);
   ctl_ = std::make_unique<Controller>(config_);
 
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
@@ -134,6 +136,41 @@ void ControllerRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   while (pending_scans_.size() > 10) {
     pending_scans_.pop_front();
   }
+  if (!have_received_scan_ || msg->header.stamp > received_scan_upto_) {
+    received_scan_upto_ = msg->header.stamp;
+    have_received_scan_ = true;
+  }
+  if (deferred_odom_ && !scanOverdue(deferred_odom_->header.stamp)) {
+    scan_wait_timer_.stop();
+    const auto odom = deferred_odom_;
+    deferred_odom_.reset();
+    answer(odom);
+  }
+}
+
+bool ControllerRos::scanOverdue(const ros::Time& stamp) const {
+  if (!lockstep_ || lockstep_scan_period_s_ <= 0.0) {
+    return false;
+  }
+  const double next =
+      have_received_scan_ ? received_scan_upto_.toSec() + lockstep_scan_period_s_ : 0.0;
+  return next < stamp.toSec() - 1e-6;
+}
+
+void ControllerRos::onScanWaitTimeout(const ros::WallTimerEvent&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!deferred_odom_) {
+    return;
+  }
+  // The due scan did not come (dropped, stalled, lidar off): assume it was dropped.
+  ++counters_.scan_wait_timeouts;
+  received_scan_upto_ = have_received_scan_
+                            ? received_scan_upto_ + ros::Duration(lockstep_scan_period_s_)
+                            : ros::Time(0);
+  have_received_scan_ = true;
+  const auto odom = deferred_odom_;
+  deferred_odom_.reset();
+  answer(odom);
 }
 
 void ControllerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg, bool terrain) {
@@ -235,6 +272,22 @@ void ControllerRos::takeScans(const ros::Time& stamp) {
 void ControllerRos::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++counters_.odom_received;
+  if (deferred_odom_) {  // (lockstep sends the next odom only after our answer)
+    const auto old = deferred_odom_;
+    deferred_odom_.reset();
+    answer(old);
+  }
+  if (scanOverdue(msg->header.stamp)) {
+    ++counters_.odoms_deferred;
+    deferred_odom_ = msg;
+    scan_wait_timer_ = nh_.createWallTimer(ros::WallDuration(lockstep_scan_wait_s_),
+                                           &ControllerRos::onScanWaitTimeout, this, true);
+    return;
+  }
+  answer(msg);
+}
+
+void ControllerRos::answer(const nav_msgs::Odometry::ConstPtr& msg) {
   const ros::Time stamp = msg->header.stamp;
   ControllerInput in;
   in.time_s = stamp.toSec();
@@ -336,6 +389,8 @@ void ControllerRos::publishStats(const ros::Time& stamp) {
   addValue(s.get(), "grids_bad", double(n.grids_bad));
   addValue(s.get(), "plans_received", double(n.plans_received));
   addValue(s.get(), "plan_orientations_invalid", double(n.plan_orientations_invalid));
+  addValue(s.get(), "odoms_deferred", double(n.odoms_deferred));
+  addValue(s.get(), "scan_wait_timeouts", double(n.scan_wait_timeouts));
   addValue(s.get(), "updates", double(c.updates));
   addValue(s.get(), "non_finite_pose", double(c.non_finite_pose));
   addValue(s.get(), "non_finite_points", double(c.non_finite_points));

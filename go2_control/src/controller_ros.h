@@ -29,7 +29,7 @@ struct NodeCounters {
   std::uint64_t odom_received = 0, odom_no_tf = 0, odom_tf_latest = 0;
   std::uint64_t scans_received = 0, scans_used = 0, scans_bad_encoding = 0, scans_no_tf = 0;
   std::uint64_t scans_no_pose = 0, grids_received = 0, grids_bad = 0, plans_received = 0;
-  std::uint64_t plan_orientations_invalid = 0;
+  std::uint64_t plan_orientations_invalid = 0, scan_wait_timeouts = 0, odoms_deferred = 0;
 };
 
 class ControllerRos {
@@ -40,6 +40,11 @@ class ControllerRos {
 
  private:
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
+  // The control step for one odom (under mutex_).
+  void answer(const nav_msgs::Odometry::ConstPtr& msg);
+  // Lockstep: true while a scan stamped before `stamp` is due but has not arrived.
+  bool scanOverdue(const ros::Time& stamp) const;
+  void onScanWaitTimeout(const ros::WallTimerEvent&);
   void onPlan(const nav_msgs::Path::ConstPtr& msg);
   void onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg);
   void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg, bool terrain);
@@ -54,13 +59,21 @@ class ControllerRos {
   bool lockstep_ = false;
   std::string base_frame_ = "base", consumer_name_ = "controller";
   double stats_period_s_ = 1.0;
+  // Lockstep: the lidar's period (its scans are stamped at multiples of it); an odom is
+  // answered only once every scan stamped before it has arrived (or after
+  // lockstep_scan_wait_s of wall clock, counted), so a run does not depend on whether the
+  // large points message beat the odom. 0 = do not wait.
+  double lockstep_scan_period_s_ = 0.1, lockstep_scan_wait_s_ = 1.0;
   std::unique_ptr<Controller> ctl_;
 
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Subscriber odom_sub_, plan_sub_, points_sub_, projected_sub_, terrain_sub_;
   ros::Publisher cmd_pub_, lockstep_pub_, status_pub_, stats_pub_;
-  ros::WallTimer connect_timer_;
+  ros::WallTimer connect_timer_, scan_wait_timer_;
+  nav_msgs::Odometry::ConstPtr deferred_odom_;
+  bool have_received_scan_ = false;
+  ros::Time received_scan_upto_;  // newest scan stamp received (or assumed dropped)
 
   std::mutex mutex_;
   std::deque<sensor_msgs::PointCloud2::ConstPtr> pending_scans_;

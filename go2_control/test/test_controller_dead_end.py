@@ -62,6 +62,10 @@ class DeadEndTest(unittest.TestCase):
         self.assertEqual(end.state, ControllerStatus.REACHED, "%s; stats %s; controller %s" % (
             end.message, " ".join(diag), self.transitions(status.msgs, odom.msgs)))
         self.assertLess(end.header.stamp.to_sec(), 60.0)  # sim time
+        # in lockstep every scan arrived before the odom it was due at (or was waited for)
+        values = {kv.key: float(kv.value) for kv in stats.msgs[-1].values} if stats.msgs else {}
+        self.assertEqual(values.get("scan_wait_timeouts"), 0.0, diag)
+        self.assertGreater(values.get("scans_used", 0.0), 100.0, diag)
         # every odom answered after our ack (we listen to controller/status by then) has
         # its status (same stamp)
         status_stamps = set(s.header.stamp for s in status.msgs)
