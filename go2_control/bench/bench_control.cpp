@@ -5,10 +5,11 @@
 //       south past the drum and north to the NE door, back west; legs planned by A* on the
 //       known world (bench-only GridPlanner). cross_track_rms_m, collisions,
 //       route_mean_speed_mps (odometer / time), cycle_us (wall time per Controller::update).
-//   (b) 20 seeded escape trials (S2's N-S corridor dead ends, facing the corner; or wedged
-//       between boxes), the goal behind: escape_success_rate (REACHED within 90 s, no fall);
-//       5 walled-off goals (a closed room, straight plan through its wall): abort_correct
-//       (ABORTED with a reason within the ladder bound).
+//   (b) 20 seeded escape trials (S2's N-S corridor dead ends, facing the corner; wedged
+//       between boxes; the end of a 0.95-1.15 m dead-end corridor), the goal behind:
+//       escape_success_rate (REACHED within 90 s, no fall); 5 walled-off goals (a closed room,
+//       straight plan through its wall): abort_correct (ABORTED with a reason within the ladder
+//       bound).
 //   bench_control [--s2 path] [--trials N] [--quiet]
 //   bench_control --dead-end test/dead_end.yaml [--trials N]: only the rostest's dead end with
 //       perturbed spawns (prints the outcomes, writes no JSON).
@@ -119,6 +120,7 @@ class ClosedLoop {
     const double c1 = threadCpuNs();
     const auto t1 = std::chrono::steady_clock::now();
     cycle_ns_.push_back(c1 - c0);
+    (out_.lidar_ready ? scan_step_ns_ : plain_step_ns_).push_back(c1 - c0);
     cycle_wall_ns_.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
     sim_.setCmdVel(last_.cmd.vx_mps, last_.cmd.vy_mps, last_.cmd.wz_radps);
     sim_.stepFor(kControlDt);
@@ -146,6 +148,8 @@ class ClosedLoop {
   const go2_control::ControllerOutput& last() const { return last_; }
   const std::vector<double>& cycleNs() const { return cycle_ns_; }
   const std::vector<double>& cycleWallNs() const { return cycle_wall_ns_; }
+  const std::vector<double>& scanStepNs() const { return scan_step_ns_; }
+  const std::vector<double>& plainStepNs() const { return plain_step_ns_; }
   Eigen::Vector2d position() const { return sim_.basePose().translation().head<2>(); }
 
  private:
@@ -158,7 +162,7 @@ class ClosedLoop {
   std::shared_ptr<const go2_control::Plan> plan_;
   std::uint32_t plan_seq_ = 0;
   go2_control::ControllerOutput last_;
-  std::vector<double> cycle_ns_, cycle_wall_ns_;
+  std::vector<double> cycle_ns_, cycle_wall_ns_, scan_step_ns_, plain_step_ns_;
 };
 
 sim::WorldObject box(sim::ObjectKind kind, double x, double y, double sx, double sy, double sz,
@@ -229,8 +233,10 @@ int main(int argc, char** argv) {
   }
   const sim::Scenario s2 = sim::ScenarioLoader::loadFile(s2_path);
   const go2_control_bench::GridPlanner s2_planner(s2.world);
-  std::vector<double> all_cycles, all_cycles_wall;
+  std::vector<double> all_cycles, all_cycles_wall, scan_cycles, plain_cycles;
   auto addCycles = [&](const ClosedLoop& l) {
+    scan_cycles.insert(scan_cycles.end(), l.scanStepNs().begin(), l.scanStepNs().end());
+    plain_cycles.insert(plain_cycles.end(), l.plainStepNs().begin(), l.plainStepNs().end());
     all_cycles.insert(all_cycles.end(), l.cycleNs().begin(), l.cycleNs().end());
     all_cycles_wall.insert(all_cycles_wall.end(), l.cycleWallNs().begin(), l.cycleWallNs().end());
   };
@@ -274,7 +280,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i < trials; ++i) {
     std::mt19937 rng(1000 + i);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    const int type = i % 3;
+    const int type = i % 4;
     sim::World world = s2.world;
     double x, y, yaw;
     Eigen::Vector2d goal;
@@ -288,6 +294,17 @@ int main(int argc, char** argv) {
       y = 19.925 - 0.40 - 0.08 * u(rng);
       yaw = 0.25 * M_PI + 0.5 * (u(rng) - 0.5);
       goal = {14.0, 17.5};
+    } else if (type == 3) {  // the end of a narrow dead-end corridor, facing its end wall
+      world = openWorld();
+      const double half_in = 0.5 * (0.95 + 0.2 * u(rng)), t = 0.15;  // inner width 0.95-1.15
+      world.objects.push_back(box(sim::ObjectKind::Wall, 1.25, half_in + 0.5 * t, 2.8, t, 1.0));
+      world.objects.push_back(box(sim::ObjectKind::Wall, 1.25, -half_in - 0.5 * t, 2.8, t, 1.0));
+      world.objects.push_back(
+          box(sim::ObjectKind::Wall, 2.65 + 0.5 * t, 0.0, t, 2 * half_in + 2 * t, 1.0));
+      x = 2.65 - 0.40 - 0.08 * u(rng);
+      y = 0.05 * (u(rng) - 0.5);
+      yaw = 0.3 * (u(rng) - 0.5);
+      goal = {-2.0, 0.0};
     } else {  // wedged between boxes on an open floor: boxes left, right and ahead
       world = openWorld();
       const double gap_side = 0.10 + 0.06 * u(rng), gap_front = 0.08 + 0.08 * u(rng);
@@ -381,7 +398,8 @@ int main(int argc, char** argv) {
       "{\n  \"cross_track_rms_m\": %.4f,\n  \"collisions\": %u,\n  \"route_mean_speed_mps\": "
       "%.4f,\n"
       "  \"cycle_us\": %.2f,\n  \"cycle_us_p99\": %.2f,\n  \"cycle_us_max\": %.2f,\n"
-      "  \"cycle_us_wall\": %.2f,\n  \"route_length_m\": %.2f,\n"
+      "  \"cycle_us_wall\": %.2f,\n  \"cycle_us_scan_steps\": %.2f,\n"
+      "  \"cycle_us_other_steps\": %.2f,\n  \"route_length_m\": %.2f,\n"
       "  \"route_planned_m\": %.2f,\n  \"route_time_s\": %.2f,\n  \"route_legs_reached\": %d,\n"
       "  \"route_legs\": %zu,\n  \"route_falls\": %u,\n"
       "  \"escape_success_rate\": %.4f,\n  \"escape_trials\": %d,\n  \"escape_mean_time_s\": "
@@ -393,9 +411,9 @@ int main(int argc, char** argv) {
       "\"escape_success_rate\": \">= 0.9\", \"abort_correct\": \">= 1.0\"}\n}\n",
       cte_rms, route_collisions, route_time > 0 ? route_len / route_time : 0.0, cycle_mean,
       percentile(all_cycles, 0.99) * 1e-3, percentile(all_cycles, 1.0) * 1e-3,
-      meanUs(all_cycles_wall), route_len, planned_m, route_time, legs_reached, route.size(),
-      route_falls, trials ? double(escaped) / trials : 0.0, trials,
-      escaped ? escape_time_sum / escaped : 0.0, escape_collisions,
+      meanUs(all_cycles_wall), meanUs(scan_cycles), meanUs(plain_cycles), route_len, planned_m,
+      route_time, legs_reached, route.size(), route_falls, trials ? double(escaped) / trials : 0.0,
+      trials, escaped ? escape_time_sum / escaped : 0.0, escape_collisions,
       walled_trials ? double(aborted_ok) / walled_trials : 0.0, walled_trials,
       aborted_ok ? abort_time_sum / aborted_ok : 0.0, bound_max);
   f << buf;

@@ -35,12 +35,18 @@ std::size_t ObstacleField::mapPointCount() const {
 void ObstacleField::addScan(const ObstacleScan& scan, ControllerStats* stats) {
   const double z_lo = config_.obstacle_min_height_m - config_.base_height_m;
   const double z_hi = config_.obstacle_max_height_m - config_.base_height_m;
-  const double r2 = config_.obstacle_max_range_m * config_.obstacle_max_range_m;
+  const double range = config_.obstacle_max_range_m, r2 = range * range;
   const double c = std::cos(scan.base_pose.yaw_rad), s = std::sin(scan.base_pose.yaw_rad);
+  const double cell = config_.obstacle_cell_m;
+  // One point per 2-D cell (the rings hit the same wall column): a bitmap of the cells
+  // within range, cleared after the scan through the list of marked cells.
+  const int half = cell > 0.0 ? static_cast<int>(std::ceil(range / cell)) + 1 : 0;
+  const int side = 2 * half;
+  if (cell > 0.0 && cell_mark_.size() != static_cast<std::size_t>(side) * side) {
+    cell_mark_.assign(static_cast<std::size_t>(side) * side, 0);
+  }
   std::vector<Eigen::Vector2d> pts;
   pts.reserve(scan.points.size() / 4);
-  cell_scratch_.clear();
-  const double cell = config_.obstacle_cell_m;
   for (const ObstaclePoint& p : scan.points) {
     if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
           std::isfinite(p.intensity))) {
@@ -58,32 +64,23 @@ void ObstacleField::addScan(const ObstacleScan& scan, ControllerStats* stats) {
     if (p.z < z_lo || p.z > z_hi || double(p.x) * p.x + double(p.y) * p.y > r2) {
       continue;
     }
-    if (cell > 0.0) {  // one point per 2-D cell (rings hitting the same wall column)
-      const long long ix = static_cast<long long>(std::floor(p.x / cell));
-      const long long iy = static_cast<long long>(std::floor(p.y / cell));
-      cell_scratch_.push_back(
-          static_cast<long long>((static_cast<unsigned long long>(ix) << 32) ^
-                                 (static_cast<unsigned long long>(iy) & 0xffffffffULL)));
+    if (cell > 0.0) {
+      const int ix = static_cast<int>(std::floor(p.x / cell)) + half;
+      const int iy = static_cast<int>(std::floor(p.y / cell)) + half;
+      const int k = iy * side + ix;
+      if (cell_mark_[k]) {
+        continue;
+      }
+      cell_mark_[k] = 1;
+      marked_.push_back(k);
     }
     pts.emplace_back(scan.base_pose.x_m + c * p.x - s * p.y,
                      scan.base_pose.y_m + s * p.x + c * p.y);
   }
-  if (cell > 0.0) {
-    // Exact de-duplication: sort the cell keys with their points.
-    std::vector<std::pair<long long, Eigen::Vector2d>> keyed;
-    keyed.reserve(pts.size());
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      keyed.emplace_back(cell_scratch_[i], pts[i]);
-    }
-    std::stable_sort(keyed.begin(), keyed.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    pts.clear();
-    for (std::size_t i = 0; i < keyed.size(); ++i) {
-      if (i == 0 || keyed[i].first != keyed[i - 1].first) {
-        pts.push_back(keyed[i].second);
-      }
-    }
+  for (int k : marked_) {
+    cell_mark_[k] = 0;
   }
+  marked_.clear();
   scans_.push_back(std::move(pts));
   while (static_cast<int>(scans_.size()) > config_.obstacle_memory_scans) {
     scans_.pop_front();

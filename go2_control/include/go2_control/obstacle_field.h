@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <deque>
 #include <vector>
 
@@ -63,7 +64,8 @@ class ObstacleField {
   Footprint footprint_;
   std::deque<std::vector<Eigen::Vector2d>> scans_;  // map frame, newest last
   std::vector<Eigen::Vector2d> local_;
-  std::vector<long long> cell_scratch_;
+  std::vector<std::uint8_t> cell_mark_;  // de-duplication bitmap (cells within range)
+  std::vector<int> marked_;
   struct ArcPose {
     double x, y, c, s, t;
   };
