@@ -41,6 +41,8 @@ class DoorwayTest(unittest.TestCase):
         final = [s for s in status.msgs if s.plan_stamp == stamp][-1]
         self.assertEqual(final.state, ControllerStatus.REACHED, final.message)
         self.assertAlmostEqual(final.goal.position.x, GOAL[0], places=6)
+        # plan_seq = the header.seq the plan was sent with (rospy sets it when publishing)
+        self.assertEqual(final.plan_seq, path.header.seq)
         q = odom.msgs[-1].pose.pose.position
         self.assertLess(math.hypot(q.x - GOAL[0], q.y - GOAL[1]), 0.35)
         self.assertLess(q.y, 4.6)  # in the room, south of the wall at y = 5

@@ -26,6 +26,9 @@ constexpr int kStaticGroup = btBroadphaseProxy::StaticFilter;
 constexpr int kStaticMask = btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter;
 constexpr double kFootRadiusM = 0.022;
 constexpr double kRubbleTileM = 2.0;
+// Contacts within the foot sphere + this of the foot centre are the foot's: the lowest
+// ~5 cm of the tapered shin capsule touch box edges and plates the feet step onto.
+constexpr double kFootZoneM = 0.03;
 
 btTransform objectTransform(const WorldObject& o) {
   btTransform t;
@@ -346,8 +349,8 @@ void Simulator::countCollisions() {
         const Eigen::Vector3d foot_centre =
             robot_->basePose() * model_.linkPoseInRoot(foot, q).translation();
         if ((Eigen::Vector3d(w.x(), w.y(), w.z()) - foot_centre).norm() <
-            foot_radius_of_joint_[joint] + 0.01) {
-          continue;  // the foot touching a wall or a box: not a collision
+            foot_radius_of_joint_[joint] + kFootZoneM) {
+          continue;  // the foot (or the shin right above it) on a box edge: not a collision
         }
       }
       touching = true;

@@ -80,6 +80,23 @@ TEST(Collisions, RubbleIsNotACollision) {
   EXPECT_EQ(sim.collisionCount(), 0u);
 }
 
+TEST(Collisions, FeetOnALowBoxAreNotACollision) {
+  // A 2 cm plate (a box, not rubble) across the path: the feet step onto it.
+  World w;
+  w.min_x_m = -5;
+  w.min_y_m = -5;
+  w.max_x_m = 5;
+  w.max_y_m = 5;
+  w.objects.push_back(box(ObjectKind::Box, 1.5, 0.0, 0.01, 1.6, 1.0, 0.02));
+  Simulator sim(go2(), w, SimulatorConfig());
+  sim.stepFor(0.5);
+  sim.setCmdVel(0.4, 0.0, 0.0);
+  sim.stepFor(7.0);
+  EXPECT_GT(sim.basePose().translation().x(), 2.3);  // walked onto and off the plate
+  EXPECT_EQ(sim.fallCount(), 0u);
+  EXPECT_EQ(sim.collisionCount(), 0u);
+}
+
 TEST(Collisions, RigidBaseSlidingAlongAWallCountsOnce) {
   SimulatorConfig c;
   c.rigid_base = true;

@@ -92,7 +92,8 @@ class Simulator {
   // Contact events of any robot link other than a foot with a world object (walls, boxes,
   // cylinders, victims, distractors; the ground and rubble blocks excluded) since
   // construction. On a calf collider (knee + foot capsule) a contact within the foot
-  // sphere (+ 1 cm) is the foot's and is not counted. Checked every control update.
+  // sphere + 3 cm of its centre is the foot's and is not counted. Checked every control
+  // update.
   std::uint32_t collisionCount() const { return collision_count_; }
   const TrotController& controller() const { return controller_; }
 
