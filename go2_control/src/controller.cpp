@@ -528,8 +528,13 @@ ControllerOutput Controller::update(const ControllerInput& in) {
                         : config_.nominal_dt_s;
   now_s_ = in.time_s;
   const Eigen::Vector2d p(in.pose.x_m, in.pose.y_m);
-  if (have_last_) {
-    odometer_m_ += std::hypot(in.pose.x_m - last_pose_.x_m, in.pose.y_m - last_pose_.y_m);
+  // Odometer: distance between points 1 cm apart, so the trot's sway and a standing
+  // robot's jitter do not add up over a mission.
+  if (!have_last_) {
+    odometer_anchor_ = p;
+  } else if ((p - odometer_anchor_).norm() >= 0.01) {
+    odometer_m_ += (p - odometer_anchor_).norm();
+    odometer_anchor_ = p;
   }
   if (trail_.empty() || (p - trail_.back()).norm() >= config_.trail_spacing_m) {
     trail_.push_back(p);

@@ -270,6 +270,24 @@ TEST(ControllerTracking, FollowsALShapedPathAndReachesTheGoal) {
   EXPECT_DOUBLE_EQ(h.last.cmd.vx_mps, 0.0);
 }
 
+TEST(ControllerTracking, OdometerIgnoresJitter) {
+  Controller ctl{ControllerConfig()};
+  ControllerInput in;
+  in.scan = std::make_shared<ObstacleScan>();
+  for (int i = 0; i < 500; ++i) {  // standing, 2 mm of jitter
+    in.time_s = i * kDt;
+    in.pose.x_m = (i % 2) * 0.002;
+    ctl.update(in);
+  }
+  EXPECT_DOUBLE_EQ(ctl.update(in).status.path_length_m, 0.0);
+  for (int i = 0; i <= 100; ++i) {  // then 1 m in 1 cm steps
+    in.time_s += kDt;
+    in.pose.x_m = 0.01 * i;
+    ctl.update(in);
+  }
+  EXPECT_NEAR(ctl.update(in).status.path_length_m, 1.0, 0.011);
+}
+
 TEST(ControllerTracking, AccelerationLimits) {
   Harness h;
   h.plan = straightPlan(0, 0, 5, 0, 1);

@@ -92,6 +92,7 @@ class Controller {
   double last_time_s_ = 0.0;
   Pose2D last_pose_;
   double odometer_m_ = 0.0;
+  Eigen::Vector2d odometer_anchor_ = Eigen::Vector2d::Zero();
   std::deque<Eigen::Vector2d> trail_;  // past positions, newest last
   std::int64_t last_scan_stamp_ns_ = 0;
   bool have_scan_ = false;
