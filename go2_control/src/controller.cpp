@@ -584,6 +584,17 @@ ControllerOutput Controller::update(const ControllerInput& in) {
                 goal_.x_m, goal_.y_m, n, config_.goal_obstacle_radius_m));
     }
   }
+  // A new projected_map: is the goal an obstacle cell now?
+  const bool new_grid = in.occupancy && in.occupancy.get() != last_occupancy_;
+  last_occupancy_ = in.occupancy.get();
+  if (new_grid && (state_ == ControllerState::Active || state_ == ControllerState::Recovering) &&
+      in.occupancy->frame_id == config_.map_frame) {
+    const int v = in.occupancy->valueAt(goal_.x_m, goal_.y_m);
+    if (v >= config_.occupied_threshold) {
+      abort(fmt("goal (%.2f, %.2f) is inside an obstacle (projected_map cell = %.0f)", goal_.x_m,
+                goal_.y_m, v));
+    }
+  }
 
   Twist2D desired;
   if (state_ == ControllerState::Active && !have_scan_) {

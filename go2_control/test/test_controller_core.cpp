@@ -507,6 +507,27 @@ TEST(ControllerStates, BadPlansAreAbortedAtOnceWithTheReason) {
   }
 }
 
+TEST(ControllerStates, GoalInsideAnObstacleOfANewProjectedMapAborts) {
+  Harness h;
+  h.plan = straightPlan(0, 0, 3, 0, 1);
+  h.runUntil([](const ControllerOutput&) { return false; }, 0.5);
+  auto grid = std::make_shared<Grid2D>();
+  grid->resolution_m = 0.1;
+  grid->origin_y_m = -1.0;
+  grid->width = 40;
+  grid->height = 20;
+  grid->data.assign(800, 0);
+  h.occupancy = grid;
+  h.step();
+  EXPECT_EQ(h.last.status.state, ControllerState::Active);  // free goal cell
+  auto grid2 = std::make_shared<Grid2D>(*grid);
+  grid2->data[10 * 40 + 30] = 100;  // (3.0, 0.0)
+  h.occupancy = grid2;
+  h.step();
+  EXPECT_EQ(h.last.status.state, ControllerState::Aborted);
+  EXPECT_NE(h.last.status.message.find("projected_map"), std::string::npos);
+}
+
 TEST(ControllerStates, GoalSeenInsideAnObstacleWhileDrivingAborts) {
   Harness h;
   h.plan = straightPlan(0, 0, 3, 0, 1);

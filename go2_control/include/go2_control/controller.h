@@ -12,7 +12,8 @@
 // Plans: a new plan (different stamp or seq) whose goal is within same_goal_radius_m of
 // the current goal continues it (no PREEMPTED, recovery count kept); another goal
 // PREEMPTs the current plan; an empty plan cancels (IDLE); a plan in another frame, with
-// non-finite poses or with its goal inside an obstacle is ABORTED at once with the reason.
+// non-finite poses or with its goal inside an obstacle is ABORTED at once with the reason
+// (the goal is checked again on every new scan and projected_map).
 // Until the first lidar scan arrives an ACTIVE plan is held (zero command): no driving blind.
 #pragma once
 
@@ -96,7 +97,9 @@ class Controller {
   std::deque<Eigen::Vector2d> trail_;  // past positions, newest last
   std::int64_t last_scan_stamp_ns_ = 0;
   bool have_scan_ = false;
-  bool reversing_ = false;  // backing up along the path (sticky, see track())
+  bool reversing_ = false;
+  const Grid2D* last_occupancy_ = nullptr;  // identity of the last projected_map seen  // backing
+                                            // up along the path (sticky, see track())
   Twist2D last_cmd_;
   double now_s_ = 0.0;
 };
