@@ -46,7 +46,8 @@ terrain_free_difficulty: 20
 goal_tolerance_m: 0.25
 approach_distance_m: 0.6
 approach_min_speed_mps: 0.08
-same_goal_radius_m: 0.3
+same_goal_radius_m: 0.3         # a new plan with its goal this close continues the goal
+detour_reset_m: 1.0             # ... its remaining length this much above the best so far: a detour, progress measured from it
 goal_obstacle_radius_m: 0.1
 goal_obstacle_min_points: 2
 occupied_threshold: 65

@@ -186,9 +186,14 @@ void Controller::handlePlan(const std::shared_ptr<const Plan>& plan, const Pose2
   proj_ = path_.project(Eigen::Vector2d(pose.x_m, pose.y_m), 0, -1.0);
   remaining_m_ = path_.length() - proj_.arc_m;
   if (same_goal) {
-    progress_anchor_m_ = proj_.arc_m;  // keep the stuck timer and the recovery count
-    if (step_ == Step::Reapproach || step_ == Step::None) {
-      ladder_anchor_m_ = proj_.arc_m;
+    // Progress is the remaining path distance to the goal, comparable across plans to the
+    // same goal: the stuck timer, the best distance and the recovery count are kept (a
+    // planner re-sending a plan through a wall every second still gets ABORTED). A plan
+    // much longer than the best so far is a detour: progress is measured from it.
+    if (remaining_m_ > best_remaining_m_ + config_.detour_reset_m) {
+      best_remaining_m_ = remaining_m_;
+      ladder_best_remaining_m_ = remaining_m_;
+      progress_time_s_ = now;
     }
     return;
   }
@@ -197,7 +202,7 @@ void Controller::handlePlan(const std::shared_ptr<const Plan>& plan, const Pose2
   failed_ladders_ = 0;
   step_ = Step::None;
   ladder_log_.clear();
-  progress_anchor_m_ = proj_.arc_m;
+  best_remaining_m_ = remaining_m_;
   progress_time_s_ = now;
 }
 
@@ -365,7 +370,7 @@ void Controller::startLadder(double now, const Pose2D& pose) {
   state_ = ControllerState::Recovering;
   step_ = Step::BackOff;
   step_start_s_ = now;
-  ladder_anchor_m_ = progress_anchor_m_;
+  ladder_best_remaining_m_ = best_remaining_m_;
   backoff_start_ = Eigen::Vector2d(pose.x_m, pose.y_m);
   backoff_blocked_since_s_ = -1.0;
   // Along the way it came: the newest trail point at least backoff_distance_m away.
@@ -473,12 +478,12 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
   if (state_ == ControllerState::Reached) {
     return t;
   }
-  if (proj_.arc_m > ladder_anchor_m_ + config_.progress_distance_m) {
+  if (remaining_m_ < ladder_best_remaining_m_ - config_.progress_distance_m) {
     state_ = ControllerState::Active;
     step_ = Step::None;
     message_ = "tracking (recovered)";
     failed_ladders_ = 0;
-    progress_anchor_m_ = proj_.arc_m;
+    best_remaining_m_ = remaining_m_;
     progress_time_s_ = now;
     return t;
   }
@@ -607,8 +612,8 @@ ControllerOutput Controller::update(const ControllerInput& in) {
     }
     desired = track(in, out.diag);
     if (state_ == ControllerState::Active) {
-      if (proj_.arc_m > progress_anchor_m_ + config_.progress_distance_m) {
-        progress_anchor_m_ = proj_.arc_m;
+      if (remaining_m_ < best_remaining_m_ - config_.progress_distance_m) {
+        best_remaining_m_ = remaining_m_;
         progress_time_s_ = in.time_s;
       } else if (in.time_s - progress_time_s_ > config_.progress_timeout_s) {
         if (config_.max_recoveries == 0) {

@@ -2,14 +2,11 @@
 
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 
 namespace go2_control {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Every numeric parameter with its valid range, in one place for reading and validating.
 template <class Config, class F>
@@ -53,6 +50,7 @@ void visitRanges(Config& c, F&& f) {
   f("approach_distance_m", c.approach_distance_m, 0.0, 10.0);
   f("approach_min_speed_mps", c.approach_min_speed_mps, 0.0, 0.8);
   f("same_goal_radius_m", c.same_goal_radius_m, 0.0, 10.0);
+  f("detour_reset_m", c.detour_reset_m, 0.0, 1000.0);
   f("goal_obstacle_radius_m", c.goal_obstacle_radius_m, 0.0, 2.0);
   f("goal_obstacle_min_points", c.goal_obstacle_min_points, 1, 100000);
   f("occupied_threshold", c.occupied_threshold, 1, 100);
@@ -72,7 +70,6 @@ void visitRanges(Config& c, F&& f) {
   f("max_recoveries", c.max_recoveries, 0, 100);
   f("trail_spacing_m", c.trail_spacing_m, 0.001, 1.0);
   f("trail_length_m", c.trail_length_m, 0.0, 100.0);
-  (void)kInf;
 }
 
 std::string str(double v) {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 
 using namespace go2_control;
@@ -320,12 +321,13 @@ TEST(ControllerRecovery, StuckIsDetectedOnSimTimeAfterTheProgressTimeout) {
   Harness h(c);
   h.plan = straightPlan(0, 0, 4, 0, 1);
   h.addWall(1.5, -1.0, 1.5, 1.0);
-  double last_progress_t = 0.0, best = -1.0;
+  // Progress = the remaining path distance to the goal falling by progress_distance_m.
+  double last_progress_t = 0.0, best = std::numeric_limits<double>::infinity();
   ASSERT_TRUE(h.runUntil(
       [&](const ControllerOutput& o) {
         if (o.status.state == ControllerState::Active &&
-            o.diag.progress_m > best + c.progress_distance_m) {
-          best = o.diag.progress_m;
+            (std::isinf(best) || o.status.distance_to_goal_m < best - c.progress_distance_m)) {
+          best = o.status.distance_to_goal_m;
           last_progress_t = h.t - kDt;
         }
         return stateIs(o, ControllerState::Recovering);
@@ -448,6 +450,48 @@ TEST(ControllerStates, ANewPlanToTheSameGoalContinuesIt) {
   ASSERT_TRUE(h.runUntil(
       [](const ControllerOutput& s) { return stateIs(s, ControllerState::Reached); }, 20.0));
   EXPECT_EQ(h.last.status.plan_stamp_ns, 2000);
+}
+
+TEST(ControllerRecovery, ReSendingTheSamePlanThroughAWallStillAborts) {
+  // A planner that re-sends its (walled-off) plan every second with a new stamp: the
+  // goal is continued, progress is the remaining distance, so the ladders still fail.
+  Harness h;
+  h.addWall(1.5, -1.5, 1.5, 1.5);
+  std::int64_t stamp = 1;
+  double next_plan_t = 0.0;
+  bool aborted = false;
+  while (h.t < 120.0 && !aborted) {
+    if (h.t >= next_plan_t) {
+      h.plan = straightPlan(h.pose.x_m, h.pose.y_m, 4.0, 0.0, stamp++);
+      next_plan_t += 1.0;
+    }
+    aborted = h.step().status.state == ControllerState::Aborted;
+    EXPECT_FALSE(h.last.has_preempted);
+  }
+  EXPECT_TRUE(aborted);
+  EXPECT_NE(h.last.status.message.find("3 recovery ladders"), std::string::npos)
+      << h.last.status.message;
+}
+
+TEST(ControllerRecovery, ADetourToTheSameGoalIsProgress) {
+  // Stuck at a wall, then the planner sends a detour around it: no ABORTED, REACHED.
+  Harness h;
+  h.addWall(1.5, -0.8, 1.5, 0.8);
+  h.plan = straightPlan(0, 0, 3.0, 0, 1);
+  h.runUntil([](const ControllerOutput& o) { return stateIs(o, ControllerState::Recovering); }, 30);
+  auto detour = std::make_shared<Plan>();
+  detour->stamp_ns = 2;
+  for (const auto& q :
+       std::vector<Eigen::Vector2d>{{h.pose.x_m, h.pose.y_m}, {0.6, 1.5}, {2.4, 1.5}, {3.0, 0.0}}) {
+    detour->poses.push_back({q.x(), q.y(), 0.0});
+  }
+  h.plan = detour;
+  ASSERT_TRUE(h.runUntil(
+      [](const ControllerOutput& o) {
+        return stateIs(o, ControllerState::Reached) || stateIs(o, ControllerState::Aborted);
+      },
+      90.0));
+  EXPECT_EQ(h.last.status.state, ControllerState::Reached) << h.last.status.message;
 }
 
 TEST(ControllerStates, EmptyPlanCancelsToIdle) {

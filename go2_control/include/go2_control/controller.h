@@ -79,10 +79,12 @@ class Controller {
   PathProjection proj_;
   double remaining_m_ = 0.0;
   // Progress and recovery.
-  double progress_anchor_m_ = 0.0, progress_time_s_ = 0.0;
+  // Progress: the best (smallest) remaining path distance to the goal and when it last
+  // improved by progress_distance_m.
+  double best_remaining_m_ = 0.0, progress_time_s_ = 0.0;
   int failed_ladders_ = 0;
   Step step_ = Step::None;
-  double step_start_s_ = 0.0, ladder_anchor_m_ = 0.0;
+  double step_start_s_ = 0.0, ladder_best_remaining_m_ = 0.0;
   Eigen::Vector2d backoff_start_ = Eigen::Vector2d::Zero(),
                   backoff_target_ = Eigen::Vector2d::Zero();
   double backoff_blocked_since_s_ = -1.0;

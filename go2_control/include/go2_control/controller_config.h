@@ -54,6 +54,7 @@ struct ControllerConfig {
   double goal_tolerance_m = 0.25;
   double approach_distance_m = 0.6, approach_min_speed_mps = 0.08;
   double same_goal_radius_m = 0.3;      // a new plan this close to the goal continues it
+  double detour_reset_m = 1.0;          // ... unless it is this much longer than the best so far
   double goal_obstacle_radius_m = 0.1;  // lidar points this close to the goal: inside
   int goal_obstacle_min_points = 2;
   int occupied_threshold = 65;  // projected_map value counted as obstacle
