@@ -31,7 +31,7 @@ footprint_length_m: 0.70
 footprint_width_m: 0.36
 footprint_offset_x_m: 0.0
 footprint_padding_m: 0.05
-recovery_padding_m: 0.02        # padding of the slow recovery moves and of reversing
+recovery_padding_m: 0.03        # padding of the slow recovery moves and of reversing
 base_height_m: 0.322            # base origin above the ground when standing
 obstacle_min_height_m: 0.08     # lidar points in this band above the ground are obstacles
 obstacle_max_height_m: 1.0
@@ -46,7 +46,8 @@ terrain_free_difficulty: 20
 goal_tolerance_m: 0.25
 approach_distance_m: 0.6
 approach_min_speed_mps: 0.08
-same_goal_radius_m: 0.3
+same_goal_radius_m: 0.3         # a new plan with its goal this close continues the goal
+detour_reset_m: 1.0             # ... its remaining length this much above the best so far: a detour, progress measured from it
 goal_obstacle_radius_m: 0.1
 goal_obstacle_min_points: 2
 occupied_threshold: 65

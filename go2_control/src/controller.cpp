@@ -186,9 +186,14 @@ void Controller::handlePlan(const std::shared_ptr<const Plan>& plan, const Pose2
   proj_ = path_.project(Eigen::Vector2d(pose.x_m, pose.y_m), 0, -1.0);
   remaining_m_ = path_.length() - proj_.arc_m;
   if (same_goal) {
-    progress_anchor_m_ = proj_.arc_m;  // keep the stuck timer and the recovery count
-    if (step_ == Step::Reapproach || step_ == Step::None) {
-      ladder_anchor_m_ = proj_.arc_m;
+    // Progress is the remaining path distance to the goal, comparable across plans to the
+    // same goal: the stuck timer, the best distance and the recovery count are kept (a
+    // planner re-sending a plan through a wall every second still gets ABORTED). A plan
+    // much longer than the best so far is a detour: progress is measured from it.
+    if (remaining_m_ > best_remaining_m_ + config_.detour_reset_m) {
+      best_remaining_m_ = remaining_m_;
+      ladder_best_remaining_m_ = remaining_m_;
+      progress_time_s_ = now;
     }
     return;
   }
@@ -197,7 +202,7 @@ void Controller::handlePlan(const std::shared_ptr<const Plan>& plan, const Pose2
   failed_ladders_ = 0;
   step_ = Step::None;
   ladder_log_.clear();
-  progress_anchor_m_ = proj_.arc_m;
+  best_remaining_m_ = remaining_m_;
   progress_time_s_ = now;
 }
 
@@ -276,12 +281,30 @@ Twist2D Controller::track(const ControllerInput& in, ControllerDiagnostics& diag
   const Eigen::Vector2d l = toLocal(in.pose, la);
   const double angle = std::atan2(l.y(), l.x());
   Twist2D t;
+  if (std::abs(angle) <= config_.rotate_to_heading_angle_rad) {
+    reversing_ = false;
+  }
   if (std::abs(angle) > config_.rotate_to_heading_angle_rad) {
     diag.rotating_to_heading = true;
     t.wz_radps = std::clamp(config_.heading_gain * angle, -config_.rotate_to_heading_wz_radps,
                             config_.rotate_to_heading_wz_radps);
     const Twist2D turn = collisionScaled(t, diag, config_.footprint_padding_m);
-    if (!config_.allow_reversing || diag.collision_factor >= 1.0 || l.x() >= 0.0) {
+    if (!config_.allow_reversing || l.x() >= 0.0) {
+      return turn;
+    }
+    // Can it turn all the way to face the lookahead? (Not only the next second: in a
+    // narrow dead end a turn that starts free can jam half way.)
+    // Once backing up, it keeps backing up until the whole turn is free with an extra
+    // margin (no flip-flopping between the two in a tight spot).
+    const double r_eff = obstacles_.speedMeasure(Twist2D{0.0, 0.0, 1.0});
+    const double margin = config_.footprint_padding_m + (reversing_ ? 0.05 : 0.0);
+    const bool turn_free =
+        diag.collision_factor >= 1.0 &&
+        std::isinf(obstacles_.firstContactDistance(
+            Twist2D{0.0, 0.0, std::copysign(1.0, angle)},
+            r_eff * std::abs(angle) + config_.stop_distance_m, config_.collision_step_m, margin));
+    if (turn_free) {
+      reversing_ = false;
       return turn;
     }
     // Turning is obstructed and the path is behind: back up along it if that is freer.
@@ -293,7 +316,8 @@ Twist2D Controller::track(const ControllerInput& in, ControllerDiagnostics& diag
       r.wz_radps = std::copysign(config_.max_wz_radps, r.wz_radps);
     }
     const Twist2D back = collisionScaled(r, rev_diag, config_.recovery_padding_m);
-    if (rev_diag.collision_factor > diag.collision_factor) {
+    if (rev_diag.collision_factor > 0.0) {
+      reversing_ = true;
       rev_diag.rotating_to_heading = false;
       rev_diag.reversing = true;
       diag = rev_diag;
@@ -346,7 +370,7 @@ void Controller::startLadder(double now, const Pose2D& pose) {
   state_ = ControllerState::Recovering;
   step_ = Step::BackOff;
   step_start_s_ = now;
-  ladder_anchor_m_ = progress_anchor_m_;
+  ladder_best_remaining_m_ = best_remaining_m_;
   backoff_start_ = Eigen::Vector2d(pose.x_m, pose.y_m);
   backoff_blocked_since_s_ = -1.0;
   // Along the way it came: the newest trail point at least backoff_distance_m away.
@@ -454,12 +478,12 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
   if (state_ == ControllerState::Reached) {
     return t;
   }
-  if (proj_.arc_m > ladder_anchor_m_ + config_.progress_distance_m) {
+  if (remaining_m_ < ladder_best_remaining_m_ - config_.progress_distance_m) {
     state_ = ControllerState::Active;
     step_ = Step::None;
     message_ = "tracking (recovered)";
     failed_ladders_ = 0;
-    progress_anchor_m_ = proj_.arc_m;
+    best_remaining_m_ = remaining_m_;
     progress_time_s_ = now;
     return t;
   }
@@ -509,8 +533,13 @@ ControllerOutput Controller::update(const ControllerInput& in) {
                         : config_.nominal_dt_s;
   now_s_ = in.time_s;
   const Eigen::Vector2d p(in.pose.x_m, in.pose.y_m);
-  if (have_last_) {
-    odometer_m_ += std::hypot(in.pose.x_m - last_pose_.x_m, in.pose.y_m - last_pose_.y_m);
+  // Odometer: distance between points 1 cm apart, so the trot's sway and a standing
+  // robot's jitter do not add up over a mission.
+  if (!have_last_) {
+    odometer_anchor_ = p;
+  } else if ((p - odometer_anchor_).norm() >= 0.01) {
+    odometer_m_ += (p - odometer_anchor_).norm();
+    odometer_anchor_ = p;
   }
   if (trail_.empty() || (p - trail_.back()).norm() >= config_.trail_spacing_m) {
     trail_.push_back(p);
@@ -560,13 +589,31 @@ ControllerOutput Controller::update(const ControllerInput& in) {
                 goal_.x_m, goal_.y_m, n, config_.goal_obstacle_radius_m));
     }
   }
+  // A new projected_map: is the goal an obstacle cell now?
+  const bool new_grid = in.occupancy && in.occupancy.get() != last_occupancy_;
+  last_occupancy_ = in.occupancy.get();
+  if (new_grid && (state_ == ControllerState::Active || state_ == ControllerState::Recovering) &&
+      in.occupancy->frame_id == config_.map_frame) {
+    const int v = in.occupancy->valueAt(goal_.x_m, goal_.y_m);
+    if (v >= config_.occupied_threshold) {
+      abort(fmt("goal (%.2f, %.2f) is inside an obstacle (projected_map cell = %.0f)", goal_.x_m,
+                goal_.y_m, v));
+    }
+  }
 
   Twist2D desired;
-  if (state_ == ControllerState::Active) {
+  if (state_ == ControllerState::Active && !have_scan_) {
+    // Blind: no obstacle information yet. Hold still (the stuck timer does not run).
+    message_ = "waiting for the first lidar scan";
+    progress_time_s_ = in.time_s;
+  } else if (state_ == ControllerState::Active) {
+    if (message_ == "waiting for the first lidar scan") {
+      message_ = "tracking";
+    }
     desired = track(in, out.diag);
     if (state_ == ControllerState::Active) {
-      if (proj_.arc_m > progress_anchor_m_ + config_.progress_distance_m) {
-        progress_anchor_m_ = proj_.arc_m;
+      if (remaining_m_ < best_remaining_m_ - config_.progress_distance_m) {
+        best_remaining_m_ = remaining_m_;
         progress_time_s_ = in.time_s;
       } else if (in.time_s - progress_time_s_ > config_.progress_timeout_s) {
         if (config_.max_recoveries == 0) {
@@ -588,6 +635,12 @@ ControllerOutput Controller::update(const ControllerInput& in) {
   out.diag.recovery_step = stepName();
   out.diag.desired = desired;
   out.cmd = rateLimited(desired, dt);
+  // The acceleration limits blend the previous command into the new one; the blend is
+  // checked too (with the small recovery padding), so no command ever drives into a point.
+  if (state_ == ControllerState::Active || state_ == ControllerState::Recovering) {
+    ControllerDiagnostics d;
+    out.cmd = collisionScaled(out.cmd, d, config_.recovery_padding_m);
+  }
   last_cmd_ = out.cmd;
   out.status = makeStatus();
   return out;

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 
 using namespace go2_control;
@@ -270,6 +271,24 @@ TEST(ControllerTracking, FollowsALShapedPathAndReachesTheGoal) {
   EXPECT_DOUBLE_EQ(h.last.cmd.vx_mps, 0.0);
 }
 
+TEST(ControllerTracking, OdometerIgnoresJitter) {
+  Controller ctl{ControllerConfig()};
+  ControllerInput in;
+  in.scan = std::make_shared<ObstacleScan>();
+  for (int i = 0; i < 500; ++i) {  // standing, 2 mm of jitter
+    in.time_s = i * kDt;
+    in.pose.x_m = (i % 2) * 0.002;
+    ctl.update(in);
+  }
+  EXPECT_DOUBLE_EQ(ctl.update(in).status.path_length_m, 0.0);
+  for (int i = 0; i <= 100; ++i) {  // then 1 m in 1 cm steps
+    in.time_s += kDt;
+    in.pose.x_m = 0.01 * i;
+    ctl.update(in);
+  }
+  EXPECT_NEAR(ctl.update(in).status.path_length_m, 1.0, 0.011);
+}
+
 TEST(ControllerTracking, AccelerationLimits) {
   Harness h;
   h.plan = straightPlan(0, 0, 5, 0, 1);
@@ -302,12 +321,13 @@ TEST(ControllerRecovery, StuckIsDetectedOnSimTimeAfterTheProgressTimeout) {
   Harness h(c);
   h.plan = straightPlan(0, 0, 4, 0, 1);
   h.addWall(1.5, -1.0, 1.5, 1.0);
-  double last_progress_t = 0.0, best = -1.0;
+  // Progress = the remaining path distance to the goal falling by progress_distance_m.
+  double last_progress_t = 0.0, best = std::numeric_limits<double>::infinity();
   ASSERT_TRUE(h.runUntil(
       [&](const ControllerOutput& o) {
         if (o.status.state == ControllerState::Active &&
-            o.diag.progress_m > best + c.progress_distance_m) {
-          best = o.diag.progress_m;
+            (std::isinf(best) || o.status.distance_to_goal_m < best - c.progress_distance_m)) {
+          best = o.status.distance_to_goal_m;
           last_progress_t = h.t - kDt;
         }
         return stateIs(o, ControllerState::Recovering);
@@ -432,6 +452,48 @@ TEST(ControllerStates, ANewPlanToTheSameGoalContinuesIt) {
   EXPECT_EQ(h.last.status.plan_stamp_ns, 2000);
 }
 
+TEST(ControllerRecovery, ReSendingTheSamePlanThroughAWallStillAborts) {
+  // A planner that re-sends its (walled-off) plan every second with a new stamp: the
+  // goal is continued, progress is the remaining distance, so the ladders still fail.
+  Harness h;
+  h.addWall(1.5, -1.5, 1.5, 1.5);
+  std::int64_t stamp = 1;
+  double next_plan_t = 0.0;
+  bool aborted = false;
+  while (h.t < 120.0 && !aborted) {
+    if (h.t >= next_plan_t) {
+      h.plan = straightPlan(h.pose.x_m, h.pose.y_m, 4.0, 0.0, stamp++);
+      next_plan_t += 1.0;
+    }
+    aborted = h.step().status.state == ControllerState::Aborted;
+    EXPECT_FALSE(h.last.has_preempted);
+  }
+  EXPECT_TRUE(aborted);
+  EXPECT_NE(h.last.status.message.find("3 recovery ladders"), std::string::npos)
+      << h.last.status.message;
+}
+
+TEST(ControllerRecovery, ADetourToTheSameGoalIsProgress) {
+  // Stuck at a wall, then the planner sends a detour around it: no ABORTED, REACHED.
+  Harness h;
+  h.addWall(1.5, -0.8, 1.5, 0.8);
+  h.plan = straightPlan(0, 0, 3.0, 0, 1);
+  h.runUntil([](const ControllerOutput& o) { return stateIs(o, ControllerState::Recovering); }, 30);
+  auto detour = std::make_shared<Plan>();
+  detour->stamp_ns = 2;
+  for (const auto& q :
+       std::vector<Eigen::Vector2d>{{h.pose.x_m, h.pose.y_m}, {0.6, 1.5}, {2.4, 1.5}, {3.0, 0.0}}) {
+    detour->poses.push_back({q.x(), q.y(), 0.0});
+  }
+  h.plan = detour;
+  ASSERT_TRUE(h.runUntil(
+      [](const ControllerOutput& o) {
+        return stateIs(o, ControllerState::Reached) || stateIs(o, ControllerState::Aborted);
+      },
+      90.0));
+  EXPECT_EQ(h.last.status.state, ControllerState::Reached) << h.last.status.message;
+}
+
 TEST(ControllerStates, EmptyPlanCancelsToIdle) {
   Harness h;
   h.plan = straightPlan(0, 0, 3, 0, 1000);
@@ -489,6 +551,27 @@ TEST(ControllerStates, BadPlansAreAbortedAtOnceWithTheReason) {
   }
 }
 
+TEST(ControllerStates, GoalInsideAnObstacleOfANewProjectedMapAborts) {
+  Harness h;
+  h.plan = straightPlan(0, 0, 3, 0, 1);
+  h.runUntil([](const ControllerOutput&) { return false; }, 0.5);
+  auto grid = std::make_shared<Grid2D>();
+  grid->resolution_m = 0.1;
+  grid->origin_y_m = -1.0;
+  grid->width = 40;
+  grid->height = 20;
+  grid->data.assign(800, 0);
+  h.occupancy = grid;
+  h.step();
+  EXPECT_EQ(h.last.status.state, ControllerState::Active);  // free goal cell
+  auto grid2 = std::make_shared<Grid2D>(*grid);
+  grid2->data[10 * 40 + 30] = 100;  // (3.0, 0.0)
+  h.occupancy = grid2;
+  h.step();
+  EXPECT_EQ(h.last.status.state, ControllerState::Aborted);
+  EXPECT_NE(h.last.status.message.find("projected_map"), std::string::npos);
+}
+
 TEST(ControllerStates, GoalSeenInsideAnObstacleWhileDrivingAborts) {
   Harness h;
   h.plan = straightPlan(0, 0, 3, 0, 1);
@@ -498,6 +581,22 @@ TEST(ControllerStates, GoalSeenInsideAnObstacleWhileDrivingAborts) {
   ASSERT_TRUE(h.runUntil(
       [](const ControllerOutput& o) { return stateIs(o, ControllerState::Aborted); }, 0.3));
   EXPECT_NE(h.last.status.message.find("inside an obstacle"), std::string::npos);
+}
+
+TEST(ControllerStates, HoldsStillUntilTheFirstScan) {
+  Controller ctl{ControllerConfig()};
+  ControllerInput in;
+  in.plan = straightPlan(0, 0, 3, 0, 1);
+  for (int i = 0; i < 10; ++i) {
+    in.time_s = i * kDt;
+    const ControllerOutput o = ctl.update(in);
+    EXPECT_EQ(o.status.state, ControllerState::Active);
+    EXPECT_DOUBLE_EQ(o.cmd.vx_mps, 0.0);
+    EXPECT_EQ(o.status.message, "waiting for the first lidar scan");
+  }
+  in.scan = std::make_shared<ObstacleScan>();  // an empty scan: nothing around
+  in.time_s = 10 * kDt;
+  EXPECT_GT(ctl.update(in).cmd.vx_mps, 0.0);
 }
 
 // ---------------------------------------------------------------- bad input, determinism

@@ -12,7 +12,9 @@
 // Plans: a new plan (different stamp or seq) whose goal is within same_goal_radius_m of
 // the current goal continues it (no PREEMPTED, recovery count kept); another goal
 // PREEMPTs the current plan; an empty plan cancels (IDLE); a plan in another frame, with
-// non-finite poses or with its goal inside an obstacle is ABORTED at once with the reason.
+// non-finite poses or with its goal inside an obstacle is ABORTED at once with the reason
+// (the goal is checked again on every new scan and projected_map).
+// Until the first lidar scan arrives an ACTIVE plan is held (zero command): no driving blind.
 #pragma once
 
 #include "go2_control/controller_config.h"
@@ -77,10 +79,12 @@ class Controller {
   PathProjection proj_;
   double remaining_m_ = 0.0;
   // Progress and recovery.
-  double progress_anchor_m_ = 0.0, progress_time_s_ = 0.0;
+  // Progress: the best (smallest) remaining path distance to the goal and when it last
+  // improved by progress_distance_m.
+  double best_remaining_m_ = 0.0, progress_time_s_ = 0.0;
   int failed_ladders_ = 0;
   Step step_ = Step::None;
-  double step_start_s_ = 0.0, ladder_anchor_m_ = 0.0;
+  double step_start_s_ = 0.0, ladder_best_remaining_m_ = 0.0;
   Eigen::Vector2d backoff_start_ = Eigen::Vector2d::Zero(),
                   backoff_target_ = Eigen::Vector2d::Zero();
   double backoff_blocked_since_s_ = -1.0;
@@ -91,9 +95,13 @@ class Controller {
   double last_time_s_ = 0.0;
   Pose2D last_pose_;
   double odometer_m_ = 0.0;
+  Eigen::Vector2d odometer_anchor_ = Eigen::Vector2d::Zero();
   std::deque<Eigen::Vector2d> trail_;  // past positions, newest last
   std::int64_t last_scan_stamp_ns_ = 0;
   bool have_scan_ = false;
+  bool reversing_ = false;
+  const Grid2D* last_occupancy_ = nullptr;  // identity of the last projected_map seen  // backing
+                                            // up along the path (sticky, see track())
   Twist2D last_cmd_;
   double now_s_ = 0.0;
 };
