@@ -30,3 +30,4 @@ sim:
       - {name: mapper, trigger: points}
       - {name: mapper_coverage, trigger: camera}
       - {name: victims, trigger: camera}
+      - {name: supervisor, period_s: 0.02}   # judges every step (acks after it)

@@ -215,6 +215,11 @@ void SupervisorRos::tryProcess() {
     const go2_lockstep::Watermark w = pending_.front();
     pending_.pop_front();
     process(w.stamp_ns, &w);
+    // A periodic consumer of every step: the simulator waits for the supervisor, so no
+    // step is missed (the first one included) and the judge never falls behind.
+    ros::Time t;
+    t.fromNSec(static_cast<std::uint64_t>(w.stamp_ns));
+    lockstep_client_->acknowledge(t);
   }
 }
 

@@ -3,8 +3,8 @@
 // mission/status (1 Hz of sim time and on change), writes the result file atomically when
 // the mission ends and then shuts the mission down. In lockstep it follows the simulator's
 // watermark (go2_sim_bullet/README.md, "Lockstep protocol"): step k is evaluated on exactly
-// the messages that sim time fixes, so two runs give the same result file. It is a passive
-// consumer: the simulator never waits for it.
+// the messages that sim time fixes, so two runs give the same result file. It is the
+// periodic lockstep consumer `supervisor` (every step): the simulator waits for it.
 #pragma once
 
 #include <go2_lockstep_ros/lockstep_client.h>
