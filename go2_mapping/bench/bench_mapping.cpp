@@ -297,12 +297,7 @@ int main(int argc, char** argv) {
     }
     main_in.scans = std::move(rec.scans);
     main_in.frames = std::move(rec.depth);
-    main_in.cam.width = rec.depth_width;
-    main_in.cam.height = rec.depth_height;
-    main_in.cam.fx = rec.fx;
-    main_in.cam.fy = rec.fy;
-    main_in.cam.cx = rec.cx;
-    main_in.cam.cy = rec.cy;
+    main_in.cam = rec.camera;
     const double beams = double(rec.hits + rec.misses + rec.too_close);
     out["input_is_s2_sim"] = 1;
     out["s2_walk_length_m"] = rec.walk_info.length_m;

@@ -266,13 +266,7 @@ S2Recording recordS2(const std::string& scenario_path, const WalkOptions& opt, i
   rec.miss_range_m = lidar.missRange();
   rec.lidar_height_m = base_height_m + T_base_lidar.translation().z();
   const go2_sim_bullet::CameraModel camera{go2_sim_bullet::CameraConfig(), scenario.world};
-  const auto& k = camera.intrinsics();
-  rec.depth_width = k.width;
-  rec.depth_height = k.height;
-  rec.fx = k.fx;
-  rec.fy = k.fy;
-  rec.cx = k.cx;
-  rec.cy = k.cy;
+  rec.camera = camera.intrinsics();
 
   go2_sim_bullet::LidarScan scan;
   go2_sim_bullet::CameraFrame frame;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <go2_params/pinhole_intrinsics.h>
 #include <octomap/octomap_types.h>
 #include <Eigen/Geometry>
 
@@ -61,9 +62,8 @@ struct S2Recording {
   std::vector<BasePose> walk;
   WalkInfo walk_info;
   std::vector<BenchScan> scans;
-  std::vector<BenchDepthFrame> depth;  // every `depth_every`-th pose
-  int depth_width = 0, depth_height = 0;
-  double fx = 0, fy = 0, cx = 0, cy = 0;
+  std::vector<BenchDepthFrame> depth;    // every `depth_every`-th pose
+  go2_params::PinholeIntrinsics camera;  // of the depth frames
   uint64_t hits = 0, misses = 0, too_close = 0;
   float miss_range_m = 0;
   double lidar_height_m = 0;

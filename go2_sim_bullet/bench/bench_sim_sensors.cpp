@@ -1,8 +1,8 @@
 // Sensor benchmark: lidar rays/s for Bullet rayTest (baselines: the physics'
 // primitives and the triangle mesh) and every Embree mode on the same scans,
 // one core; camera ms per frame. Main world: the real S2 scenario through the
-// scenario loader (go2_rescue/scenarios/s2.yaml); the generated S2-like world
-// (larger: 40 x 30 m, 338 objects) is measured too, keys prefixed "s2like_".
+// scenario loader (go2_rescue/scenarios/s2.yaml, found through the package path).
+// Lidar rays are cast as the LidarModel does (castFan, one fan per scan).
 // Times are the benchmark thread's CPU time, best of 2-5 runs (wall clock only
 // for the 2-thread camera). Writes $GO2_BENCH_DIR/sim_sensors.json (default build/bench).
 #include <go2_params/package_path.h>
@@ -85,14 +85,39 @@ void benchWorld(const World& world, const std::string& prefix, bool full,
   key("world_objects") = static_cast<double>(world.objects.size());
   key("bench_poses") = static_cast<double>(poses.size());
 
-  std::vector<std::vector<RayHit>> reference(scans.size());
-  auto time_backend = [&](const RayCaster& caster, int repeats, bool keep) {
-    std::vector<RayHit> hits;
+  // What ships: LidarModel::scan casts its beams as one RayFan per scan (castFan,
+  // sensor-frame directions rotated by the caster); cast() on per-ray Ray structs is
+  // timed only as lidar_mrays_per_s_embree_cast, for comparison.
+  std::vector<float> dir_x, dir_y, dir_z;
+  for (const Eigen::Vector3f& d : lidar.directions()) {
+    dir_x.push_back(d.x());
+    dir_y.push_back(d.y());
+    dir_z.push_back(d.z());
+  }
+  std::vector<RayFan> fans;
+  for (const auto& T : poses) {
+    RayFan fan;
+    fan.origin_m = T.translation().cast<float>();
+    fan.rotation = T.linear().cast<float>();
+    fan.dir_x = dir_x.data();
+    fan.dir_y = dir_y.data();
+    fan.dir_z = dir_z.data();
+    fan.count = dir_x.size();
+    fans.push_back(fan);
+  }
+  const std::size_t n_beams = dir_x.size();
+  std::vector<float> range(n_beams), abs_cos(n_beams);
+  std::vector<std::int32_t> object(n_beams);
+  const FanHits fan_hits{range.data(), object.data(), abs_cos.data()};
+  std::vector<std::vector<float>> reference(scans.size());  // ranges (+inf: miss)
+  std::vector<std::vector<float>> embree_ranges(scans.size());
+  auto time_backend = [&](const RayCaster& caster, int repeats,
+                          std::vector<std::vector<float>>* keep) {
     const double t = bestOf(repeats, [&] {
-      for (std::size_t s = 0; s < scans.size(); ++s) {
-        caster.cast(scans[s], 0.f, 12.f, hits);
+      for (std::size_t s = 0; s < fans.size(); ++s) {
+        caster.castFan(fans[s], 0.f, 12.f, fan_hits, RayPattern::Scan);
         if (keep)
-          reference[s] = hits;
+          (*keep)[s] = range;
       }
     });
     return rays_total / t / 1e6;
@@ -104,11 +129,11 @@ void benchWorld(const World& world, const std::string& prefix, bool full,
   double t0 = nowS();
   auto bullet_prim = makeRayCaster(world, prim_opt);
   key("bullet_build_ms") = 1e3 * (nowS() - t0);
-  key("lidar_mrays_per_s_bullet") = time_backend(*bullet_prim, 2, false);
+  key("lidar_mrays_per_s_bullet") = time_backend(*bullet_prim, 2, nullptr);
   RayCasterOptions mesh_opt;
   mesh_opt.backend = RayBackend::Bullet;
   auto bullet = makeRayCaster(world, mesh_opt);
-  key("lidar_mrays_per_s_bullet_mesh") = time_backend(*bullet, 2, true);
+  key("lidar_mrays_per_s_bullet_mesh") = time_backend(*bullet, 2, &reference);
   const double bullet_best =
       std::max(key("lidar_mrays_per_s_bullet"), key("lidar_mrays_per_s_bullet_mesh"));
 
@@ -121,33 +146,38 @@ void benchWorld(const World& world, const std::string& prefix, bool full,
     t0 = nowS();
     EmbreeRayCaster embree(world, opt);
     const double build_ms = 1e3 * (nowS() - t0);
-    const double mrays = time_backend(embree, 5, false);
+    const double mrays = time_backend(embree, 5, nullptr);
     if (full)
       key(std::string("lidar_mrays_per_s_embree_") + label) = mrays;
     if (mode != default_opt.embree_mode)
       continue;
     key("lidar_mrays_per_s_embree") = mrays;
+    key("lidar_mrays_per_s_embree_cast") = rays_total /
+                                           bestOf(5,
+                                                  [&] {
+                                                    std::vector<RayHit> h;
+                                                    for (const auto& scan : scans)
+                                                      embree.cast(scan, 0.f, 12.f, h);
+                                                  }) /
+                                           1e6;
     const double wall_s = bestOf(
         5,
         [&] {
-          std::vector<RayHit> h;
-          for (const auto& scan : scans)
-            embree.cast(scan, 0.f, 12.f, h);
+          for (const RayFan& fan : fans)
+            embree.castFan(fan, 0.f, 12.f, fan_hits, RayPattern::Scan);
         },
         true);
     key("lidar_mrays_per_s_embree_wall") = rays_total / wall_s / 1e6;
     key("embree_build_ms") = build_ms;
     key("embree_triangles") = static_cast<double>(embree.triangleCount());
     // Agreement with the Bullet mesh on the same beams (same triangles).
-    std::vector<RayHit> hits;
+    time_backend(embree, 1, &embree_ranges);
     double agree = 0, compared = 0;
-    for (std::size_t s = 0; s < scans.size(); ++s) {
-      embree.cast(scans[s], 0.f, 12.f, hits);
-      for (std::size_t i = 0; i < hits.size(); ++i) {
-        const RayHit& a = hits[i];
-        const RayHit& b = reference[s][i];
+    for (std::size_t s = 0; s < fans.size(); ++s) {
+      for (std::size_t i = 0; i < n_beams; ++i) {
+        const float a = embree_ranges[s][i], b = reference[s][i];
         compared += 1;
-        if (a.hit == b.hit && (!a.hit || std::abs(a.range_m - b.range_m) < 0.02f))
+        if (std::isfinite(a) == std::isfinite(b) && (!std::isfinite(a) || std::abs(a - b) < 0.02f))
           agree += 1;
       }
     }
@@ -402,18 +432,15 @@ int main(int argc, char** argv) {
   std::string s2_path = argc > 1 ? argv[1] : "";
   std::map<std::string, double> out;
   World s2;
-  bool real_s2 = true;
   try {
     if (s2_path.empty())  // the shipped S2 through the package path
       s2_path = go2_params::findPackageFile("go2_rescue", "scenarios/s2.yaml");
     s2 = ScenarioLoader::loadFile(s2_path).world;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_sim_sensors: cannot load %s (%s); using the generated world\n",
-                 s2_path.c_str(), e.what());
-    s2 = makeS2LikeWorld();
-    real_s2 = false;
+    std::fprintf(stderr, "bench_sim_sensors: cannot load the S2 scenario %s: %s\n", s2_path.c_str(),
+                 e.what());
+    return 1;
   }
-  out["world_is_real_s2"] = real_s2 ? 1.0 : 0.0;
   if (argc > 2 && std::string(argv[2]) == "--camera-only") {
     benchCameraQuick(s2, argc > 3 ? std::atoi(argv[3]) : 5,
                      argc > 4 && std::string(argv[4]) == "modes", out);
@@ -428,8 +455,6 @@ int main(int argc, char** argv) {
     return 0;
   }
   benchWorld(s2, "", true, out);
-  if (real_s2)
-    benchWorld(makeS2LikeWorld(), "s2like_", false, out);
 
   const char* env = std::getenv("GO2_BENCH_DIR");
   const std::string dir = env && *env ? env : "build/bench";

@@ -9,6 +9,7 @@
 // was never seen and the projection does not know it either.
 #include <cstdint>
 
+#include <go2_params/pinhole_intrinsics.h>
 #include <Eigen/Geometry>
 
 #include "go2_mapping/cell_box.h"
@@ -17,10 +18,7 @@
 
 namespace go2_mapping {
 
-struct PinholeIntrinsics {
-  double fx = 0, fy = 0, cx = 0, cy = 0;
-  int width = 0, height = 0;
-};
+using PinholeIntrinsics = go2_params::PinholeIntrinsics;  // the repo's one intrinsics struct
 
 struct CoverageStats {
   uint64_t frames = 0;

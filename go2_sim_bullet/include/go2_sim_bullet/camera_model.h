@@ -3,6 +3,7 @@
 // Pinhole, square pixels, no distortion. ROS-free, deterministic.
 #pragma once
 
+#include <go2_params/pinhole_intrinsics.h>
 #include <go2_sim_bullet/ray_caster.h>
 #include <go2_sim_bullet/world.h>
 
@@ -33,10 +34,7 @@ struct CameraConfig {
 // Pinhole intrinsics: pixel (u, v) (integer = pixel centre) sees the ray
 // ((u - cx) / fx, (v - cy) / fy, 1) in the optical frame (z forward, x right,
 // y down). cx = (width - 1) / 2, fx = fy = (width / 2) / tan(hfov / 2).
-struct CameraIntrinsics {
-  int width = 0, height = 0;
-  double fx = 0, fy = 0, cx = 0, cy = 0;
-};
+using CameraIntrinsics = go2_params::PinholeIntrinsics;  // the repo's one intrinsics struct
 
 struct CameraFrame {
   int width = 0, height = 0;
