@@ -125,6 +125,9 @@ MapperNodeConfig readMapperNodeConfig(const go2_params::ParamSource& s) {
   go2_params::readInRange(s, "tf_timeout_s", p.tf_timeout_s, 0.0, 10.0);
   go2_params::readNonNegative(s, "publish_markers_period_s", p.marker_period_s);
   go2_params::readNonNegative(s, "coverage/publish_period_s", p.coverage_publish_period_s);
+  go2_params::readBool(s, "lockstep/enabled", p.lockstep);
+  go2_params::readNonEmpty(s, "lockstep/points_consumer", p.lockstep_points_consumer);
+  go2_params::readNonEmpty(s, "lockstep/camera_consumer", p.lockstep_camera_consumer);
   p.mapper = readMapperConfig(s);
   return p;
 }

@@ -21,6 +21,10 @@
 
 #include "go2_mapping/occupancy_mapper.h"
 
+#include <go2_lockstep_ros/lockstep_client.h>
+
+#include <deque>
+
 namespace go2_mapping {
 
 struct ServerCounters {
@@ -46,6 +50,8 @@ class OctomapServer {
   void publishCleared(const ros::Time& stamp);
   void publishMarkers(const ros::Time& stamp);
   void publishStats();
+  void processDepth(const sensor_msgs::ImageConstPtr& msg);
+  void acknowledge(const std::string& consumer, const ros::Time& stamp);
 
   ros::NodeHandle nh_, pnh_;
   MapperNodeConfig params_;  // readMapperNodeConfig over pnh, once
@@ -63,6 +69,10 @@ class OctomapServer {
   ros::WallTime last_markers_, last_coverage_;
   std::vector<octomap::point3d> points_;
   std::vector<uint8_t> ground_;
+  std::unique_ptr<go2_lockstep::LockstepClient> lockstep_;
+  // Lockstep: depth frames whose camera_info (same stamp, another connection) has not
+  // arrived yet; processed in stamp order when it does.
+  std::deque<sensor_msgs::ImageConstPtr> pending_depth_;
 };
 
 }  // namespace go2_mapping

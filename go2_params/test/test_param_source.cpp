@@ -120,3 +120,8 @@ TEST(PackagePath, FindsPackagesThroughTheEnvironment) {
   }
   fs::remove_all(root);
 }
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

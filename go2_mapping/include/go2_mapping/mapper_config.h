@@ -63,6 +63,12 @@ struct MapperNodeConfig {
   double marker_period_s = 1.0;            // publish_markers_period_s
   double coverage_publish_period_s = 0.5;  // coverage/publish_period_s (after depth frames)
   MapperConfig mapper;
+  // Lockstep (go2_sim_bullet/README.md, "Lockstep protocol"): the mapper acknowledges every
+  // scan as consumer `lockstep/points_consumer` and every depth frame as
+  // `lockstep/camera_consumer`, after publishing what it produced from it.
+  bool lockstep = false;                                // lockstep/enabled
+  std::string lockstep_points_consumer = "mapper";      // lockstep/points_consumer
+  std::string lockstep_camera_consumer = "mapper_coverage";  // lockstep/camera_consumer
 };
 
 // Reads (unset: the defaults above) and validates the core's parameters.
