@@ -59,44 +59,68 @@ struct RandomCommands {
   std::mt19937 rng;
 };
 
-// Runs `sim_s` of random commands; returns wall and CPU seconds. Keeps the robot inside the box
-// |x - cx|, |y - cy| < half by teleporting it back to the centre (not counted as a fall).
+// Runs `sim_s` of random commands; returns wall and CPU seconds. With half > 0 the robot
+// is kept inside the box |x - cx|, |y - cy| < half by commands, never by teleporting: when
+// it gets within 2 m of the box edge the random command is replaced by walking back
+// (0.5 m/s, turning towards the centre) until it is within half / 2 of the centre;
+// `*returns` counts these walks back.
 Timing runRandom(Simulator& sim, double sim_s, std::uint32_t seed, double cx, double cy,
-                 double half) {
+                 double half, std::uint32_t* returns = nullptr) {
   RandomCommands cmds(seed);
   const double t_end = sim.timeS() + sim_s;
   const double w0 = wallS(), c0 = cpuS();
+  bool returning = false;
   while (sim.timeS() < t_end) {
     const Eigen::Vector3d c = cmds.next();
-    sim.setCmdVel(c.x(), c.y(), c.z());
     const double seg_end = std::min(t_end, sim.timeS() + cmds.duration());
     while (sim.timeS() < seg_end) {
+      const Eigen::Vector3d p = sim.basePose().translation();
+      const double dx = cx - p.x(), dy = cy - p.y();
+      if (half > 0.0 && !returning && (std::abs(dx) > half - 2.0 || std::abs(dy) > half - 2.0)) {
+        returning = true;
+        if (returns)
+          ++*returns;
+      } else if (returning && std::abs(dx) < 0.5 * half && std::abs(dy) < 0.5 * half) {
+        returning = false;
+      }
+      if (returning) {
+        const Eigen::Isometry3d b = sim.basePose();
+        const double yaw = std::atan2(b.linear()(1, 0), b.linear()(0, 0));
+        const double err = std::remainder(std::atan2(dy, dx) - yaw, 2.0 * M_PI);
+        sim.setCmdVel(std::abs(err) < 0.8 ? 0.5 : 0.0, 0.0, std::clamp(2.0 * err, -1.5, 1.5));
+      } else {
+        sim.setCmdVel(c.x(), c.y(), c.z());
+      }
       const auto before = sim.fallCount();
       sim.stepFor(0.1);
       if (sim.fallCount() != before) {
-        const auto& p = sim.basePose();
-        std::printf("  seed %u: fall at t=%.1f s at (%.2f %.2f) cmd (%.2f %.2f %.2f) z %.2f\n",
-                    seed, sim.timeS(), p.translation().x(), p.translation().y(), c.x(), c.y(),
-                    c.z(), p.translation().z());
-      }
-      const Eigen::Vector3d p = sim.basePose().translation();
-      if (half > 0.0 && (std::abs(p.x() - cx) > half || std::abs(p.y() - cy) > half) &&
-          sim.state() != LocomotionState::Fallen) {
-        sim.resetRobot(cx, cy, std::atan2(cy - p.y(), cx - p.x()));
+        const auto& q = sim.basePose();
+        std::printf("  seed %u: fall at t=%.1f s at (%.2f %.2f) cmd (%.2f %.2f %.2f) z %.2f%s\n",
+                    seed, sim.timeS(), q.translation().x(), q.translation().y(), c.x(), c.y(),
+                    c.z(), q.translation().z(), returning ? " (walking back)" : "");
       }
     }
   }
   return Timing{wallS() - w0, cpuS() - c0};
 }
 
-// rtf of one configuration: S2, walking a fixed pattern through the cross junction.
+// Where a speed run walks in S2: the north arm of the north-south corridor (clear), or
+// along the rubble patch of the north-east lower room (x 16-27, y 12-14.5, <= 4 cm).
+struct RtfRoute {
+  double x_m, y_m, yaw_rad;
+};
+constexpr RtfRoute kCorridor{14.0, 12.0, M_PI / 2};
+constexpr RtfRoute kRubblePatch{17.0, 13.25, 0.0};
+
+// rtf of one configuration: S2, walking a fixed pattern (6 m, turn, 6 m back, ...) from
+// `route`.
 Timing rtfOnS2(const RobotModel& model, const Scenario& s2, bool rigid, double sim_s,
-               std::uint64_t* steps) {
+               std::uint64_t* steps, const RtfRoute& route = kCorridor) {
   SimulatorConfig c;
   c.rigid_base = rigid;
 
   Simulator sim(model, s2.world, c);
-  sim.resetRobot(14.0, 12.0, M_PI / 2);  // the north arm of the north-south corridor
+  sim.resetRobot(route.x_m, route.y_m, route.yaw_rad);
   const double w0 = wallS(), c0 = cpuS();
   const double t_end = sim.timeS() + sim_s;
   while (sim.timeS() < t_end) {
@@ -162,6 +186,15 @@ int main(int argc, char** argv) {
     const Timing r = rtfOnS2(model, s2, true, rtf_sim_s, &steps_rigid);
     rigid = Timing{std::min(rigid.wall_s, r.wall_s), std::min(rigid.cpu_s, r.cpu_s)};
   }
+  // The same walk on a rubble patch: more contacts per step.
+  Timing rubble_t{1e9, 1e9};
+  std::uint64_t steps_rubble = 1;
+  for (int rep = 0; rep < 3; ++rep) {
+    const Timing t = rtfOnS2(model, s2, false, rtf_sim_s, &steps_rubble, kRubblePatch);
+    rubble_t = Timing{std::min(rubble_t.wall_s, t.wall_s), std::min(rubble_t.cpu_s, t.cpu_s)};
+  }
+  const double rtf_rubble = rtf_sim_s / rubble_t.cpu_s;
+  const double rtf_rubble_wall = rtf_sim_s / rubble_t.wall_s;
   const double rtf_full = rtf_sim_s / full.cpu_s, rtf_full_wall = rtf_sim_s / full.wall_s;
   const double rtf_rigid = rtf_sim_s / rigid.cpu_s, rtf_rigid_wall = rtf_sim_s / rigid.wall_s;
   const double us_full = full.cpu_s / static_cast<double>(steps_full) * 1e6;
@@ -170,6 +203,8 @@ int main(int argc, char** argv) {
       "S2, best of 3 x %.0f s: full multibody rtf %.1f CPU / %.1f wall (%.1f us/step CPU), rigid "
       "base rtf %.1f CPU / %.1f wall (%.1f us/step CPU)\n",
       rtf_sim_s, rtf_full, rtf_full_wall, us_full, rtf_rigid, rtf_rigid_wall, us_rigid);
+  std::printf("S2 rubble patch, best of 3 x %.0f s: full multibody rtf %.1f CPU / %.1f wall\n",
+              rtf_sim_s, rtf_rubble, rtf_rubble_wall);
   if (rtf_only) {
     return 0;
   }
@@ -218,7 +253,7 @@ int main(int argc, char** argv) {
   // Falls under random commands: flat ground, then a 24 x 24 m field of <= 5 cm rubble.
   // Seed k (k = 0..N-1) uses command sequences 101 + k (flat) and 303 + k (rubble).
   const double fall_s = fall_minutes * 60.0;
-  std::uint32_t falls_flat = 0, falls_rubble = 0, worst_rubble = 0;
+  std::uint32_t falls_flat = 0, falls_rubble = 0, worst_rubble = 0, rubble_returns = 0;
   Timing t_flat, t_rubble;
   World rubble;
   {
@@ -245,7 +280,7 @@ int main(int argc, char** argv) {
     }
     {
       Simulator sim(model, rubble, SimulatorConfig());
-      const Timing t = runRandom(sim, fall_s, 303 + k, 0.0, 0.0, 10.0);
+      const Timing t = runRandom(sim, fall_s, 303 + k, 0.0, 0.0, 10.0, &rubble_returns);
       t_rubble.wall_s += t.wall_s;
       t_rubble.cpu_s += t.cpu_s;
       falls_rubble += sim.fallCount();
@@ -270,6 +305,8 @@ int main(int argc, char** argv) {
   out << "{\n"
       << "  \"rtf_physics\": " << rtf_full << ",\n"
       << "  \"rtf_physics_wall\": " << rtf_full_wall << ",\n"
+      << "  \"rtf_physics_rubble\": " << rtf_rubble << ",\n"
+      << "  \"rtf_physics_rubble_wall\": " << rtf_rubble_wall << ",\n"
       << "  \"rtf_rigid_base\": " << rtf_rigid << ",\n"
       << "  \"rtf_rigid_base_wall\": " << rtf_rigid_wall << ",\n"
       << "  \"us_per_step_physics\": " << us_full << ",\n"
@@ -281,6 +318,7 @@ int main(int argc, char** argv) {
       << "  \"falls_rubble_worst_seed_per_hour\": " << worst_rubble / (fall_s / 3600.0) << ",\n"
       << "  \"fall_test_sim_minutes\": " << fall_minutes << ",\n"
       << "  \"fall_test_seeds\": " << fall_seeds << ",\n"
+      << "  \"rubble_walks_back_per_hour\": " << rubble_returns / hours << ",\n"
       << "  \"rtf_flat_random\": " << total_s / t_flat.cpu_s << ",\n"
       << "  \"rtf_rubble_random\": " << total_s / t_rubble.cpu_s << ",\n"
       << "  \"rtf_flat_random_wall\": " << total_s / t_flat.wall_s << ",\n"

@@ -12,12 +12,6 @@
 namespace go2_sim_bullet {
 namespace {
 
-struct Mesh {
-  std::vector<float> vertices;       // x, y, z per vertex
-  std::vector<unsigned> triangles;   // 3 indices per triangle
-  std::vector<int> triangle_object;  // World::objects index per triangle
-};
-
 void addBox(const WorldObject& o, int index, WorldMesh& mesh) {
   const Eigen::Matrix3d rot = Eigen::AngleAxisd(o.yaw_rad, Eigen::Vector3d::UnitZ()).matrix();
   const unsigned base = static_cast<unsigned>(mesh.vertices.size() / 3);

@@ -356,6 +356,13 @@ Scenario ScenarioLoader::parse(const std::string& text, const std::string& sourc
     o.centre_m = Eigen::Vector3d(c[0], c[1], z);
     o.yaw_rad = r.number(n, p, "yaw", false, 0.0, -10.0, 10.0);
     o.is_static = r.boolean(n, p, "static", true);
+    if (!o.is_static) {
+      // The robot collides with static objects only and the sensors render every object at
+      // its start pose, so a dynamic body would be walked through and seen where it was.
+      r.fail(n["static"], p + ".static",
+             "static: false (a dynamic body) is not supported: the robot would walk through it "
+             "and the sensors would render it at its start pose; leave it out (default true)");
+    }
     o.name = r.string(n, p, "name", false, p);
   };
   list("boxes", [&](const YAML::Node& n, const std::string& p) {

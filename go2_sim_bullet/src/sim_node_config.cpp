@@ -43,7 +43,7 @@ bool isMultiple(double v, double of) {
 std::vector<LockstepConsumerSpec> readConsumers(const ParamSource& s, double period_s) {
   const std::string p = "lockstep/required_consumers";
   if (!s.has(p))
-    return {LockstepConsumerSpec{"controller", period_s, ""}};
+    return {LockstepConsumerSpec{"controller", period_s, "", {}}};
   const std::vector<std::string> items = s.keys(p);
   if (items.empty() || items.front() != "0")
     fail(s, p, "(not a list)", "must be a list of {name, period_s} or {name, trigger}");

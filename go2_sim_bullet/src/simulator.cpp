@@ -125,9 +125,8 @@ Simulator::Simulator(const RobotModel& model, const World& world, const Simulato
     rigid_base_->setActivationState(DISABLE_DEACTIVATION);
     rigid_base_->setLinearFactor(btVector3(1, 1, 0));
     rigid_base_->setAngularFactor(btVector3(0, 0, 1));
-    rigid_base_->setGravity(btVector3(0, 0, 0));
     w.addRigidBody(rigid_base_.get(), config_.build.collision_group, config_.build.collision_mask);
-    rigid_base_->setGravity(btVector3(0, 0, 0));
+    rigid_base_->setGravity(btVector3(0, 0, 0));  // after addRigidBody, which sets the world's
     shapes_.push_back(std::move(shape));
   } else {
     robot_ = buildMultiBody(model_, w, config_.build);
@@ -262,7 +261,6 @@ void Simulator::setBasePose(const Eigen::Isometry3d& pose) {
 
 void Simulator::setCmdVel(double vx, double vy, double wz) {
   controller_.setCommand(vx, vy, wz);
-  cmd_ = controller_.command();
 }
 
 void Simulator::requestSit(bool sit) {

@@ -149,8 +149,9 @@ void TrotController::update(const RobotStateView& s, double dt) {
   const Eigen::Matrix3d R = s.base_pose.linear();
   const double yaw = std::atan2(R(1, 0), R(0, 0));
   const Eigen::Matrix3d R_yaw = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  // Feet are planned in the base frame (level ground assumed): legs of equal length keep
-  // the trunk parallel to the ground, which is the attitude feedback.
+  // Feet are planned in the base frame (level trunk assumed, no roll/pitch correction):
+  // legs of equal length keep the trunk parallel to the ground. R_rp stays the identity;
+  // a roll/pitch attitude feedback would rotate the foot targets here.
   const Eigen::Matrix3d R_rp = Eigen::Matrix3d::Identity();
   const Eigen::Vector3d v_h = R_yaw.transpose() * s.lin_vel_world;
   const double wz_meas = s.ang_vel_world.z();

@@ -127,6 +127,44 @@ TEST(Locomotion, DetectsAFallAndRecovers) {
   EXPECT_EQ(sim.fallCount(), 1u);
 }
 
+// The other fall branch: the trunk touching the ground or a rubble block is a fall even
+// with a level trunk. The tilt threshold is switched off (pi), so only trunkOnGround()
+// can report these falls.
+TEST(Locomotion, TrunkOnGroundIsAFallWithoutTilt) {
+  SimulatorConfig c;
+  c.fall_tilt_rad = M_PI;  // never by tilt
+  c.auto_recover = false;
+  {
+    Simulator sim(go2(), World(), c);
+    sim.stepFor(1.0);  // standing on flat ground: the trunk is clear
+    EXPECT_EQ(sim.fallCount(), 0u);
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.translation() = Eigen::Vector3d(1.0, 0.0, 0.25);
+    p.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    sim.setBasePose(p);  // on its side: drops onto the ground
+    sim.stepFor(0.5);
+    EXPECT_EQ(sim.state(), LocomotionState::Fallen);
+    EXPECT_EQ(sim.fallCount(), 1u);
+  }
+  // A tall block right under the standing trunk (between the legs): a rubble block is
+  // a fall although the trunk stays level; the same block as a box is not.
+  for (const ObjectKind kind : {ObjectKind::Rubble, ObjectKind::Box}) {
+    World w;
+    WorldObject o;
+    o.kind = kind;
+    o.size_m = Eigen::Vector3d(0.2, 0.08, 0.27);
+    o.centre_m = Eigen::Vector3d(5.0, 5.0, 0.5 * o.size_m.z());
+    o.name = "block";
+    w.objects.push_back(o);
+    Simulator sim(go2(), w, c);
+    sim.resetRobot(5.0, 5.0, 0.0);
+    sim.stepFor(0.5);
+    EXPECT_LT(tiltRad(sim.basePose()), 20.0 * M_PI / 180.0);
+    EXPECT_EQ(sim.fallCount(), kind == ObjectKind::Rubble ? 1u : 0u)
+        << (kind == ObjectKind::Rubble ? "rubble" : "box");
+  }
+}
+
 TEST(Locomotion, LinkPosesFollowTheBase) {
   Simulator sim(go2(), World(), SimulatorConfig());
   sim.resetRobot(2.0, 3.0, 1.0);

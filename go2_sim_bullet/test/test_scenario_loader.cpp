@@ -225,6 +225,20 @@ TEST(ScenarioLoader, GeometryErrors) {
   expectError(edit("to: [5, 6]", "to: [5, 0]"), "walls[1]", "same point");
 }
 
+// Dynamic bodies are not supported (the robot's collision mask and the sensors assume a
+// static world): `static: false` is rejected with the reason, `static: true` is accepted.
+TEST(ScenarioLoader, DynamicBodiesAreRejected) {
+  expectError(edit("colour: [0.1, 0.2, 0.3]}", "colour: [0.1, 0.2, 0.3], static: false}"),
+              "boxes[0].static", "not supported");
+  expectError(edit("{centre: [8, 2], radius: 0.2, height: 2.0}",
+                   "{centre: [8, 2], radius: 0.2, height: 2.0, static: false}"),
+              "cylinders[0].static", "not supported");
+  const Scenario s = ScenarioLoader::parse(
+      edit("colour: [0.1, 0.2, 0.3]}", "colour: [0.1, 0.2, 0.3], static: true}"), "ok.yaml");
+  for (const WorldObject& o : s.world.objects)
+    EXPECT_TRUE(o.is_static) << o.name;
+}
+
 TEST(ScenarioLoader, SpawnInsideAnObstacle) {
   expectError(edit("x: 1.0, y: 1.0", "x: 5.1, y: 1.0"), "spawn", "walls[1]");
   expectError(edit("x: 1.0, y: 1.0", "x: 11.0, y: 1.0"), "spawn.x", "must be in");

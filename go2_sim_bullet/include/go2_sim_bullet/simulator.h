@@ -136,7 +136,6 @@ class Simulator {
   std::vector<int> foot_link_of_joint_;  // per actuated joint: the *_foot link below it, or -1
   std::vector<double> foot_radius_of_joint_;
   double fallen_since_s_ = 0.0;
-  Eigen::Vector3d cmd_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace go2_sim_bullet

@@ -1,9 +1,11 @@
 // Sport-mode style locomotion for the Go2: a velocity command (vx, vy, wz) drives a trot
 // (diagonal pairs, gait clock, Raibert foot placement, swing trajectories) planned in the
 // yaw-aligned horizontal frame, leg IK, and joint PD with gravity feed-forward (J^T f) for
-// stance legs. Planning the feet in the horizontal frame and mapping them into the tilted
-// base frame is the body height/attitude feedback: stance legs push the trunk level at the
-// target height. update() runs at the control rate, torques() at the physics rate.
+// stance legs. Feet are planned in the base frame as if the trunk were level (no
+// roll/pitch correction: R_rp is the identity), so legs of equal length keep the trunk
+// parallel to the ground under it and at the target height; there is no attitude
+// feedback beyond that (roll and pitch disturbances are only damped by the joint PD).
+// update() runs at the control rate, torques() at the physics rate.
 #pragma once
 
 #include "go2_sim_bullet/leg_ik.h"

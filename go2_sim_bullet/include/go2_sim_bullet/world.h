@@ -27,9 +27,11 @@ struct WorldObject {
   // Box: full extents along its own x, y, z. Cylinder: (diameter, diameter, height).
   Eigen::Vector3d size_m = Eigen::Vector3d::Ones();
   Rgb colour;
-  bool is_static = true;  // false: a dynamic rigid body (mass from density)
-  int id = -1;            // victim id for victims and their heads, -1 otherwise
-  std::string name;       // for messages and rviz
+  // false (a dynamic rigid body) is rejected by the scenario loader: the robot collides
+  // with static objects only and the sensors render objects at their start pose.
+  bool is_static = true;
+  int id = -1;       // victim id for victims and their heads, -1 otherwise
+  std::string name;  // for messages and rviz
 };
 
 struct World {
