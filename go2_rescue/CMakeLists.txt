@@ -22,7 +22,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_eval_process.py TIMEOUT 400)
   # --backend slurm on a real one-node cluster (scripts/slurm_local_cluster.sh); fails when it cannot start.
   catkin_add_nosetests(test/test_eval_slurm.py TIMEOUT 400)
-  # Not listed yet: test/test_eval_smoke.py (2 real trials; needs mission_runner).
+  # 2 real S1 trials through mission_runner: CSV, tables and figures.
+  catkin_add_nosetests(test/test_eval_smoke.py TIMEOUT 1900)
+  # End-to-end missions of the ROS graph (mission.launch in lockstep): completion, timeout,
+  # identical reruns, a killed planner, a malformed scenario, an unknown method.
+  catkin_add_nosetests(test/test_mission.py TIMEOUT 1500)
 endif()
 # Not installed yet (make bench would fail until mission_runner exists):
 # catkin_install_python(PROGRAMS bench/bench_study DESTINATION lib/${PROJECT_NAME})
@@ -87,7 +91,7 @@ target_include_directories(scenario_tool PRIVATE ${catkin_INCLUDE_DIRS} ${EIGEN3
 target_link_libraries(scenario_tool ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 install(TARGETS scenario_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS scripts/check_scenario scripts/mission_summary
-  scripts/run_mission scripts/mission_progress scripts/check_mission
+  scripts/run_mission scripts/mission_progress scripts/check_mission bench/bench_mission
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

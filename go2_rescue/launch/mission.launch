@@ -38,12 +38,16 @@
        scenario or an unknown method ends the launch here, with the reason on one line. -->
   <param name="mission_check" command="rosrun go2_rescue check_mission --scenario $(arg scenario) --method $(arg method)"/>
 
+  <!-- The manager is required: it ends the launch when the supervisor has written the result
+       (or crashes). A component that dies or fails to load stops acknowledging; the
+       simulator then reports it on sim/status and the supervisor ends the mission FAILED,
+       naming it, with a result file. -->
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
         required="true" launch-prefix="$(arg manager_prefix)">
     <param name="num_worker_threads" value="4"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="sim" output="screen" required="true"
+  <node pkg="nodelet" type="nodelet" name="sim" output="screen"
         args="load go2_sim_bullet/SimNodelet $(arg manager)">
     <param name="scenario" value="$(arg scenario)"/>
     <param name="real_time_factor" value="$(arg rtf)"/>
@@ -52,28 +56,28 @@
     <param name="lockstep/enabled" value="$(arg lockstep)"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="mapper" output="screen" required="true"
+  <node pkg="nodelet" type="nodelet" name="mapper" output="screen"
         args="load go2_mapping/OctomapServerNodelet $(arg manager)">
     <param name="lockstep/enabled" value="$(arg lockstep)"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="planner" output="screen" required="true"
+  <node pkg="nodelet" type="nodelet" name="planner" output="screen"
         args="load go2_frontier/FrontierPlannerNodelet $(arg manager)">
     <param name="scorer" value="$(eval {'sa': 'go2_frontier/SituationAwareScorer', 'ig': 'go2_frontier/InformationGainScorer', 'nf': 'go2_frontier/NearestFrontierScorer', 'ra': 'go2_frontier/RiskAwareScorer'}.get(method, method))"/>
     <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="victims" output="screen" required="true"
+  <node pkg="nodelet" type="nodelet" name="victims" output="screen"
         args="load go2_victims/VictimNodelet $(arg manager)">
     <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="controller" output="screen" required="true"
+  <node pkg="nodelet" type="nodelet" name="controller" output="screen"
         args="load go2_control/ControllerNodelet $(arg manager)">
     <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="supervisor" output="screen" required="true"
+  <node pkg="nodelet" type="nodelet" name="supervisor" output="screen"
         args="load go2_rescue/SupervisorNodelet $(arg manager)">
     <param name="scenario" value="$(arg scenario)"/>
     <param name="method" value="$(arg method)"/>

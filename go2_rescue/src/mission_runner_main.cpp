@@ -18,7 +18,8 @@ namespace {
 const char* kUsage =
     "usage: mission_runner --scenario FILE --out RESULT.json [--method sa|ig|nf|ra|pkg/Class]\n"
     "       [--seed N] [--spawn-seed M] [--budget-s B] [--set section/key=value ...]\n"
-    "       [--config-dir DIR] [--progress] [--cpu]\n";
+    "       [--config-dir DIR] [--progress] [--cpu]\n"
+    "       mission_runner --check --scenario FILE [--method M]: validate and exit\n";
 
 std::int64_t toInt(const std::string& flag, const std::string& v) {
   try {
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
   go2_rescue::RunnerOptions o;
   std::string out;
   bool print_cpu = false;
+  bool check_only = false;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -74,6 +76,8 @@ int main(int argc, char** argv) {
         o.config_dir = value();
       else if (a == "--progress")
         o.progress = true;
+      else if (a == "--check")
+        check_only = true;
       else if (a == "--cpu")
         print_cpu = true;
       else if (a == "-h" || a == "--help") {
@@ -81,6 +85,13 @@ int main(int argc, char** argv) {
         return 0;
       } else
         throw go2_rescue::BadInput("unknown option '" + a + "'");
+    }
+    if (check_only) {
+      // Reads and validates the scenario and every component's parameters (the same files
+      // mission.launch loads), builds the mission, and stops: check_mission uses it.
+      go2_rescue::MissionRunner runner(o);
+      std::puts("ok");
+      return 0;
     }
     if (out.empty())
       throw go2_rescue::BadInput("--out: required (the result JSON file)");
