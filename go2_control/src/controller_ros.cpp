@@ -309,6 +309,12 @@ void ControllerRos::takeScans(const ros::Time& stamp) {
     }
     // Base pose in map at the scan: the last odom at or before its stamp.
     const Pose2D* pose = nullptr;
+    const Eigen::Matrix3d* tilt = nullptr;
+    for (const auto& [t, r] : tilt_history_) {
+      if (t <= msg->header.stamp) {
+        tilt = &r;
+      }
+    }
     for (const auto& [t, p] : pose_history_) {
       if (t <= msg->header.stamp) {
         pose = &p;
@@ -318,7 +324,12 @@ void ControllerRos::takeScans(const ros::Time& stamp) {
       ++counters_.scans_no_pose;
       continue;
     }
-    const Eigen::Isometry3d T = toEigen(tf.transform);
+    // Base frame levelled (roll and pitch of the trunk removed): z is height above the base.
+    Eigen::Isometry3d T = toEigen(tf.transform);
+    if (tilt) {
+      T.linear() = *tilt * T.linear();
+      T.translation() = *tilt * T.translation();
+    }
     auto scan = std::make_shared<ObstacleScan>();
     scan->stamp_ns = static_cast<std::int64_t>(msg->header.stamp.toNSec());
     scan->base_pose = *pose;
@@ -391,8 +402,12 @@ void ControllerRos::answer(const nav_msgs::Odometry::ConstPtr& msg) {
     in.velocity = {msg->twist.twist.linear.x, msg->twist.twist.linear.y,
                    msg->twist.twist.angular.z};
     pose_history_.emplace_back(stamp, in.pose);
+    tilt_history_.emplace_back(
+        stamp, Eigen::AngleAxisd(-in.pose.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                   T.linear());
     while (pose_history_.size() > 100) {
       pose_history_.pop_front();
+      tilt_history_.pop_front();
     }
     takeScans(stamp);
     if (plan_pending_ && plan_pending_->stamp_ns <= static_cast<std::int64_t>(stamp.toNSec())) {

@@ -19,6 +19,8 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <Eigen/Core>
+
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -91,6 +93,9 @@ class ControllerRos {
   std::mutex mutex_;
   std::deque<sensor_msgs::PointCloud2::ConstPtr> pending_scans_;
   std::deque<std::pair<ros::Time, Pose2D>> pose_history_;  // map pose of the recent odoms
+  // Roll and pitch of the base at those odoms (map rotation with the yaw taken out): scans
+  // are levelled with it, so a pitching trunk does not see the floor as an obstacle.
+  std::deque<std::pair<ros::Time, Eigen::Matrix3d>> tilt_history_;
   std::shared_ptr<const ObstacleScan> scan_;
   // The plan in use, and the newest one received: used from the first odom stamped at
   // or after its stamp (deterministic in lockstep; immediate for plans of the past).

@@ -523,8 +523,14 @@ ControllerOutputSnapshot ControllerStage::update(double t_s, const SimBoundary& 
     scan->stamp_ns = std::llround(s.stamp_s * 1e9);
     scan->base_pose = {s.base.x_m, s.base.y_m, s.base.yaw_rad};
     scan->points.resize(s.points.size());
-    const Eigen::Matrix3f R = c.T_base_lidar.linear().cast<float>();
-    const Eigen::Vector3f t = c.T_base_lidar.translation().cast<float>();
+    // The base frame levelled (roll and pitch of the trunk removed), as the controller node
+    // does: a pitching trunk must not see the floor as an obstacle.
+    const Eigen::Matrix3d R_map_base = s.T_map_lidar.linear() * c.T_base_lidar.linear().transpose();
+    const Eigen::Matrix3d tilt =
+        Eigen::AngleAxisd(-s.base.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+        R_map_base;
+    const Eigen::Matrix3f R = (tilt * c.T_base_lidar.linear()).cast<float>();
+    const Eigen::Vector3f t = (tilt * c.T_base_lidar.translation()).cast<float>();
     for (std::size_t i = 0; i < s.points.size(); ++i) {
       const go2_sim_bullet::LidarPoint& p = s.points[i];
       const Eigen::Vector3f q = R * Eigen::Vector3f(p.x, p.y, p.z) + t;

@@ -30,8 +30,9 @@ struct Plan {
   std::vector<Pose2D> poses;
 };
 
-// One lidar return in the base frame (x forward, z up; z = 0 is the base origin, about
-// base_height_m above the ground). intensity 0 = a miss (dropped by the controller).
+// One lidar return in the levelled base frame (the trunk's roll and pitch removed by the caller) (x
+// forward, z up; z = 0 is the base origin, about base_height_m above the ground). intensity 0 = a
+// miss (dropped by the controller).
 struct ObstaclePoint {
   float x = 0.f, y = 0.f, z = 0.f;
   float intensity = 1.f;
