@@ -38,7 +38,12 @@ target_compile_definitions(go2_rescue_runner PRIVATE
   GO2_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/..")
 add_executable(mission_runner src/mission_runner_main.cpp)
 target_link_libraries(mission_runner go2_rescue_runner)
-install(TARGETS go2_rescue_runner mission_runner
+# Benchmark: devel/lib/go2_rescue/bench_exploration -> $GO2_BENCH_DIR/exploration.json
+add_executable(bench_exploration bench/bench_exploration.cpp)
+target_link_libraries(bench_exploration go2_rescue_runner nlohmann_json::nlohmann_json yaml-cpp)
+target_compile_definitions(bench_exploration PRIVATE GO2_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/..")
+add_dependencies(bench_exploration go2_frontier_scorers)
+install(TARGETS go2_rescue_runner mission_runner bench_exploration
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

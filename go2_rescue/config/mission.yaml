@@ -12,6 +12,7 @@ supervisor:
   flip_flop_window: 5         # decisions: a return to a goal abandoned within them is a flip-flop
   same_goal_radius_m: 0.5     # goals closer than this are the same goal (flip-flops)
   standstill_min_move_m: 0.1  # per sample period with an ACTIVE goal, else standstill
+  end_when_all_confirmed: true  # false: keep exploring after the last victim (benchmarks)
 
 runner:
   lockstep_period_s: 0.02     # the lockstep period (sim/lockstep/period_s in the ROS graph)

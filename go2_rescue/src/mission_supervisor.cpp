@@ -42,6 +42,7 @@ SupervisorConfig readSupervisorConfig(const go2_params::ParamSource& s, Supervis
   readInRange(s, "supervisor/flip_flop_window", c.flip_flop_window, 1, 1000);
   readPositive(s, "supervisor/same_goal_radius_m", c.same_goal_radius_m);
   readPositive(s, "supervisor/standstill_min_move_m", c.standstill_min_move_m);
+  go2_params::readBool(s, "supervisor/end_when_all_confirmed", c.end_when_all_confirmed);
   return c;
 }
 
@@ -255,7 +256,8 @@ bool MissionSupervisor::step(double t_s, double x_m, double y_m, double yaw_rad)
     sample(t_s, x_m, y_m, yaw_rad);
 
   // 1. every ground-truth victim matched by a CONFIRMED track
-  if (!victims_.empty() && m_.victims_confirmed == int(victims_.size())) {
+  if (config_.end_when_all_confirmed && !victims_.empty() &&
+      m_.victims_confirmed == int(victims_.size())) {
     finish(Outcome::Completed, "all " + std::to_string(victims_.size()) + " victims confirmed",
            t_s);
     return true;

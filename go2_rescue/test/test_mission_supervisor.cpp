@@ -93,6 +93,18 @@ TEST(MissionSupervisor, CompletedWhenEveryVictimConfirmedWithinOneMetre) {
   EXPECT_EQ(*m.confirmations[1].victim, "sitting_b");
 }
 
+TEST(MissionSupervisor, AllConfirmedNeedNotEndTheMission) {
+  SupervisorConfig c;
+  c.end_when_all_confirmed = false;
+  c.budget_s = 20.0;
+  Harness h(c);
+  h.tracks = {{1, TrackState::Confirmed, 2, 3}, {2, TrackState::Confirmed, 10, -1}};
+  EXPECT_FALSE(h.run(0, periods(19)));
+  EXPECT_EQ(h.sup.metrics().victims_confirmed, 2);
+  EXPECT_TRUE(h.run(periods(19), periods(21)));
+  EXPECT_EQ(h.sup.metrics().outcome, Outcome::TimedOut);
+}
+
 TEST(MissionSupervisor, TrackFartherThanOneMetreIsAFalseConfirmation) {
   Harness h;
   h.tracks = {{1, TrackState::Confirmed, 3.1, 3.0},    // 1.1 m from lying_a

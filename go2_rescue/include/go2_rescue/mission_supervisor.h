@@ -30,6 +30,9 @@ struct SupervisorConfig {
   int flip_flop_window = 5;            // supervisor/flip_flop_window [decisions]
   double same_goal_radius_m = 0.5;     // supervisor/same_goal_radius_m
   double standstill_min_move_m = 0.1;  // supervisor/standstill_min_move_m per sample period
+  // supervisor/end_when_all_confirmed: false keeps the mission going after the last
+  // victim (exploration benchmarks); the rule order is otherwise unchanged.
+  bool end_when_all_confirmed = true;
   // Components whose silence fails the mission (any of planner, controller, victims).
   std::vector<std::string> watched = {"planner", "controller", "victims"};
 };
