@@ -56,8 +56,9 @@ if(CATKIN_ENABLE_TESTING)
     TIMEOUT 600)
   target_link_libraries(test_mission_runner go2_rescue_runner nlohmann_json::nlohmann_json)
   target_compile_definitions(test_mission_runner PRIVATE
-    GO2_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/..")
-  add_dependencies(test_mission_runner go2_frontier_scorers)
+    GO2_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/.."
+    GO2_MISSION_RUNNER_EXE="$<TARGET_FILE:mission_runner>")
+  add_dependencies(test_mission_runner go2_frontier_scorers mission_runner)
 endif()
 # ---- end of the mission core block ------------------------------------------------------
 

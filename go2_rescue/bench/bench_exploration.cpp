@@ -12,6 +12,7 @@
 //
 //   bench_exploration [--full] [--scenarios s1,s2,medium:11,...] [--methods nf,sa,...]
 //                     [--spawn-seeds 1,2,3] [--budget-s 1000] [--jobs N] [--keep DIR]
+//                     [--only-existing]   (aggregate the results already in --keep DIR)
 #include <go2_rescue/mission_runner.h>
 
 #include <yaml-cpp/yaml.h>
@@ -144,7 +145,7 @@ int main(int argc, char** argv) {
   std::vector<int> seeds = {1};
   double budget_s = 1000.0;
   int jobs = 1;
-  bool full = false, custom = false;
+  bool full = false, custom = false, only_existing = false;
   std::string keep;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -180,10 +181,13 @@ int main(int argc, char** argv) {
       jobs = std::max(1, std::stoi(value()));
     } else if (a == "--keep") {
       keep = value();
+    } else if (a == "--only-existing") {
+      only_existing = true;  // aggregate the missions already in --keep DIR, run none
     } else {
       std::fprintf(stderr,
                    "usage: bench_exploration [--full] [--scenarios LIST] [--methods LIST] "
-                   "[--spawn-seeds LIST] [--budget-s B] [--jobs N] [--keep DIR]\n");
+                   "[--spawn-seeds LIST] [--budget-s B] [--jobs N] [--keep DIR] "
+                   "[--only-existing]\n");
       return 2;
     }
   }
@@ -223,6 +227,23 @@ int main(int argc, char** argv) {
   for (int c = 0; c < std::min(jobs, ncores); ++c)
     free_cores.insert(ncores - 1 - c);
   std::size_t next = 0;
+  if (only_existing) {
+    if (keep.empty()) {
+      std::fprintf(stderr, "bench_exploration: --only-existing needs --keep DIR\n");
+      return 2;
+    }
+    for (Mission& m : missions) {
+      m.ok = fs::exists(m.result) && fs::exists(m.cpu);
+      if (m.ok) {
+        m.r = Json::parse(std::ifstream(m.result));
+        m.c = Json::parse(std::ifstream(m.cpu));
+      }
+    }
+    missions.erase(
+        std::remove_if(missions.begin(), missions.end(), [](const Mission& m) { return !m.ok; }),
+        missions.end());
+    next = missions.size();
+  }
   while (next < missions.size() || !running.empty()) {
     while (next < missions.size() && !free_cores.empty()) {
       const int core = *free_cores.begin();

@@ -6,6 +6,9 @@
 #include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include <string>
@@ -127,3 +130,45 @@ TEST(MissionRunner, MethodsMapToTheScorerPlugins) {
   EXPECT_EQ(scorerForMethod("my_pkg/MyScorer"), "my_pkg/MyScorer");
   EXPECT_THROW(scorerForMethod("SA"), BadInput);
 }
+
+#ifdef GO2_MISSION_RUNNER_EXE
+namespace {
+
+int runCli(const std::string& args, std::string* err) {
+  const std::string log = ::testing::TempDir() + "mission_runner_cli.log";
+  const std::string cmd = std::string(GO2_MISSION_RUNNER_EXE) + " " + args + " 2>" + log;
+  const int rc = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::getline(in, *err);
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+}  // namespace
+
+TEST(MissionRunnerCli, ExitCodesAndNothingWrittenOnBadInput) {
+  const std::string out = ::testing::TempDir() + "cli_result.json";
+  std::remove(out.c_str());
+  std::string err;
+  EXPECT_EQ(runCli("--scenario " + s1() + " --method zz --out " + out, &err), 2);
+  EXPECT_NE(err.find("--method 'zz'"), std::string::npos) << err;
+  EXPECT_EQ(
+      runCli("--scenario " + s1() + " --out " + out + " --set planner/robot_radius_m=-1", &err), 2);
+  EXPECT_NE(err.find("robot_radius_m"), std::string::npos) << err;
+  EXPECT_EQ(runCli("--scenario " + s1() + " --out " + out + " --bogus", &err), 2);
+  EXPECT_EQ(runCli("--scenario " + s1(), &err), 2);  // no --out
+  EXPECT_NE(err.find("--out"), std::string::npos) << err;
+  EXPECT_FALSE(std::ifstream(out).good());  // nothing written
+  EXPECT_EQ(runCli("--scenario " + s1() +
+                       " --method nf --seed 2 --spawn-seed 5 --budget-s 3 --out " + out,
+                   &err),
+            0)
+      << err;
+  std::ifstream in(out);
+  ASSERT_TRUE(in.good());
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["outcome"], "TIMED_OUT");
+  EXPECT_EQ(j["spawn_seed"], 5);
+  EXPECT_EQ(j["seed"], 2);
+  EXPECT_EQ(j["runner"], "inprocess");
+}
+#endif
