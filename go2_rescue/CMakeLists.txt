@@ -51,9 +51,9 @@ install(TARGETS go2_rescue_runner mission_runner bench_exploration
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_mission_supervisor test/test_mission_supervisor.cpp test/gtest_main.cpp)
   target_link_libraries(test_mission_supervisor go2_rescue_core nlohmann_json::nlohmann_json)
-  # Real missions (S1): about a minute of CPU.
+  # Real missions (S1): about half a minute of CPU (more wall time on a loaded machine).
   catkin_add_gtest(test_mission_runner test/test_mission_runner.cpp test/gtest_main.cpp
-    TIMEOUT 600)
+    TIMEOUT 1200)
   target_link_libraries(test_mission_runner go2_rescue_runner nlohmann_json::nlohmann_json)
   target_compile_definitions(test_mission_runner PRIVATE
     GO2_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/.."

@@ -1,7 +1,14 @@
 # Mission parameters shared by the bring-up launch files and the in-process
 # mission runner (rosrun go2_rescue mission_runner). One section per component;
 # each section holds that component's private parameters (names as in the
-# package READMEs). Scorer weights are in methods.yaml.
+# package READMEs). Scorer weights are in methods.yaml. A section only lists what
+# the mission changes; every other parameter keeps its package default:
+#   sim:        go2_sim_bullet sim node (readSimNodeConfig; go2_sim_bullet/README.md)
+#   mapper:     go2_mapping octomap_server (go2_mapping/config/octomap_server.yaml)
+#   planner:    go2_frontier frontier_planner (go2_frontier/config/frontier_planner.yaml,
+#               then methods.yaml)
+#   controller: go2_control (go2_control/config/controller.yaml)
+#   victims:    go2_victims (go2_victims/config/victims.yaml)
 
 supervisor:
   silence_timeout_s: 10.0     # a watched component silent this long (sim s) fails the mission
