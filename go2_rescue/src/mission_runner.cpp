@@ -87,6 +87,19 @@ void setPath(YAML::Node node, const std::vector<std::string>& parts, std::size_t
   setPath(child, parts, i + 1, value);
 }
 
+// Runs `make`; an std::invalid_argument that does not name the section gets it as prefix.
+template <typename F>
+auto inSection(const std::string& section, F make) {
+  try {
+    return make();
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    if (what.find(section + "/") != std::string::npos)
+      throw;
+    throw std::invalid_argument(section + ": " + what);
+  }
+}
+
 std::string source(const std::string& rel) {
   return std::string(GO2_SOURCE_ROOT) + "/" + rel;
 }
@@ -202,14 +215,15 @@ MissionRunner::MissionRunner(const RunnerOptions& o) : impl_(std::make_unique<Im
   m.tree["sim"]["seed"] = o.seed;
   m.tree["sim"]["spawn_seed"] = o.spawn_seed;
   m.tree["planner"]["scorer"] = scorer;
-  m.params = std::make_unique<go2_params::YamlParamSource>(
-      m.tree, "parameters (" + config_dir + "/mission.yaml and the package defaults)");
+  m.params = std::make_unique<go2_params::YamlParamSource>(m.tree, "mission");
 
   try {
     const go2_params::ParamSource& p = *m.params;
     go2_params::readPositive(p, "runner/lockstep_period_s", m.period_s);
-    m.sim = std::make_unique<SimStage>(m.scenario, *p.sub("sim"),
-                                       source("go2_sim_bullet/urdf/go2.urdf"));
+    m.sim = inSection("sim", [&] {
+      return std::make_unique<SimStage>(m.scenario, *p.sub("sim"),
+                                        source("go2_sim_bullet/urdf/go2.urdf"));
+    });
     const double dt = m.sim->physicsDtS();
     m.physics_per_period = int(std::lround(m.period_s / dt));
     if (m.physics_per_period < 1 ||
@@ -217,9 +231,10 @@ MissionRunner::MissionRunner(const RunnerOptions& o) : impl_(std::make_unique<Im
       throw BadInput("parameter 'runner/lockstep_period_s' = " + std::to_string(m.period_s) +
                      ": must be a multiple of the physics step " + std::to_string(dt));
     }
-    m.mapper = std::make_unique<MapperStage>(*p.sub("mapper"));
+    m.mapper = inSection("mapper", [&] { return std::make_unique<MapperStage>(*p.sub("mapper")); });
     m.mapper->setIntrinsics(m.sim->cameraIntrinsics());  // the camera_info it would receive
-    m.planner = std::make_unique<PlannerStage>(*p.sub("planner"));
+    m.planner =
+        inSection("planner", [&] { return std::make_unique<PlannerStage>(*p.sub("planner")); });
     const double planner_period_s = m.planner->periodS();
     m.planner_period_steps = int(std::lround(planner_period_s / m.period_s));
     if (m.planner_period_steps < 1 ||
@@ -228,8 +243,11 @@ MissionRunner::MissionRunner(const RunnerOptions& o) : impl_(std::make_unique<Im
                      std::to_string(planner_period_s) +
                      " s must be a multiple of runner/lockstep_period_s");
     }
-    m.controller = std::make_unique<ControllerStage>(*p.sub("controller"), m.sim->lidarInBase());
-    m.victims = VictimStage::make(*p.sub("victims"), m.sim->cameraIntrinsics());
+    m.controller = inSection("controller", [&] {
+      return std::make_unique<ControllerStage>(*p.sub("controller"), m.sim->lidarInBase());
+    });
+    m.victims = inSection(
+        "victims", [&] { return VictimStage::make(*p.sub("victims"), m.sim->cameraIntrinsics()); });
     SupervisorConfig sc = readSupervisorConfig(p);
     sc.budget_s = o.budget_s > 0 ? o.budget_s : m.scenario.time_budget_s;
     if (!m.victims)

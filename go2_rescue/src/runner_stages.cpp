@@ -218,11 +218,7 @@ MapperStage::MapperStage(const go2_params::ParamSource& p) {
   p.getBool("filter_ground", filter_ground);
   if (filter_ground)
     go2_params::fail(p, "filter_ground", "true", "is not supported by the in-process runner");
-  try {
-    c.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(p.fullName("") + e.what());
-  }
+  c.validate();  // "parameter 'resolution' = ...: ..." (the runner adds "mapper: ")
   mapper_ = std::make_unique<go2_mapping::OccupancyMapper>(c);
 }
 

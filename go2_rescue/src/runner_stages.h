@@ -118,6 +118,8 @@ class MapperStage {
   // layer changed.
   bool process(const std::vector<DeliveredScan>& scans, const std::vector<DeliveredFrame>& frames);
   MapSnapshot snapshot(double t_s);
+  // The camera_info the node would receive (depth frames are ignored until set).
+  void setIntrinsics(const go2_sim_bullet::CameraIntrinsics& k);
   const go2_mapping::OccupancyMapper& mapper() const { return *mapper_; }
 
  private:
@@ -131,9 +133,6 @@ class MapperStage {
   bool scan_changed_ = false, coverage_changed_ = false;
   std::vector<std::int8_t> projected_, coverage_, terrain_;
   std::uint64_t version_ = 0;
-
- public:
-  void setIntrinsics(const go2_sim_bullet::CameraIntrinsics& k);
 };
 
 struct VictimOutput {
