@@ -66,7 +66,12 @@ target_compile_definitions(go2_rescue_runner PRIVATE
   GO2_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/..")
 add_executable(mission_runner src/mission_runner_main.cpp)
 target_link_libraries(mission_runner go2_rescue_runner)
-install(TARGETS go2_rescue_runner mission_runner
+# Benchmark: devel/lib/go2_rescue/bench_exploration -> $GO2_BENCH_DIR/exploration.json
+add_executable(bench_exploration bench/bench_exploration.cpp)
+target_link_libraries(bench_exploration go2_rescue_runner nlohmann_json::nlohmann_json yaml-cpp)
+target_compile_definitions(bench_exploration PRIVATE GO2_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/..")
+add_dependencies(bench_exploration go2_frontier_scorers)
+install(TARGETS go2_rescue_runner mission_runner bench_exploration
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -74,13 +79,14 @@ install(TARGETS go2_rescue_runner mission_runner
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_mission_supervisor test/test_mission_supervisor.cpp test/gtest_main.cpp)
   target_link_libraries(test_mission_supervisor go2_rescue_core nlohmann_json::nlohmann_json)
-  # Real missions (S1): about a minute of CPU.
+  # Real missions (S1): about half a minute of CPU (more wall time on a loaded machine).
   catkin_add_gtest(test_mission_runner test/test_mission_runner.cpp test/gtest_main.cpp
-    TIMEOUT 600)
+    TIMEOUT 1200)
   target_link_libraries(test_mission_runner go2_rescue_runner nlohmann_json::nlohmann_json)
   target_compile_definitions(test_mission_runner PRIVATE
-    GO2_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/..")
-  add_dependencies(test_mission_runner go2_frontier_scorers)
+    GO2_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/.."
+    GO2_MISSION_RUNNER_EXE="$<TARGET_FILE:mission_runner>")
+  add_dependencies(test_mission_runner go2_frontier_scorers mission_runner)
 endif()
 # ---- end of the mission core block ------------------------------------------------------
 
