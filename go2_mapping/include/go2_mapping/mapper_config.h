@@ -66,8 +66,8 @@ struct MapperNodeConfig {
   // Lockstep (go2_sim_bullet/README.md, "Lockstep protocol"): the mapper acknowledges every
   // scan as consumer `lockstep/points_consumer` and every depth frame as
   // `lockstep/camera_consumer`, after publishing what it produced from it.
-  bool lockstep = false;                                // lockstep/enabled
-  std::string lockstep_points_consumer = "mapper";      // lockstep/points_consumer
+  bool lockstep = false;                                     // lockstep/enabled
+  std::string lockstep_points_consumer = "mapper";           // lockstep/points_consumer
   std::string lockstep_camera_consumer = "mapper_coverage";  // lockstep/camera_consumer
 };
 
