@@ -19,7 +19,7 @@ PKGS=(
   python3-rosgraph-msgs python3-std-srvs python3-tf2-ros python3-rosbag python3-rosservice
   python3-rosparam python3-cv-bridge librosbag-dev libdiagnostic-msgs-dev python3-diagnostic-msgs
   nlohmann-json3-dev
-  xvfb python3-numpy python3-scipy python3-matplotlib python3-yaml
+  xvfb x11-apps imagemagick python3-numpy python3-scipy python3-matplotlib python3-yaml
   # evaluator (go2_rescue/scripts/evaluate): tables, progress bar, tests, cluster backends
   python3-pandas python3-tqdm python3-nose parallel slurmctld slurmd slurm-client munge
 )
