@@ -198,7 +198,8 @@ def study_section(study_dir, docs_dir):
               % stats.BOOTSTRAP_RESAMPLES, ""]
     figs = meta.get("figures", {})
     if figs:
-        dest = os.path.join(docs_dir, "results", name)
+        # The study folder's name (no spaces: Markdown image paths must not break).
+        dest = os.path.join(docs_dir, "results", os.path.basename(os.path.normpath(study_dir)))
         if os.path.isdir(dest):
             shutil.rmtree(dest)
         os.makedirs(dest)
