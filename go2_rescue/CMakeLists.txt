@@ -28,8 +28,8 @@ if(CATKIN_ENABLE_TESTING)
   # identical reruns, a killed planner, a malformed scenario, an unknown method.
   catkin_add_nosetests(test/test_mission.py TIMEOUT 1500)
 endif()
-# Not installed yet (make bench would fail until mission_runner exists):
-# catkin_install_python(PROGRAMS bench/bench_study DESTINATION lib/${PROJECT_NAME})
+# The 16-trial study sample, timed end to end (make bench -> study.json).
+catkin_install_python(PROGRAMS bench/bench_study DESTINATION lib/${PROJECT_NAME})
 # ---- end of the evaluator block ----
 catkin_package(
   INCLUDE_DIRS include
