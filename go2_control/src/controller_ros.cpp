@@ -65,6 +65,7 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   go2_params::readPositive(src, "stats_period_s", stats_period_s_);
   go2_params::readNonNegative(src, "lockstep_scan_period_s", lockstep_scan_period_s_);
   go2_params::readPositive(src, "lockstep_scan_wait_s", lockstep_scan_wait_s_);
+  go2_params::readNonNegative(src, "lockstep_input_timeout_s", lockstep_input_timeout_s_);
   ctl_ = std::make_unique<Controller>(config_);
 
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
@@ -106,6 +107,7 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
         inbox(map_in_, "projected_map", static_cast<nav_msgs::OccupancyGrid*>(nullptr));
     terrain_sub_ =
         inbox(terrain_in_, "terrain_map", static_cast<nav_msgs::OccupancyGrid*>(nullptr));
+    ls_client_->expectInputs({plan_sub_, projected_sub_, terrain_sub_}, lockstep_input_timeout_s_);
     connect_timer_ =
         nh_.createWallTimer(ros::WallDuration(0.02), &ControllerRos::startWhenConnected, this);
     return;
@@ -133,6 +135,9 @@ void ControllerRos::startWhenConnected(const ros::WallTimerEvent&) {
     return;
   }
   connect_timer_.stop();
+  // The first command answers step 0: the planner's and mapper's outputs must reach us
+  // from then on (LockstepClient::expectInputs).
+  ls_client_->waitForInputs();
   odom_sub_ = nh_.subscribe<nav_msgs::Odometry>(
       "odom", 1000,
       [this](const nav_msgs::Odometry::ConstPtr& m) {

@@ -71,6 +71,7 @@ class ControllerRos {
   // lockstep_scan_wait_s of wall clock, counted), so a run does not depend on whether the
   // large points message beat the odom. 0 = do not wait.
   double lockstep_scan_period_s_ = 0.1, lockstep_scan_wait_s_ = 1.0;
+  double lockstep_input_timeout_s_ = 10.0;
   std::unique_ptr<Controller> ctl_;
 
   tf2_ros::Buffer tf_buffer_;

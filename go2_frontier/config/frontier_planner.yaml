@@ -6,6 +6,7 @@
 
 planner_frequency: 1.0        # Hz (sim time); lockstep: a cycle at every multiple of 1/f
 lockstep: false               # periodic lockstep consumer "planner" instead of the ROS timer
+lockstep_input_timeout_s: 10.0  # wall s; lockstep: first ack waits for a publisher on every input (0: no wait)
 robot_base_frame: base
 global_frame: map
 visualize: true

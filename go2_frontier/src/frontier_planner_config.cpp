@@ -29,6 +29,7 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readInRange(s, "label_top_n", c.label_top_n, 0, 1000);
   readPositive(s, "tf_timeout_s", c.tf_timeout_s);
   readBool(s, "lockstep", c.lockstep);
+  readNonNegative(s, "lockstep_input_timeout_s", c.lockstep_input_timeout_s);
 
   MissionParams& m = c.mission;
   readBool(s, "return_to_start", m.return_to_start);

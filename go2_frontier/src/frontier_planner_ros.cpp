@@ -80,6 +80,8 @@ FrontierPlannerRos::FrontierPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
           std::lock_guard<std::mutex> lock(gate_mutex_);
           ls_queue_->push(w);
         });
+    ls_client_->expectInputs({map_sub_, coverage_sub_, terrain_sub_, cues_sub_, status_sub_},
+                             config_.lockstep_input_timeout_s);
     ls_client_->start();
   } else {
     map_sub_ = nh_.subscribe("projected_map", 2, &FrontierPlannerRos::onMap, this);

@@ -62,6 +62,7 @@ TEST(FrontierPlannerConfig, ThePackageYamlHoldsTheCodeDefaults) {
   // ... and it sets the same values as the code.
   EXPECT_EQ(c.planner_frequency_hz, d.planner_frequency_hz);
   EXPECT_EQ(c.lockstep, d.lockstep);
+  EXPECT_EQ(c.lockstep_input_timeout_s, d.lockstep_input_timeout_s);
   EXPECT_EQ(c.robot_base_frame, d.robot_base_frame);
   EXPECT_EQ(c.global_frame, d.global_frame);
   EXPECT_EQ(c.visualize, d.visualize);

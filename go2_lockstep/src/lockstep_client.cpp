@@ -31,7 +31,40 @@ void LockstepClient::onWatermark(const go2_msgs::LockstepWatermark::ConstPtr& ms
   on_watermark_(fromMsg(*msg));
 }
 
+void LockstepClient::expectInputs(std::vector<ros::Subscriber> inputs, double timeout_s) {
+  inputs_ = std::move(inputs);
+  input_timeout_s_ = timeout_s;
+  inputs_waited_ = false;
+}
+
+void LockstepClient::waitForInputs() {
+  if (inputs_waited_)
+    return;
+  inputs_waited_ = true;
+  auto missing = [this] {
+    std::string list;
+    for (const ros::Subscriber& s : inputs_) {
+      if (s && s.getNumPublishers() == 0)
+        list += (list.empty() ? "" : ", ") + s.getTopic();
+    }
+    return list;
+  };
+  const auto until =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(input_timeout_s_);
+  std::string still = missing();
+  while (!still.empty() && std::chrono::steady_clock::now() < until && ros::ok()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    still = missing();
+  }
+  if (!still.empty() && input_timeout_s_ > 0.0)
+    ROS_WARN(
+        "lockstep: %s: no publisher connected after %.1f s on %s; messages published "
+        "before the connection are missed and runs may differ",
+        name_.c_str(), input_timeout_s_, still.c_str());
+}
+
 void LockstepClient::acknowledge(const ros::Time& stamp, const std::string& consumer) {
+  waitForInputs();
   // An ack published before the simulator's subscription exists would be lost (and the
   // simulator would wait for it until its timeout): only the first ones can wait here.
   if (!connected() && !waitConnected(10.0))

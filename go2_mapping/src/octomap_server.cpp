@@ -95,8 +95,9 @@ OctomapServer::OctomapServer(ros::NodeHandle nh, ros::NodeHandle pnh)
   reset_srv_ = pnh_.advertiseService("reset", &OctomapServer::onReset, this);
   save_srv_ = pnh_.advertiseService("save_map", &OctomapServer::onSaveMap, this);
   if (params_.lockstep) {  // before the subscriptions: their callbacks acknowledge
-    lockstep_ =
-        std::make_unique<go2_lockstep::LockstepClient>(nh_, params_.lockstep_points_consumer);
+    lockstep_ = std::make_unique<go2_lockstep::LockstepClient>(
+        nh_, params_.lockstep_points_consumer,
+        [this](const go2_lockstep::Watermark& w) { onWatermark(w); });
   }
   // Lockstep: the simulator waits for each scan and frame, so nothing queues up; the depth
   // frames' camera_info may, and none may be dropped.
@@ -105,6 +106,10 @@ OctomapServer::OctomapServer(ros::NodeHandle nh, ros::NodeHandle pnh)
   depth_sub_ = nh_.subscribe("camera/depth/image_raw", queue, &OctomapServer::onDepth, this);
   info_sub_ = nh_.subscribe("camera/color/camera_info", params_.lockstep ? 100 : 1,
                             &OctomapServer::onCameraInfo, this);
+  points_topic_ = points_sub_.getTopic();
+  depth_topic_ = depth_sub_.getTopic();
+  if (lockstep_)
+    lockstep_->start();
   publishStats();
   ROS_INFO("octomap_server: resolution %.3f m, frame '%s', max range %.1f m",
            params_.mapper.occupancy.resolution_m, params_.frame_id.c_str(),
@@ -144,13 +149,71 @@ void OctomapServer::acknowledge(const std::string& consumer, const ros::Time& st
     lockstep_->acknowledge(stamp, consumer);
 }
 
+// Lockstep (README "Lockstep"): scans and depth frames are handled as they arrive, while the
+// simulator goes on stepping, but the maps go out only at the step boundary, once every
+// input the boundary's watermark announces has been handled: one publication of each map
+// per boundary, stamped with the boundary's t_k, then the acknowledgements. Scans change
+// the octree, projection and terrain, depth frames the coverage counts; the two commute,
+// but the published grids read both (coverage cells by their projection, the grid extent
+// by both), so publishing per input would depend on the order the two connections
+// deliver in.
+void OctomapServer::onWatermark(const go2_lockstep::Watermark& w) {
+  pending_boundaries_.push_back(w);
+  tryBoundary();
+}
+
+void OctomapServer::tryBoundary() {
+  while (!pending_boundaries_.empty()) {
+    const go2_lockstep::Watermark& w = pending_boundaries_.front();
+    const std::int64_t want_scan = w.stampOf(points_topic_);
+    const std::int64_t want_depth = w.stampOf(depth_topic_);
+    std::int64_t scan_ack = -1, depth_ack = -1;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (scan_done_ns_ < want_scan || depth_done_ns_ < want_depth)
+        return;  // an announced input has not been handled yet
+      if (maps_changed_ || coverage_changed_) {
+        ros::Time t_k;
+        t_k.fromNSec(static_cast<std::uint64_t>(w.stamp_ns));
+        publishMaps(t_k, maps_changed_, coverage_changed_);
+        publishMarkers(t_k);
+        maps_changed_ = coverage_changed_ = false;
+      }
+      if (scan_unacked_)
+        scan_ack = scan_done_ns_;
+      if (depth_unacked_)
+        depth_ack = depth_done_ns_;
+      scan_unacked_ = depth_unacked_ = false;
+    }
+    pending_boundaries_.pop_front();
+    ros::Time t;
+    if (scan_ack >= 0) {
+      t.fromNSec(static_cast<std::uint64_t>(scan_ack));
+      acknowledge(params_.lockstep_points_consumer, t);
+    }
+    if (depth_ack >= 0) {
+      t.fromNSec(static_cast<std::uint64_t>(depth_ack));
+      acknowledge(params_.lockstep_camera_consumer, t);
+    }
+  }
+}
+
 void OctomapServer::onPoints(const sensor_msgs::PointCloud2ConstPtr& msg) {
-  // Lockstep: every scan is acknowledged once handled, inserted or dropped.
-  struct AckOnExit {
+  // Lockstep: every scan is marked handled (inserted or dropped), then the boundary may go.
+  struct DoneOnExit {
     OctomapServer* self;
     ros::Time stamp;
-    ~AckOnExit() { self->acknowledge(self->params_.lockstep_points_consumer, stamp); }
-  } ack_on_exit{this, msg->header.stamp};
+    ~DoneOnExit() {
+      if (!self->lockstep_)
+        return;
+      {
+        std::lock_guard<std::mutex> lock(self->mutex_);
+        self->scan_done_ns_ = std::max(self->scan_done_ns_, go2_lockstep::toNs(stamp));
+        self->scan_unacked_ = true;
+      }
+      self->tryBoundary();
+    }
+  } done_on_exit{this, msg->header.stamp};
   Eigen::Isometry3d T_map_sensor, T_base_sensor;
   const bool have_tf =
       lookup(params_.frame_id, msg->header.frame_id, msg->header.stamp, &T_map_sensor) &&
@@ -209,9 +272,12 @@ void OctomapServer::onPoints(const sensor_msgs::PointCloud2ConstPtr& msg) {
   counters_.last_insert_ms = (t1 - t0).toSec() * 1e3;
   counters_.last_layers_ms = (ros::WallTime::now() - t1).toSec() * 1e3;
   ++counters_.clouds_inserted;
-  // Lockstep: coverage_map goes out with depth frames only, so that every map topic has
-  // strictly increasing stamps (the watermark selects messages by stamp).
-  publishMaps(msg->header.stamp, true, !params_.lockstep);
+  if (lockstep_) {  // published at the boundary (tryBoundary)
+    maps_changed_ = true;
+    publishStats();
+    return;
+  }
+  publishMaps(msg->header.stamp, true, true);
   publishMarkers(msg->header.stamp);
   publishStats();
 }
@@ -244,11 +310,20 @@ void OctomapServer::onDepth(const sensor_msgs::ImageConstPtr& msg) {
 }
 
 void OctomapServer::processDepth(const sensor_msgs::ImageConstPtr& msg) {
-  struct AckOnExit {
+  struct DoneOnExit {
     OctomapServer* self;
     ros::Time stamp;
-    ~AckOnExit() { self->acknowledge(self->params_.lockstep_camera_consumer, stamp); }
-  } ack_on_exit{this, msg->header.stamp};
+    ~DoneOnExit() {
+      if (!self->lockstep_)
+        return;
+      {
+        std::lock_guard<std::mutex> lock(self->mutex_);
+        self->depth_done_ns_ = std::max(self->depth_done_ns_, go2_lockstep::toNs(stamp));
+        self->depth_unacked_ = true;
+      }
+      self->tryBoundary();
+    }
+  } done_on_exit{this, msg->header.stamp};
   Eigen::Isometry3d T_map_camera;
   const bool have_tf =
       lookup(params_.frame_id, msg->header.frame_id, msg->header.stamp, &T_map_camera);
@@ -284,8 +359,8 @@ void OctomapServer::processDepth(const sensor_msgs::ImageConstPtr& msg) {
   mapper_->integrateDepth(reinterpret_cast<const float*>(msg->data.data()), int(msg->step / 4), k,
                           T_map_camera);
   ++counters_.depth_used;
-  if (params_.lockstep) {  // every frame, stamped with it (sim time only)
-    publishMaps(msg->header.stamp, false, true);
+  if (lockstep_) {  // published at the boundary (tryBoundary)
+    coverage_changed_ = true;
     return;
   }
   const ros::WallTime now = ros::WallTime::now();

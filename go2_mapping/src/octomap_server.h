@@ -52,6 +52,9 @@ class OctomapServer {
   void publishStats();
   void processDepth(const sensor_msgs::ImageConstPtr& msg);
   void acknowledge(const std::string& consumer, const ros::Time& stamp);
+  // Lockstep: the boundary's publication and acknowledgements (see octomap_server.cpp).
+  void onWatermark(const go2_lockstep::Watermark& w);
+  void tryBoundary();
 
   ros::NodeHandle nh_, pnh_;
   MapperNodeConfig params_;  // readMapperNodeConfig over pnh, once
@@ -73,6 +76,12 @@ class OctomapServer {
   // Lockstep: depth frames whose camera_info (same stamp, another connection) has not
   // arrived yet; processed in stamp order when it does.
   std::deque<sensor_msgs::ImageConstPtr> pending_depth_;
+  // Lockstep: watermarks not yet answered, and what was handled since the last boundary.
+  std::deque<go2_lockstep::Watermark> pending_boundaries_;
+  std::string points_topic_, depth_topic_;
+  std::int64_t scan_done_ns_ = -1, depth_done_ns_ = -1;  // newest handled input stamps
+  bool scan_unacked_ = false, depth_unacked_ = false;
+  bool maps_changed_ = false, coverage_changed_ = false;
 };
 
 }  // namespace go2_mapping

@@ -95,9 +95,14 @@ class TestMission(unittest.TestCase):
         self.assertAlmostEqual(r["mission_time_s"], 15.0, delta=0.1)
 
     def test_same_seed_twice_gives_identical_results(self):
+        # Both at once: they compete for the cores, so each graph meets other delivery
+        # orders and start-up timings (a race in the protocol shows up as a difference).
+        runs = [Mission(method="sa", seed=3, budget_s=40) for _ in range(2)]
         results = []
-        for _ in range(2):
-            m, _ = self.run_mission(method="sa", seed=3, budget_s=60)
+        for m in runs:
+            self.addCleanup(m.close)
+        for m in runs:
+            m.wait(600)
             r = m.result()
             for k in ("wall_time_s",):
                 r.pop(k, None)

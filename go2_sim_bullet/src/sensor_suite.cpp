@@ -35,7 +35,7 @@ void SensorSuite::finishPendingCamera(SensorOutputs& out) {
 }
 
 bool SensorSuite::due(double t_s, double rate_hz, std::uint64_t& next_index, double& stamp_s) {
-  // Sample n is due at n / rate (a small tolerance absorbs accumulated step
+  // Sample n (>= 1, sensor_suite.h) is due at n / rate (a small tolerance absorbs accumulated step
   // error). After a coarse step only the latest due sample is produced.
   const double n = std::floor(t_s * rate_hz + 1e-6);
   if (n < 0 || static_cast<std::uint64_t>(n) < next_index)

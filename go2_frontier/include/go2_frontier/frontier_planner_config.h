@@ -30,6 +30,9 @@ struct FrontierPlannerConfig {
   int label_top_n = 3;
   double tf_timeout_s = 0.2;
   bool lockstep = false;  // periodic lockstep consumer "planner" (go2_sim_bullet/README.md)
+  // Lockstep: before the first ack, wait up to this long [wall s] for a publisher on every
+  // input (go2_lockstep LockstepClient::expectInputs); 0 = no wait.
+  double lockstep_input_timeout_s = 10.0;
 };
 
 FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& source);

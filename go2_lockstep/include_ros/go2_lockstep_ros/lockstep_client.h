@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace go2_lockstep {
 
@@ -39,6 +40,15 @@ class LockstepClient {
   // The same under another registered consumer name (one node acknowledging two inputs,
   // e.g. the mapper's scans and depth frames).
   void acknowledge(const ros::Time& stamp, const std::string& consumer);
+  // Inputs produced by other consumers of the graph. Their producers publish from step 0
+  // on, latched, and a subscription that connects after a newer message went out would
+  // miss the one a watermark announces (the run would depend on how fast the graph came
+  // up). So this consumer's first answer waits until each of them has a publisher
+  // connected, up to `timeout_s` wall seconds (0: no wait), then warns naming the topics
+  // still without one. The first acknowledge() waits; a consumer that answers otherwise
+  // (the controller's command) calls waitForInputs() itself.
+  void expectInputs(std::vector<ros::Subscriber> inputs, double timeout_s);
+  void waitForInputs();
   // True once the simulator subscribes to our acknowledgements (an ack published before
   // the connection exists would be lost and the simulator would time out).
   bool connected() const { return ack_pub_.getNumSubscribers() > 0; }
@@ -55,6 +65,9 @@ class LockstepClient {
   ros::NodeHandle nh_;
   ros::Subscriber watermark_sub_;
   std::uint32_t acks_ = 0;
+  std::vector<ros::Subscriber> inputs_;
+  double input_timeout_s_ = 0.0;
+  bool inputs_waited_ = false;
 };
 
 }  // namespace go2_lockstep

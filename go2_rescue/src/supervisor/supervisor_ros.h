@@ -69,6 +69,7 @@ class SupervisorRos {
   bool had_goal_ = false;
   double goal_x_ = 0.0, goal_y_ = 0.0;
   double explored_m2_ = 0.0, covered_m2_ = 0.0;
+  double input_timeout_s_ = 10.0;  // ~lockstep/input_timeout_s
   double last_status_pub_s_ = -1.0;
   Outcome last_outcome_ = Outcome::Running;
   int last_victims_ = 0;

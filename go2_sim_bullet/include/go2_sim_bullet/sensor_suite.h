@@ -67,7 +67,7 @@ class SensorSuite {
   SensorSuite(const SensorSuite&) = delete;
   SensorSuite& operator=(const SensorSuite&) = delete;
 
-  // Renders every sensor whose next sample time (multiples of 1/rate_hz from 0)
+  // Renders every sensor whose next sample time (multiples of 1/rate_hz from 1/rate_hz)
   // has been reached, at most one sample per sensor per call (after a coarse step
   // the latest due sample; older ones are skipped); stamps are the nominal
   // sample times. `out` keeps buffers between calls (no reallocation).
@@ -94,7 +94,10 @@ class SensorSuite {
   ImuModel imu_;
   OdometryDriftModel drift_;
   SensorFaultInjector lidar_faults_, camera_faults_, imu_faults_;
-  std::uint64_t lidar_next_ = 0, camera_next_ = 0, imu_next_ = 0;
+  // Sample n >= 1 is due at n / rate: none is stamped 0, which tf2 reads as "the latest
+  // transform" (a consumer looking the sensor pose up at stamp 0 would get whatever pose
+  // had arrived by then, and lockstep runs would differ).
+  std::uint64_t lidar_next_ = 1, camera_next_ = 1, imu_next_ = 1;
   double imu_last_stamp_s_ = -1.0;
   // A camera frame rendered (or rendering on worker_) but not yet delivered.
   bool camera_pending_ = false;
