@@ -118,7 +118,7 @@ TEST(SensorSuite, RatesInSimTime) {
   SensorOutputs out;
   std::vector<double> lidar_stamps;
   int camera = 0, imu = 0;
-  for (int k = 0; k < 1000; ++k) {  // 1 s at 1 kHz
+  for (int k = 0; k <= 1000; ++k) {  // (0, 1] s at 1 kHz: sample n >= 1 is due at n / rate
     suite.step(inputsAt(0.001 * k), out);
     if (out.lidar_ready)
       lidar_stamps.push_back(out.lidar_stamp_s);
@@ -130,8 +130,8 @@ TEST(SensorSuite, RatesInSimTime) {
   }
   ASSERT_EQ(lidar_stamps.size(), 10u);
   for (int n = 0; n < 10; ++n)
-    EXPECT_DOUBLE_EQ(lidar_stamps[n], 0.1 * n);
-  EXPECT_EQ(camera, 10);
+    EXPECT_DOUBLE_EQ(lidar_stamps[n], 0.1 * (n + 1));  // none at t = 0 (sensor_suite.h)
+  EXPECT_EQ(camera, 9);  // stamps 0.1 ... 0.9 (1.0 is delivered camera_latency_s after 1 s)
   EXPECT_EQ(imu, 200);
   EXPECT_EQ(out.scan.points.size(), 5760u);
   // A coarse step yields the latest due sample only, never a burst.
@@ -153,14 +153,14 @@ TEST(SensorSuite, FaultsAndDisabledSensors) {
   SensorSuite suite(test::boxRoom(), cfg);
   SensorOutputs out;
   std::vector<double> stamps;
-  for (int k = 0; k < 1000; ++k) {
+  for (int k = 0; k <= 1000; ++k) {
     suite.step(inputsAt(0.001 * k), out);
     EXPECT_FALSE(out.camera_ready);
     EXPECT_FALSE(out.imu_ready);
     if (out.lidar_ready)
       stamps.push_back(out.lidar_stamp_s);
   }
-  EXPECT_EQ(stamps, (std::vector<double>{0.0, 0.1, 0.2, 0.5, 0.6, 0.7, 0.8, 0.9}));
+  EXPECT_EQ(stamps, (std::vector<double>{0.1, 0.2, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0}));
   EXPECT_EQ(suite.lidarFaults().stalled(), 2u);
   EXPECT_EQ(suite.imuFaults().dropped(), 200u);
 }
@@ -211,7 +211,7 @@ TEST(SensorSuite, CameraLatencyAndAsyncRenderAreDeterministic) {
   std::vector<CameraFrame> f0;
   std::vector<double> t1, t2;
   int matched = 0;
-  for (int k = 0; k < 1000; ++k) {
+  for (int k = 0; k <= 1100; ++k) {
     SensorInputs in = inputsAt(0.001 * k);
     in.T_map_camera_optical.translation().x() = 0.002 * k;  // moving camera
     now.step(in, o0);
@@ -232,8 +232,8 @@ TEST(SensorSuite, CameraLatencyAndAsyncRenderAreDeterministic) {
       ++matched;
     }
   }
-  EXPECT_EQ(f0.size(), 10u);
-  EXPECT_EQ(matched, 10);      // 0.05 ... 0.95: all delivered within the run
+  EXPECT_EQ(f0.size(), 11u);   // 0.1 ... 1.1
+  EXPECT_EQ(matched, 10);      // 0.15 ... 1.05: all but the last delivered within the run
   cfg.camera_latency_s = 0.2;  // >= one period (0.1 s)
   EXPECT_THROW(SensorSuite(w, cfg), std::invalid_argument);
 }

@@ -34,15 +34,16 @@ class LockstepDeterminismTest(unittest.TestCase):
         # the script did something: walked forward and turned
         dist = math.hypot(a[-1][1] - a[0][1], a[-1][2] - a[0][2])
         self.assertGreater(dist, 0.5)
-        # every scan up to the end was seen (10 Hz: stamps 0, 0.1, ...) in both runs
+        # every scan up to the end was seen (10 Hz: stamps 0.1, 0.2, ...; none at 0) in both runs
         for r in runs:
-            self.assertGreaterEqual(len(r.scans), 25, r.ns)
-            self.assertEqual(r.scans[:25], [round(0.1 * i, 6) for i in range(25)], r.ns)
-            # camera frames stamped 0, 0.1, ... each delivered 0.08 s later
-            self.assertGreaterEqual(len(r.frames), 25, r.ns)
-            self.assertEqual([f[0] for f in r.frames[:25]], [i * 100000000 for i in range(25)])
-        self.assertEqual(runs[0].frames[:25], runs[1].frames[:25])
-        self.assertGreater(len(set(f[1] for f in runs[0].frames[:25])), 5)  # the view changes
+            self.assertGreaterEqual(len(r.scans), 24, r.ns)
+            self.assertEqual(r.scans[:24], [round(0.1 * (i + 1), 6) for i in range(24)], r.ns)
+            # camera frames stamped 0.1, 0.2, ... each delivered 0.08 s later
+            self.assertGreaterEqual(len(r.frames), 24, r.ns)
+            self.assertEqual([f[0] for f in r.frames[:24]],
+                             [(i + 1) * 100000000 for i in range(24)])
+        self.assertEqual(runs[0].frames[:24], runs[1].frames[:24])
+        self.assertGreater(len(set(f[1] for f in runs[0].frames[:24])), 5)  # the view changes
 
 
 if __name__ == "__main__":

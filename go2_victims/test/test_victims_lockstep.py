@@ -92,9 +92,9 @@ class VictimsLockstepTest(unittest.TestCase):
         for r in runs:
             with r.lock:
                 frames, acks, tracks = list(r.frames), list(r.acks), list(r.tracks)
-            # 10 Hz camera, frames 0, 0.1, ... until the controller stopped (~3.9 s)
+            # 10 Hz camera, frames 0.1, 0.2, ... (none at 0) until the controller stopped (~3.9 s)
             self.assertGreaterEqual(len(frames), 35, r.ns)
-            self.assertEqual(frames[:35], [k * 100000000 for k in range(35)], r.ns)
+            self.assertEqual(frames[:35], [(k + 1) * 100000000 for k in range(35)], r.ns)
             self.assertEqual(acks, frames, r.ns + ": every frame acked, in order")
             self.assertEqual([t[0] for t in tracks], acks, r.ns + ": tracks for every acked frame")
         a, b = runs[0].tracks, runs[1].tracks
