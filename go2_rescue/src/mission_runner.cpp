@@ -300,9 +300,16 @@ RunnerResult MissionRunner::run() {
   PlanSnapshot plan_prev;
   ControllerOutputSnapshot ctrl_prev;
   double next_progress_s = 10.0;
+  struct {  // what the supervisor reads one period late
+    double t_s = 0.0;
+    bool planned = false;
+    PlannerReport planner_report;
+    double tracks_stamp_s = -1.0;
+    std::uint64_t fed_maps_version = 0;
+  } prev;
 
   for (std::uint64_t k = 0;; ++k) {
-    const double t = double(k) * m.period_s;
+    const double t = asStampS(double(k) * m.period_s);  // as ros::Time carries it
     SimBoundary& b = m.sim->boundary();  // data delivered in [t_{k-1}, t_k), pose at t_k
 
     // Mapper: scans and depth frames of the last period -> map version k.
@@ -339,21 +346,32 @@ RunnerResult MissionRunner::run() {
       CpuTimer timer(cpu.controller_s);
       ctrl_cur = m.controller->update(t, b, plan_prev, maps_prev);
     }
-    // Supervisor.
+    // Supervisor, as the node: the components' outputs of k-1 (what the watermark of k
+    // announces), each with its message's stamp, then the simulator's status and the base
+    // pose at t_k.
     bool done = false;
+    const double tracks_stamp_cur =
+        m.victims && !b.frames.empty() ? asStampS(b.frames.back().stamp_s) : -1.0;
     {
       CpuTimer timer(cpu.supervisor_s);
       MissionSupervisor& s = *m.supervisor;
-      if (planned)
-        s.onPlannerCycle(t, planner_report);
-      s.onControllerStatus(t, ctrl_cur.report);
-      if (m.victims && !b.frames.empty())
-        s.onVictimTracks(t, victims_cur.tracks);
+      if (prev.planned)
+        s.onPlannerCycle(prev.t_s, prev.planner_report);
+      if (k > 0)
+        s.onControllerStatus(prev.t_s, ctrl_prev.report);
+      if (prev.tracks_stamp_s >= 0.0)
+        s.onVictimTracks(prev.tracks_stamp_s, victims_prev.tracks);
+      if (maps_prev.version != prev.fed_maps_version) {
+        s.onMapAreas(prev.t_s, maps_prev.explored_m2, maps_prev.covered_m2);
+        prev.fed_maps_version = maps_prev.version;
+      }
       s.onSimStatus(t, m.sim->status());
-      if (maps_cur.version != maps_prev.version)
-        s.onMapAreas(t, maps_cur.explored_m2, maps_cur.covered_m2);
       done = s.step(t, b.base_pose.x_m, b.base_pose.y_m, b.base_pose.yaw_rad);
     }
+    prev.t_s = t;
+    prev.planned = planned;
+    prev.planner_report = planner_report;
+    prev.tracks_stamp_s = tracks_stamp_cur;
     out.explored_m2_final = maps_cur.explored_m2;
     if (m.opt.progress && t + 1e-9 >= next_progress_s) {
       next_progress_s += 10.0;

@@ -5,6 +5,7 @@
 #include <go2_frontier/frontier_planner_config.h>
 #include <go2_frontier/frontier_scorer.h>
 #include <go2_frontier/scorer_params.h>
+#include <go2_mapping/mapper_config.h>
 #include <go2_sim_bullet/robot_model.h>
 #include <go2_sim_bullet/sim_node_config.h>
 #include <go2_victims/victim_config.h>
@@ -22,10 +23,35 @@
 namespace go2_rescue {
 namespace {
 
-double yawOf(const Eigen::Isometry3d& T) {
-  const Eigen::Matrix3d R = T.rotation();
+double yawOf(const Eigen::Matrix3d& R) {
   return std::atan2(R(1, 0), R(0, 0));
 }
+
+// The planner writes a path pose's heading with tf2's setRPY(0, 0, yaw), the controller reads
+// it back with atan2 over the quaternion: the same arithmetic here.
+double yawThroughQuaternion(double yaw) {
+  const double half = yaw * 0.5;
+  const double z = std::sin(half), w = std::cos(half);
+  const double x = 0.0, y = 0.0;
+  return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+}
+
+}  // namespace
+
+Eigen::Matrix3d asPublishedRotation(const Eigen::Isometry3d& T) {
+  // go2_sim_bullet's toTransform: Eigen::Quaterniond(R); consumers: normalized, to a matrix.
+  const Eigen::Quaterniond q(T.linear());
+  return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+}
+
+double asStampS(double t_s) {
+  // ros::Time::fromSec, then toSec().
+  const double sec = std::floor(t_s);
+  const double nsec = std::round((t_s - sec) * 1e9);
+  return sec + 1e-9 * nsec;
+}
+
+namespace {
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
@@ -113,7 +139,7 @@ go2_sim_bullet::CameraIntrinsics SimStage::cameraIntrinsics() const {
 
 void SimStage::fillPose() {
   const Eigen::Isometry3d T = sim_->basePose();
-  boundary_.base_pose = {T.translation().x(), T.translation().y(), yawOf(T)};
+  boundary_.base_pose = {T.translation().x(), T.translation().y(), yawOf(asPublishedRotation(T))};
   boundary_.base_xy = T.translation().head<2>();
   const Eigen::Vector3d v = sim_->baseLinearVelocity();
   boundary_.base_twist = {v.x(), v.y(), sim_->baseAngularVelocity().z()};
@@ -149,7 +175,8 @@ void SimStage::runPeriod(const Twist& cmd, int steps, double& physics_cpu_s,
       s.stamp_s = outputs_.lidar_stamp_s;
       s.T_map_lidar = in.T_map_lidar;
       const Eigen::Isometry3d T = sim_->basePose();
-      s.base = {T.translation().x(), T.translation().y(), yawOf(T)};
+      s.R_map_base = asPublishedRotation(T);
+      s.base = {T.translation().x(), T.translation().y(), yawOf(s.R_map_base)};
       s.points = outputs_.scan.points;
       boundary_.scans.push_back(std::move(s));
     }
@@ -187,38 +214,12 @@ SimReport SimStage::status() const {
 // --------------------------------------------------------------------------- MapperStage
 
 MapperStage::MapperStage(const go2_params::ParamSource& p) {
-  go2_mapping::MapperConfig c;
-  go2_mapping::OccupancyConfig& o = c.occupancy;
-  p.getDouble("resolution", o.resolution_m);
-  p.getDouble("sensor_model/hit", o.prob_hit);
-  p.getDouble("sensor_model/miss", o.prob_miss);
-  p.getDouble("sensor_model/min", o.clamp_min);
-  p.getDouble("sensor_model/max", o.clamp_max);
-  p.getDouble("sensor_model/max_range", o.max_range_m);
-  p.getDouble("pointcloud_min_z", o.pointcloud_min_z_m);
-  p.getDouble("pointcloud_max_z", o.pointcloud_max_z_m);
-  p.getDouble("occupancy_min_z", o.occupancy_min_z_m);
-  p.getDouble("occupancy_max_z", o.occupancy_max_z_m);
-  go2_mapping::TerrainConfig& t = c.terrain;
-  p.getDouble("terrain/min_z", t.min_z_m);
-  p.getDouble("terrain/max_z", t.max_z_m);
-  p.getDouble("terrain/step_free_m", t.step_free_m);
-  p.getDouble("terrain/step_max_m", t.step_max_m);
-  p.getDouble("terrain/rough_free_m", t.rough_free_m);
-  p.getDouble("terrain/rough_max_m", t.rough_max_m);
-  p.getDouble("terrain/slope_free_deg", t.slope_free_deg);
-  p.getDouble("terrain/slope_max_deg", t.slope_max_deg);
-  go2_mapping::CoverageConfig& v = c.coverage;
-  p.getDouble("coverage/max_range_m", v.max_range_m);
-  p.getDouble("coverage/min_range_m", v.min_range_m);
-  p.getInt("coverage/saturation_count", v.saturation_count);
-  p.getInt("coverage/pixel_stride", v.pixel_stride);
-  p.getBool("coverage/count_ray_cells", v.count_ray_cells);
+  // The node's own reader (go2_mapping::readMapperConfig), so both read the same keys.
   bool filter_ground = false;
   p.getBool("filter_ground", filter_ground);
   if (filter_ground)
     go2_params::fail(p, "filter_ground", "true", "is not supported by the in-process runner");
-  c.validate();  // "parameter 'resolution' = ...: ..." (the runner adds "mapper: ")
+  const go2_mapping::MapperConfig c = go2_mapping::readMapperConfig(p);
   mapper_ = std::make_unique<go2_mapping::OccupancyMapper>(c);
 }
 
@@ -292,12 +293,14 @@ MapSnapshot MapperStage::snapshot(double t_s) {
   // coverage with depth frames (all three when the grid grows).
   const go2_mapping::OccupancyMapper& m = *mapper_;
   if (regrid || scan_changed_) {
+    maps_stamp_s_ = t_s;
     const go2_mapping::CellBox region = regrid ? grid : chunked(m.lastChangedBox());
     fill(projected_, grid, region, [&](int x, int y) { return m.projected(x, y); });
     fill(terrain_, grid, region, [&](int x, int y) { return m.terrain(x, y); });
     mapper_->clearChangedBox();
   }
   if (regrid || coverage_changed_) {
+    coverage_stamp_s_ = t_s;
     fill(coverage_, grid, regrid ? grid : chunked(m.lastCoverageBox()),
          [&](int x, int y) { return m.coverage(x, y); });
     mapper_->clearCoverageBox();
@@ -307,12 +310,18 @@ MapSnapshot MapperStage::snapshot(double t_s) {
   const double res = m.resolution();
   const Eigen::Vector2d origin(m.keyToCoord(grid.min_x) - 0.5 * res,
                                m.keyToCoord(grid.min_y) - 0.5 * res);
+  // nav_msgs/MapMetaData.resolution is a float32: the graph's consumers read that value.
+  const double res_msg = double(float(res));
   const int w = int(grid.width()), h = int(grid.height());
   s.version = ++version_;
   s.stamp_s = t_s;
-  s.projected = std::make_shared<const go2_frontier::OccupancyGrid>(w, h, res, origin, projected_);
-  s.coverage = std::make_shared<const go2_frontier::OccupancyGrid>(w, h, res, origin, coverage_);
-  s.terrain = std::make_shared<const go2_frontier::OccupancyGrid>(w, h, res, origin, terrain_);
+  s.maps_stamp_s = maps_stamp_s_;
+  s.coverage_stamp_s = coverage_stamp_s_;
+  s.projected =
+      std::make_shared<const go2_frontier::OccupancyGrid>(w, h, res_msg, origin, projected_);
+  s.coverage =
+      std::make_shared<const go2_frontier::OccupancyGrid>(w, h, res_msg, origin, coverage_);
+  s.terrain = std::make_shared<const go2_frontier::OccupancyGrid>(w, h, res_msg, origin, terrain_);
   s.explored_m2 = knownAreaM2(projected_.data(), projected_.size(), res);
   s.covered_m2 = cameraCoveredAreaM2(coverage_.data(), coverage_.size(), res);
   return s;
@@ -520,24 +529,27 @@ ControllerOutputSnapshot ControllerStage::update(double t_s, const SimBoundary& 
     scan->base_pose = {s.base.x_m, s.base.y_m, s.base.yaw_rad};
     scan->points.resize(s.points.size());
     // The base frame levelled (roll and pitch of the trunk removed), as the controller node
-    // does: a pitching trunk must not see the floor as an obstacle.
-    const Eigen::Matrix3d R_map_base = s.T_map_lidar.linear() * c.T_base_lidar.linear().transpose();
+    // does (and with its arithmetic): a pitching trunk must not see the floor as an obstacle.
     const Eigen::Matrix3d tilt =
         Eigen::AngleAxisd(-s.base.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-        R_map_base;
-    const Eigen::Matrix3f R = (tilt * c.T_base_lidar.linear()).cast<float>();
-    const Eigen::Vector3f t = (tilt * c.T_base_lidar.translation()).cast<float>();
+        s.R_map_base;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();  // base -> lidar, as tf carries it
+    T.translation() = c.T_base_lidar.translation();
+    T.linear() = asPublishedRotation(c.T_base_lidar);
+    T.linear() = tilt * T.linear();
+    T.translation() = tilt * T.translation();
     for (std::size_t i = 0; i < s.points.size(); ++i) {
       const go2_sim_bullet::LidarPoint& p = s.points[i];
-      const Eigen::Vector3f q = R * Eigen::Vector3f(p.x, p.y, p.z) + t;
-      scan->points[i] = {q.x(), q.y(), q.z(), p.intensity};
+      const Eigen::Vector3d q = T * Eigen::Vector3d(p.x, p.y, p.z);
+      scan->points[i] = {static_cast<float>(q.x()), static_cast<float>(q.y()),
+                         static_cast<float>(q.z()), p.intensity};
     }
     c.scan = std::move(scan);
   }
   if (maps.version != c.map_version) {
     c.map_version = maps.version;
-    c.occupancy = maps.projected ? toGrid2D(*maps.projected, maps.stamp_s) : nullptr;
-    c.terrain = maps.terrain ? toGrid2D(*maps.terrain, maps.stamp_s) : nullptr;
+    c.occupancy = maps.projected ? toGrid2D(*maps.projected, maps.maps_stamp_s) : nullptr;
+    c.terrain = maps.terrain ? toGrid2D(*maps.terrain, maps.maps_stamp_s) : nullptr;
   }
   if (plan.stamp_ns != 0 && (!c.plan || c.plan->stamp_ns != plan.stamp_ns)) {
     auto p = std::make_shared<go2_control::Plan>();
@@ -551,12 +563,12 @@ ControllerOutputSnapshot ControllerStage::update(double t_s, const SimBoundary& 
                                     ? Eigen::Vector2d(plan.poses_m[i + 1] - plan.poses_m[i])
                                     : Eigen::Vector2d(plan.look_at_m - plan.poses_m[i]);
       p->poses[i] = {plan.poses_m[i].x(), plan.poses_m[i].y(),
-                     d.squaredNorm() > 0.0 ? std::atan2(d.y(), d.x()) : 0.0};
+                     yawThroughQuaternion(d.squaredNorm() > 0.0 ? std::atan2(d.y(), d.x()) : 0.0)};
     }
     c.plan = std::move(p);
   }
   go2_control::ControllerInput in;
-  in.time_s = t_s;
+  in.time_s = asStampS(t_s);
   in.pose = {b.base_pose.x_m, b.base_pose.y_m, b.base_pose.yaw_rad};
   in.velocity = {b.base_twist.vx_mps, b.base_twist.vy_mps, b.base_twist.wz_radps};
   in.scan = c.scan;

@@ -42,11 +42,21 @@ struct BasePose {
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
 };
 
+// The ROS graph's consumers see poses and times through messages: a pose's rotation as the
+// quaternion the simulator publishes, read back into a matrix; a time as ros::Time (whole
+// nanoseconds). The runner feeds every core the same numbers, bit for bit, or the two
+// missions would part at the first rounding difference (the closed loop amplifies it).
+// Rotation of `T` as a consumer of the simulator's odom/tf sees it.
+Eigen::Matrix3d asPublishedRotation(const Eigen::Isometry3d& T);
+// `t_s` through ros::Time (rounded to ns) and back with toSec().
+double asStampS(double t_s);
+
 struct DeliveredScan {
   double stamp_s = 0.0;
   Eigen::Isometry3d T_map_lidar = Eigen::Isometry3d::Identity();
-  BasePose base;                                   // ground-truth base pose at the scan's time
-  std::vector<go2_sim_bullet::LidarPoint> points;  // lidar frame
+  BasePose base;  // base pose at the scan's time, as published
+  Eigen::Matrix3d R_map_base = Eigen::Matrix3d::Identity();  // the same, as published
+  std::vector<go2_sim_bullet::LidarPoint> points;            // lidar frame
 };
 
 struct DeliveredFrame {
@@ -60,7 +70,7 @@ struct SimBoundary {
   double t_s = 0.0;
   std::vector<DeliveredScan> scans;
   std::vector<DeliveredFrame> frames;
-  BasePose base_pose;
+  BasePose base_pose;  // as published (asPublishedRotation)
   Eigen::Vector2d base_xy = Eigen::Vector2d::Zero();
   Twist base_twist;  // measured, base frame
 };
@@ -107,6 +117,8 @@ class SimStage {
 struct MapSnapshot {
   std::uint64_t version = 0;  // 0 = no map yet
   double stamp_s = 0.0;
+  // As the mapper node stamps its messages: the boundary at which the layer last changed.
+  double maps_stamp_s = 0.0, coverage_stamp_s = 0.0;
   std::shared_ptr<const go2_frontier::OccupancyGrid> projected, coverage, terrain;
   double explored_m2 = 0.0, covered_m2 = 0.0;
 };
@@ -133,6 +145,7 @@ class MapperStage {
   bool scan_changed_ = false, coverage_changed_ = false;
   std::vector<std::int8_t> projected_, coverage_, terrain_;
   std::uint64_t version_ = 0;
+  double maps_stamp_s_ = 0.0, coverage_stamp_s_ = 0.0;
 };
 
 struct VictimOutput {

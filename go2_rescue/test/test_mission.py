@@ -111,6 +111,31 @@ class TestMission(unittest.TestCase):
         self.assertGreater(results[0]["path_length_m"], 2.0)
         self.assertEqual(json.dumps(results[0], sort_keys=True), json.dumps(results[1], sort_keys=True))
 
+    def test_in_process_runner_gives_the_graphs_result(self):
+        # The in-process runner (the study's fast path) and the ROS graph in lockstep run the
+        # same mission bit for bit: the same result file but for the runner's name and the
+        # wall time (both at once, so the graph meets a loaded machine).
+        m = Mission(method="sa", seed=3, budget_s=40)
+        self.addCleanup(m.close)
+        out = os.path.join(m.dir, "inprocess.json")
+        runner = subprocess.run(["rosrun", "go2_rescue", "mission_runner", "--scenario", S1,
+                                 "--method", "sa", "--seed", "3", "--budget-s", "40",
+                                 "--out", out], capture_output=True, text=True, timeout=600)
+        self.assertEqual(runner.returncode, 0, runner.stderr[-2000:])
+        m.wait(600)
+        graph = m.result()
+        with open(out) as f:
+            inproc = json.load(f)
+        self.assertEqual(graph["runner"], "ros")
+        self.assertEqual(inproc["runner"], "inprocess")
+        self.assertEqual(graph["outcome"], "TIMED_OUT")
+        self.assertGreater(graph["path_length_m"], 2.0)
+        for r in (graph, inproc):
+            for k in ("wall_time_s", "runner"):
+                r.pop(k, None)
+        differing = sorted(k for k in set(graph) | set(inproc) if graph.get(k) != inproc.get(k))
+        self.assertEqual(differing, [], "fields that differ between the graph and the runner")
+
     def test_killing_the_planner_fails_the_mission_naming_it(self):
         m = Mission(method="sa", budget_s=300)
         self.addCleanup(m.close)

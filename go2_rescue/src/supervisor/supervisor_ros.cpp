@@ -241,11 +241,8 @@ void SupervisorRos::feedUpTo(std::int64_t lf, std::int64_t ls, std::int64_t lt, 
         r.goal_y_m = f.goal.position.y;
       }
     }
-    r.goal_changed =
-        r.has_goal && (!had_goal_ || std::hypot(r.goal_x_m - goal_x_, r.goal_y_m - goal_y_) > 1e-6);
-    had_goal_ = r.has_goal;
-    goal_x_ = r.goal_x_m;
-    goal_y_ = r.goal_y_m;
+    // The planner's own decision (a drifting frontier centroid is not a new goal).
+    r.goal_changed = r.has_goal && !m->goal_switch_reason.empty();
     core_->onPlannerCycle(t * 1e-9, r);
   });
   status_.drain(ls, [&](std::int64_t t, const go2_msgs::ControllerStatus::ConstPtr& m) {

@@ -66,8 +66,6 @@ class SupervisorRos {
 
   bool have_ground_truth_ = false;
   bool finished_ = false;
-  bool had_goal_ = false;
-  double goal_x_ = 0.0, goal_y_ = 0.0;
   double explored_m2_ = 0.0, covered_m2_ = 0.0;
   double input_timeout_s_ = 10.0;  // ~lockstep/input_timeout_s
   double last_status_pub_s_ = -1.0;
