@@ -23,7 +23,6 @@ add_library(go2_mapping_core
   src/mapper_config.cpp
   src/fast_scan_inserter.cpp
   src/tree_comparison.cpp
-  src/synthetic_world.cpp
   src/map_projection.cpp
   src/terrain_layer.cpp
   src/camera_coverage.cpp
@@ -42,11 +41,11 @@ add_executable(octomap_server_node src/octomap_server_node.cpp)
 target_include_directories(octomap_server_node PRIVATE src ${catkin_INCLUDE_DIRS})
 target_link_libraries(octomap_server_node go2_mapping_nodelet ${catkin_LIBRARIES})
 
-# Benchmark only: records its S2 scans with the simulator's scenario loader, URDF and
-# lidar / camera models (go2_sim_bullet); the core, the nodelet and the node do not
-# depend on go2_sim_bullet. The scenario and the URDF are found at run time through
-# the package path (go2_params::findPackageFile), so the bench runs from an install
-# space too.
+# Benchmark and gtests only: their scans come from the simulator's scenario loader, URDF
+# and lidar / camera models (go2_sim_bullet, bench/s2_recording.cpp); the core, the
+# nodelet and the node do not depend on go2_sim_bullet. S2 and the URDF are found at
+# run time through the package path (go2_params::findPackageFile), so the bench runs
+# from an install space too; the gtests' own small world is test/box_room.yaml.
 find_package(go2_sim_bullet REQUIRED)
 add_executable(bench_mapping bench/bench_mapping.cpp bench/s2_recording.cpp)
 target_include_directories(bench_mapping SYSTEM PRIVATE ${go2_sim_bullet_INCLUDE_DIRS})
@@ -77,10 +76,14 @@ if(CATKIN_ENABLE_TESTING)
     test/test_coverage.cpp
     test/test_terrain.cpp
     test/test_config.cpp
-    test/test_main.cpp)
-  target_link_libraries(test_mapping_core go2_mapping_core)
+    test/test_main.cpp
+    bench/s2_recording.cpp)
+  target_include_directories(test_mapping_core PRIVATE bench test)
+  target_include_directories(test_mapping_core SYSTEM PRIVATE ${go2_sim_bullet_INCLUDE_DIRS})
+  target_link_libraries(test_mapping_core go2_mapping_core ${go2_sim_bullet_LIBRARIES})
   target_compile_definitions(test_mapping_core PRIVATE
-    GO2_MAPPING_CONFIG="${PROJECT_SOURCE_DIR}/config/octomap_server.yaml")
+    GO2_MAPPING_CONFIG="${PROJECT_SOURCE_DIR}/config/octomap_server.yaml"
+    GO2_MAPPING_TEST_DIR="${PROJECT_SOURCE_DIR}/test")
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch)
   add_rostest(test/octomap_server_node.test)

@@ -23,8 +23,8 @@
   <depend>go2_params</depend>
   <depend>octomap</depend>
   <depend>eigen</depend>
-  <!-- bench_mapping and its test_s2_recording only (S2 scans from the simulator's lidar);
-       not the core, the nodelet or the node -->
+  <!-- bench_mapping and the gtests only (their scans come from the simulator's scenario
+       loader and lidar); not the core, the nodelet or the node -->
   <build_depend>go2_sim_bullet</build_depend>
   <test_depend>go2_sim_bullet</test_depend>
   <test_depend>rostest</test_depend>

@@ -2,15 +2,13 @@
 // against plain OcTree::insertPointCloud on the same scans in the same process.
 // Writes $GO2_BENCH_DIR/mapping.json (default build/bench).
 //   bench_mapping [--scans N] [--step M] [--seed S] [--waypoints K] [--scenario YAML]
-//                 [--scans-file F] [--write-scans F] [--synthetic-scans N]
-// Main input (unprefixed keys): S2 scans recorded from the simulator itself
-// (s2_recording.h: go2_sim_bullet's scenario loader on go2_rescue/scenarios/s2.yaml,
-// a seeded free-space walk of the Go2, its LidarModel cast with Embree, depth
-// frames of its CameraModel), or a recorded file (--scans-file). --write-scans
-// saves the main scans as such a file (binary: "GO2SCANS1\n", then per scan
-// float32 origin[3], uint32 n, float32 xyz[n][3], map frame, misses included).
-// Secondary (keys "synthetic_*", comparable with earlier runs): the analytic
-// S2-like building of SyntheticWorld (16 x 360 lidar along a loop path).
+//                 [--scans-file F] [--write-scans F]
+// Input: S2 scans recorded from the simulator itself (s2_recording.h:
+// go2_sim_bullet's scenario loader on go2_rescue/scenarios/s2.yaml, a seeded
+// free-space walk of the Go2, its LidarModel cast with Embree, depth frames of its
+// CameraModel), or a recorded file (--scans-file). --write-scans saves the scans as
+// such a file (binary: "GO2SCANS1\n", then per scan float32 origin[3], uint32 n,
+// float32 xyz[n][3], map frame, misses included).
 #include <sys/stat.h>
 #include <time.h>
 #include <algorithm>
@@ -21,13 +19,11 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
-#include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "go2_mapping/occupancy_mapper.h"
-#include "go2_mapping/synthetic_world.h"
 #include "go2_mapping/tree_comparison.h"
 #include "s2_recording.h"
 
@@ -193,55 +189,10 @@ void run(const Input& in, const std::string& prefix, const std::string& label,
                 in.cam.height, cfg.coverage.pixel_stride);
 }
 
-// The analytic building of the earlier runs: 16 x 360 lidar along a loop path,
-// a 640 x 480 depth camera (86 deg) 0.35 m high on every 3rd pose.
-Input syntheticInput(int n_scans, double step_m) {
-  Input in;
-  go2_mapping::LidarModel lidar;
-  const auto world = go2_mapping::SyntheticWorld::building(42);
-  const auto path = go2_mapping::SyntheticWorld::buildingPath(n_scans, step_m);
-  for (const auto& pose : path) {
-    Scan s;
-    s.origin = octomap::point3d(float(pose.x), float(pose.y), float(lidar.mount_height_m));
-    s.points = world.lidarScan(pose, lidar);
-    in.scans.push_back(std::move(s));
-  }
-  go2_mapping::PinholeIntrinsics& cam = in.cam;
-  cam.width = 640;
-  cam.height = 480;
-  cam.fx = cam.fy = 320.0 / std::tan(43.0 * M_PI / 180.0);
-  cam.cx = 319.5;
-  cam.cy = 239.5;
-  const int stride = go2_mapping::MapperConfig().coverage.pixel_stride;
-  for (size_t i = 0; i < path.size(); i += 3) {
-    BenchDepthFrame f;
-    f.depth.assign(size_t(cam.width) * size_t(cam.height), std::numeric_limits<float>::quiet_NaN());
-    Eigen::Matrix3d opt_to_body;  // optical (z fwd, x right, y down) -> body (x fwd, z up)
-    opt_to_body << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-    f.T_map_optical.linear() =
-        Eigen::AngleAxisd(path[i].yaw, Eigen::Vector3d::UnitZ()).matrix() * opt_to_body;
-    f.T_map_optical.translation() = Eigen::Vector3d(path[i].x, path[i].y, 0.35);
-    const octomap::point3d o(float(path[i].x), float(path[i].y), 0.35f);
-    for (int v = stride / 2; v < cam.height; v += stride) {
-      for (int u = stride / 2; u < cam.width; u += stride) {
-        const Eigen::Vector3d ray_opt((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
-        const Eigen::Vector3d d = (f.T_map_optical.linear() * ray_opt).normalized();
-        const double t =
-            world.raycast(o, octomap::point3d(float(d.x()), float(d.y()), float(d.z())), 20.0);
-        f.depth[size_t(v) * size_t(cam.width) + size_t(u)] =
-            t < 0 ? std::numeric_limits<float>::infinity() : float(t / ray_opt.norm());
-      }
-    }
-    in.frames.push_back(std::move(f));
-  }
-  return in;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  go2_mapping_bench::WalkOptions walk;  // 600 poses 0.1 m apart, 12 waypoints, seed 11
-  int n_synthetic = 200;
+  go2_mapping_bench::WalkOptions walk;           // 600 poses 0.1 m apart, 12 waypoints, seed 11
   std::string scenario, scans_file, write_file;  // scenario: go2_rescue's s2.yaml
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -259,16 +210,14 @@ int main(int argc, char** argv) {
       scans_file = argv[++i];
     } else if (a == "--write-scans" && i + 1 < argc) {
       write_file = argv[++i];
-    } else if (a == "--synthetic-scans" && i + 1 < argc) {
-      n_synthetic = std::atoi(argv[++i]);
     } else {
       std::cerr << "usage: bench_mapping [--scans N] [--step M] [--seed S] [--scenario YAML] "
-                   "[--waypoints K] [--scans-file F] [--write-scans F] [--synthetic-scans N]\n";
+                   "[--waypoints K] [--scans-file F] [--write-scans F]\n";
       return 2;
     }
   }
-  if (walk.poses < 1 || !(walk.step_m > 0) || n_synthetic < 0) {
-    std::cerr << "bench_mapping: --scans must be >= 1, --step > 0, --synthetic-scans >= 0\n";
+  if (walk.poses < 1 || !(walk.step_m > 0)) {
+    std::cerr << "bench_mapping: --scans must be >= 1, --step > 0\n";
     return 2;
   }
 
@@ -322,8 +271,6 @@ int main(int argc, char** argv) {
     std::printf("wrote %zu scans to %s\n", main_in.scans.size(), write_file.c_str());
   }
   run(main_in, "", label, &out);
-  if (n_synthetic > 0)
-    run(syntheticInput(n_synthetic, walk.step_m), "synthetic_", "synthetic S2-like building", &out);
 
   const char* env = std::getenv("GO2_BENCH_DIR");
   const std::string dir = env && *env ? env : "build/bench";

@@ -239,6 +239,34 @@ std::vector<BasePose> freeSpaceWalk(const go2_sim_bullet::World& world, const Ba
   return poses;
 }
 
+SimLidar::SimLidar(const go2_sim_bullet::World& world, const go2_sim_bullet::LidarConfig& config)
+    : caster_(go2_sim_bullet::makeRayCaster(world)), lidar_(config) {}
+
+BenchScan SimLidar::scan(const Eigen::Isometry3d& T_map_lidar) {
+  lidar_.scan(*caster_, T_map_lidar, scratch_);
+  hits_ += scratch_.hits;
+  misses_ += scratch_.misses;
+  too_close_ += scratch_.too_close;
+  // Sensor frame -> map exactly as OctomapServer does (float R * p + t).
+  const Eigen::Matrix3f R = T_map_lidar.linear().cast<float>();
+  const Eigen::Vector3f t = T_map_lidar.translation().cast<float>();
+  BenchScan s;
+  s.origin = octomap::point3d(t.x(), t.y(), t.z());
+  s.points.reserve(scratch_.points.size());
+  for (const auto& p : scratch_.points) {
+    const Eigen::Vector3f q = R * Eigen::Vector3f(p.x, p.y, p.z) + t;
+    s.points.emplace_back(q.x(), q.y(), q.z());
+  }
+  return s;
+}
+
+BenchScan SimLidar::scan(double x_m, double y_m, double z_m, double yaw_rad) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(x_m, y_m, z_m);
+  T.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).matrix();
+  return scan(T);
+}
+
 std::string defaultS2ScenarioPath() {
   return go2_params::findPackageFile("go2_rescue", "scenarios/s2.yaml");
 }
@@ -261,42 +289,27 @@ S2Recording recordS2(const std::string& scenario_path, const WalkOptions& opt, i
   rec.walk =
       freeSpaceWalk(scenario.world, {spawn.x_m, spawn.y_m, spawn.yaw_rad}, opt, &rec.walk_info);
 
-  const auto caster = go2_sim_bullet::makeRayCaster(scenario.world);  // default: Embree
-  go2_sim_bullet::LidarModel lidar{go2_sim_bullet::LidarConfig()};    // the simulator's defaults
+  SimLidar lidar(scenario.world);  // the simulator's defaults, Embree
   rec.miss_range_m = lidar.missRange();
   rec.lidar_height_m = base_height_m + T_base_lidar.translation().z();
   const go2_sim_bullet::CameraModel camera{go2_sim_bullet::CameraConfig(), scenario.world};
   rec.camera = camera.intrinsics();
 
-  go2_sim_bullet::LidarScan scan;
   go2_sim_bullet::CameraFrame frame;
   for (size_t n = 0; n < rec.walk.size(); ++n) {
     const Eigen::Isometry3d T_map_base = baseTransform(rec.walk[n], base_height_m);
-    const Eigen::Isometry3d T_map_lidar = T_map_base * T_base_lidar;
-    lidar.scan(*caster, T_map_lidar, scan);
-    rec.hits += scan.hits;
-    rec.misses += scan.misses;
-    rec.too_close += scan.too_close;
-    // Sensor frame -> map exactly as OctomapServer does (float R * p + t).
-    const Eigen::Matrix3f R = T_map_lidar.linear().cast<float>();
-    const Eigen::Vector3f t = T_map_lidar.translation().cast<float>();
-    BenchScan s;
-    s.origin = octomap::point3d(t.x(), t.y(), t.z());
-    s.points.reserve(scan.points.size());
-    for (const auto& p : scan.points) {
-      const Eigen::Vector3f q = R * Eigen::Vector3f(p.x, p.y, p.z) + t;
-      s.points.emplace_back(q.x(), q.y(), q.z());
-    }
-    rec.scans.push_back(std::move(s));
-
+    rec.scans.push_back(lidar.scan(T_map_base * T_base_lidar));
     if (depth_every > 0 && n % size_t(depth_every) == 0) {
       BenchDepthFrame f;
       f.T_map_optical = T_map_base * T_base_optical;
-      camera.render(*caster, f.T_map_optical, frame);
+      camera.render(lidar.caster(), f.T_map_optical, frame);
       f.depth = frame.depth_m;
       rec.depth.push_back(std::move(f));
     }
   }
+  rec.hits = lidar.hits();
+  rec.misses = lidar.misses();
+  rec.too_close = lidar.tooClose();
   return rec;
 }
 

@@ -1,15 +1,19 @@
 #pragma once
-// Benchmark input recorded from the simulator itself (bench only: the go2_mapping
-// core and nodelet do not depend on go2_sim_bullet): the real S2 scenario loaded
-// by go2_sim_bullet's ScenarioLoader, a seeded walk of the Go2 base through its
-// free space, and at every pose one scan of go2_sim_bullet's LidarModel (default
-// 16 x 360 beams, 0.05-12 m, 0.01 m noise, misses at 13 m with intensity 0) cast
-// with the default RayCaster (Embree), plus depth frames of its CameraModel.
+// Scans of the simulator itself for the benchmark and the gtests (bench/test only:
+// the go2_mapping core and nodelet do not depend on go2_sim_bullet): a scenario
+// loaded by go2_sim_bullet's ScenarioLoader (the real S2, or a small test file),
+// at every sensor pose one scan of go2_sim_bullet's LidarModel (default 16 x 360
+// beams, 0.05-12 m, 0.01 m noise, misses at 13 m with intensity 0) cast with the
+// default RayCaster (Embree); for S2 a seeded walk of the Go2 base through its free
+// space, plus depth frames of its CameraModel.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <go2_params/pinhole_intrinsics.h>
+#include <go2_sim_bullet/lidar_model.h>
+#include <go2_sim_bullet/ray_caster.h>
 #include <octomap/octomap_types.h>
 #include <Eigen/Geometry>
 
@@ -27,6 +31,32 @@ struct BenchScan {
 struct BenchDepthFrame {
   std::vector<float> depth;  // row-major z-depth [m]; +inf no return, -inf too close
   Eigen::Isometry3d T_map_optical = Eigen::Isometry3d::Identity();
+};
+
+// The simulator's lidar (go2_sim_bullet::LidarModel with `config`, default: the
+// simulator's defaults) over the default ray caster (Embree) of a world. Each scan
+// is returned in the map frame exactly as OctomapServer transforms a cloud (float
+// R * p + t), misses included (at missRange()); hits / misses / too-close beams are
+// counted over all scans. Deterministic: the same poses give the same scans.
+class SimLidar {
+ public:
+  explicit SimLidar(const go2_sim_bullet::World& world,
+                    const go2_sim_bullet::LidarConfig& config = go2_sim_bullet::LidarConfig());
+  BenchScan scan(const Eigen::Isometry3d& T_map_lidar);
+  // A level sensor at (x, y, z) [m] heading yaw [rad].
+  BenchScan scan(double x_m, double y_m, double z_m, double yaw_rad);
+  const go2_sim_bullet::LidarConfig& config() const { return lidar_.config(); }
+  float missRange() const { return lidar_.missRange(); }
+  uint64_t hits() const { return hits_; }
+  uint64_t misses() const { return misses_; }
+  uint64_t tooClose() const { return too_close_; }
+  const go2_sim_bullet::RayCaster& caster() const { return *caster_; }
+
+ private:
+  std::unique_ptr<go2_sim_bullet::RayCaster> caster_;
+  go2_sim_bullet::LidarModel lidar_;
+  go2_sim_bullet::LidarScan scratch_;
+  uint64_t hits_ = 0, misses_ = 0, too_close_ = 0;
 };
 
 struct BasePose {

@@ -8,8 +8,9 @@
 
 #include "go2_mapping/fast_scan_inserter.h"
 #include "go2_mapping/occupancy_mapper.h"
-#include "go2_mapping/synthetic_world.h"
 #include "go2_mapping/tree_comparison.h"
+#include "s2_recording.h"  // bench/: the simulator's lidar on a scenario
+#include "test_worlds.h"
 
 using go2_mapping::FastScanInserter;
 using go2_mapping::VoxelChange;
@@ -77,16 +78,18 @@ TEST(FastScanInserter, RandomScansMatchInsertPointCloudUnlimitedRange) {
 }
 
 TEST(FastScanInserter, BuildingScansMatchInsertPointCloud) {
-  const auto world = go2_mapping::SyntheticWorld::building(3);
-  const auto path = go2_mapping::SyntheticWorld::buildingPath(40, 0.25);
-  go2_mapping::LidarModel lidar;
+  // 40 scans of the simulator's lidar on S2, 0.25 m apart along the bench's walk.
+  go2_mapping_bench::WalkOptions opt;
+  opt.poses = 40;
+  opt.step_m = 0.25;
+  const auto rec = go2_mapping_bench::recordS2(go2_mapping_bench::defaultS2ScenarioPath(), opt, 0);
+  ASSERT_EQ(rec.scans.size(), 40u);
+  const double max_range_m = go2_sim_bullet::LidarConfig().max_range_m;
   octomap::OcTree plain(0.1), fast(0.1);
   FastScanInserter inserter;
-  for (const auto& pose : path) {
-    const auto pts = world.lidarScan(pose, lidar);
-    const octomap::point3d o(float(pose.x), float(pose.y), float(lidar.mount_height_m));
-    plain.insertPointCloud(toCloud(pts), o, lidar.max_range_m);
-    inserter.insert(fast, o, pts, {}, lidar.max_range_m, nullptr);
+  for (const auto& s : rec.scans) {
+    plain.insertPointCloud(toCloud(s.points), s.origin, max_range_m);
+    inserter.insert(fast, s.origin, s.points, {}, max_range_m, nullptr);
   }
   expectIdentical(plain, fast);
 }
@@ -116,17 +119,16 @@ TEST(FastScanInserter, HugeScanBoxFallsBackToSortingAndStillMatches) {
 
 TEST(FastScanInserter, ReportsEveryClassChange) {
   // Replaying the reported changes on an empty voxel map must give the tree's classes.
-  const auto world = go2_mapping::SyntheticWorld::boxRoom(6, 4, 2);
-  go2_mapping::LidarModel lidar;
+  go2_mapping_bench::SimLidar lidar(go2_mapping_test::loadBoxRoom().world);
   octomap::OcTree tree(0.1);
   FastScanInserter inserter;
   std::unordered_map<octomap::OcTreeKey, go2_mapping::VoxelClass, octomap::OcTreeKey::KeyHash>
       classes;
   for (int i = 0; i < 6; ++i) {
-    const go2_mapping::PlanarPose pose{1.0 + 0.7 * i, 1.0 + 0.3 * i, 0.3 * i};
+    const auto s =
+        lidar.scan(1.0 + 0.7 * i, 1.0 + 0.3 * i, go2_mapping_test::kRoomLidarHeightM, 0.3 * i);
     std::vector<VoxelChange> changes;
-    const octomap::point3d o(float(pose.x), float(pose.y), float(lidar.mount_height_m));
-    inserter.insert(tree, o, world.lidarScan(pose, lidar), {}, lidar.max_range_m, &changes);
+    inserter.insert(tree, s.origin, s.points, {}, lidar.config().max_range_m, &changes);
     for (const VoxelChange& c : changes) {
       const auto it = classes.find(c.key);
       const auto before = it == classes.end() ? go2_mapping::VoxelClass::kUnknown : it->second;

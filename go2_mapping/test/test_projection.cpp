@@ -1,30 +1,37 @@
-// Synthetic box room -> expected free / occupied voxels and 2-D projection;
-// incremental 2-D layers equal layers rebuilt from the tree.
+// Box room (test/box_room.yaml, the simulator's lidar) -> expected free / occupied
+// voxels and 2-D projection; incremental 2-D layers equal layers rebuilt from the
+// tree (S2 scans).
 #include <gtest/gtest.h>
 
 #include "go2_mapping/occupancy_mapper.h"
-#include "go2_mapping/synthetic_world.h"
+#include "s2_recording.h"  // bench/: the simulator's lidar on a scenario
+#include "test_worlds.h"
 
 using go2_mapping::MapperConfig;
 using go2_mapping::OccupancyMapper;
 
 namespace {
 
-void insertPose(OccupancyMapper& m, const go2_mapping::SyntheticWorld& w,
-                const go2_mapping::PlanarPose& pose) {
-  go2_mapping::LidarModel lidar;
-  m.insertScan(octomap::point3d(float(pose.x), float(pose.y), float(lidar.mount_height_m)),
-               w.lidarScan(pose, lidar));
+// One scan of a level lidar kRoomLidarHeightM above the floor at (x, y) heading yaw.
+void insertPose(OccupancyMapper& m, go2_mapping_bench::SimLidar& lidar, double x_m, double y_m,
+                double yaw_rad) {
+  const auto s = lidar.scan(x_m, y_m, go2_mapping_test::kRoomLidarHeightM, yaw_rad);
+  m.insertScan(s.origin, s.points);
 }
 
 }  // namespace
 
 TEST(Projection, BoxRoomFreeInsideWallsOccupiedOutsideUnknown) {
   // Room [0,6] x [0,4], walls 0.2 m thick and 2 m high, lidar in the middle.
-  const auto world = go2_mapping::SyntheticWorld::boxRoom(6.0, 4.0, 2.0);
+  // Range noise off: the floor z = 0 lies on a voxel boundary, and 0.01 m of range
+  // noise puts floor hits on both sides of it (0.1 m "steps" in the terrain layer on
+  // a flat floor); this test checks the layers against exact geometry.
+  go2_sim_bullet::LidarConfig exact;
+  exact.range_noise_stddev_m = 0.0;
+  go2_mapping_bench::SimLidar lidar(go2_mapping_test::loadBoxRoom().world, exact);
   OccupancyMapper m{MapperConfig()};
   for (int i = 0; i < 4; ++i)
-    insertPose(m, world, {3.0, 2.0, 0.4 * i});
+    insertPose(m, lidar, 3.0, 2.0, 0.4 * i);
   const octomap::OcTree& tree = m.tree();
 
   // 3-D: a voxel 1 m from the lidar at 0.55 m is free, the wall surface is occupied.
@@ -87,11 +94,15 @@ TEST(Projection, BoxRoomFreeInsideWallsOccupiedOutsideUnknown) {
 }
 
 TEST(Projection, IncrementalLayersEqualRebuild) {
-  const auto world = go2_mapping::SyntheticWorld::building(5);
-  const auto path = go2_mapping::SyntheticWorld::buildingPath(30, 0.3);
+  // 60 scans of the simulator's lidar on S2, 0.3 m apart along the bench's walk.
+  go2_mapping_bench::WalkOptions opt;
+  opt.poses = 60;
+  opt.step_m = 0.3;
+  const auto rec = go2_mapping_bench::recordS2(go2_mapping_bench::defaultS2ScenarioPath(), opt, 0);
+  ASSERT_EQ(rec.scans.size(), 60u);
   OccupancyMapper m{MapperConfig()};
-  for (const auto& p : path)
-    insertPose(m, world, p);
+  for (const auto& s : rec.scans)
+    m.insertScan(s.origin, s.points);
   const go2_mapping::CellBox box = m.extent();
   ASSERT_FALSE(box.empty());
   std::vector<int8_t> proj, terr;
@@ -110,15 +121,15 @@ TEST(Projection, IncrementalLayersEqualRebuild) {
       terr_diff += terr[i] != m.terrain(x, y);
     }
   }
-  EXPECT_GT(known, 10000u);
+  EXPECT_GT(known, 10000u) << known;
   EXPECT_EQ(proj_diff, 0u);
   EXPECT_EQ(terr_diff, 0u);
 }
 
 TEST(Projection, ResetClearsEverything) {
-  const auto world = go2_mapping::SyntheticWorld::boxRoom(6.0, 4.0, 2.0);
+  go2_mapping_bench::SimLidar lidar(go2_mapping_test::loadBoxRoom().world);
   OccupancyMapper m{MapperConfig()};
-  insertPose(m, world, {3.0, 2.0, 0.0});
+  insertPose(m, lidar, 3.0, 2.0, 0.0);
   ASSERT_EQ(m.projected(m.coordToKey(3.05), m.coordToKey(2.05)), 0);
   m.reset();
   EXPECT_EQ(m.tree().size(), 0u);
