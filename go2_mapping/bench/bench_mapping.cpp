@@ -111,8 +111,7 @@ struct Input {
   go2_mapping::PinholeIntrinsics cam;
 };
 
-void run(const Input& in, const std::string& prefix, const std::string& label,
-         std::map<std::string, double>* out) {
+void run(const Input& in, const std::string& label, std::map<std::string, double>* out) {
   go2_mapping::MapperConfig cfg;  // defaults: 0.1 m, max range 12 m (= the node's)
   cfg.occupancy.max_range_m = 12.0;
   octomap::OcTree plain(cfg.occupancy.resolution_m);
@@ -155,7 +154,7 @@ void run(const Input& in, const std::string& prefix, const std::string& label,
   }
   const double n = double(in.scans.size());
   const go2_mapping::TreeComparison cmp = go2_mapping::compareTrees(plain, mapper.tree());
-  auto key = [&](const char* k) -> double& { return (*out)[prefix + k]; };
+  auto key = [&](const char* k) -> double& { return (*out)[k]; };
   key("scans") = n;
   key("points_per_scan") = double(points) / n;
   key("beyond_max_range_per_scan") = double(beyond) / n;
@@ -175,18 +174,18 @@ void run(const Input& in, const std::string& prefix, const std::string& label,
   }
   std::printf(
       "bench_mapping: %s (%zu scans, %.0f points/scan, %.0f beyond max range)\n"
-      "  %sms_per_scan_ours     %.3f  (thread CPU time)\n  %sms_per_scan_octomap  %.3f\n"
-      "  %sspeedup              %.2f  (wall clock %.2f)\n"
-      "  %sagreement            %.6f  (voxels with different log-odds: %llu of %llu known)\n"
-      "  %sms_2d_update         %.3f  (max %.3f)\n",
-      label.c_str(), in.scans.size(), double(points) / n, double(beyond) / n, prefix.c_str(),
-      t_ours / n, prefix.c_str(), t_plain / n, prefix.c_str(), t_plain / t_ours, w_plain / w_ours,
-      prefix.c_str(), cmp.agreement(), static_cast<unsigned long long>(cmp.different_value),
-      static_cast<unsigned long long>(cmp.known_either), prefix.c_str(), t_2d / n, t_2d_max);
+      "  ms_per_scan_ours     %.3f  (thread CPU time)\n  ms_per_scan_octomap  %.3f\n"
+      "  speedup              %.2f  (wall clock %.2f)\n"
+      "  agreement            %.6f  (voxels with different log-odds: %llu of %llu known)\n"
+      "  ms_2d_update         %.3f  (max %.3f)\n",
+      label.c_str(), in.scans.size(), double(points) / n, double(beyond) / n, t_ours / n,
+      t_plain / n, t_plain / t_ours, w_plain / w_ours, cmp.agreement(),
+      static_cast<unsigned long long>(cmp.different_value),
+      static_cast<unsigned long long>(cmp.known_either), t_2d / n, t_2d_max);
   if (!in.frames.empty())
-    std::printf("  %sms_coverage_frame    %.3f  (%zu depth frames %dx%d, pixel stride %d)\n",
-                prefix.c_str(), t_cov / double(in.frames.size()), in.frames.size(), in.cam.width,
-                in.cam.height, cfg.coverage.pixel_stride);
+    std::printf("  ms_coverage_frame    %.3f  (%zu depth frames %dx%d, pixel stride %d)\n",
+                t_cov / double(in.frames.size()), in.frames.size(), in.cam.width, in.cam.height,
+                cfg.coverage.pixel_stride);
 }
 
 }  // namespace
@@ -270,7 +269,7 @@ int main(int argc, char** argv) {
     }
     std::printf("wrote %zu scans to %s\n", main_in.scans.size(), write_file.c_str());
   }
-  run(main_in, "", label, &out);
+  run(main_in, label, &out);
 
   const char* env = std::getenv("GO2_BENCH_DIR");
   const std::string dir = env && *env ? env : "build/bench";
