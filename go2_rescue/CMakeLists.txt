@@ -3,7 +3,7 @@ project(go2_rescue)
 
 add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib go2_msgs std_msgs go2_params
-  go2_sim_bullet go2_lockstep nav_msgs visualization_msgs)
+  go2_sim_bullet go2_lockstep nav_msgs visualization_msgs std_srvs)
 find_package(Eigen3 REQUIRED)
 # ---- Evaluator (issue 12): go2_rescue_eval Python package, scripts/evaluate, nosetests ----
 # (catkin_python_setup must precede catkin_package, so the whole block sits here.)
@@ -27,6 +27,9 @@ if(CATKIN_ENABLE_TESTING)
   # End-to-end missions of the ROS graph (mission.launch in lockstep): completion, timeout,
   # identical reruns, a killed planner, a malformed scenario, an unknown method.
   catkin_add_nosetests(test/test_mission.py TIMEOUT 1500)
+  # Issue 14: failure bundle (tail buffer, PNG, a timed-out S1 trial's bundle, none for a
+  # COMPLETED one) and replay (reproduces a trial; other code version; tampered result).
+  catkin_add_nosetests(test/test_evidence.py TIMEOUT 900)
 endif()
 # The 16-trial study sample, timed end to end (make bench -> study.json).
 catkin_install_python(PROGRAMS bench/bench_study DESTINATION lib/${PROJECT_NAME})
@@ -98,6 +101,7 @@ target_link_libraries(scenario_tool ${catkin_LIBRARIES} nlohmann_json::nlohmann_
 install(TARGETS scenario_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS scripts/check_scenario scripts/mission_summary
   scripts/run_mission scripts/mission_progress scripts/check_mission bench/bench_mission
+  scripts/mission_evidence scripts/replay
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

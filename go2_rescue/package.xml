@@ -23,6 +23,7 @@
   <depend>go2_lockstep</depend>
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>std_srvs</depend>  <!-- the failure bundle's service (issue 14) -->
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>

@@ -15,6 +15,10 @@
   <arg name="lockstep" default="true" doc="deterministic lockstep (every consumer acks)"/>
   <arg name="rtf" default="$(eval 0 if headless else 1)" doc="real-time factor; 0 = as fast as possible"/>
   <arg name="record" default="false" doc="rosbag of the mission's low-rate topics"/>
+  <arg name="bundle" default="true" doc="a mission that does not complete leaves output_dir/bundle/ (docs/mission.md)"/>
+  <arg name="keep_evidence" default="false" doc="true: the bundle for a COMPLETED mission too"/>
+  <arg name="bundle_window_s" default="60" doc="sim seconds of the bundle's bag (the last ones)"/>
+  <arg name="bundle_extra_topics" default="[]" doc="more topics for the bundle's bag, e.g. [victims/cues, tf]"/>
   <arg name="output_dir" default="$(optenv ROS_HOME /tmp)/go2_rescue/last_mission"/>
   <arg name="budget_s" default="-1" doc="time budget [s of sim time]; -1 = the scenario's"/>
   <arg name="config" default="$(find go2_rescue)/config/mission.yaml"/>
@@ -87,6 +91,19 @@
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="lockstep/enabled" value="$(arg lockstep)"/>
     <param name="rtf" value="$(arg rtf)" type="double"/>
+    <param if="$(arg bundle)" name="bundle/service" value="/mission_evidence/write_bundle"/>
+    <param name="bundle/keep_evidence" value="$(arg keep_evidence)"/>
+  </node>
+
+  <!-- The failure bundle (issue 14): keeps the last bundle_window_s of the low-rate topics
+       and every WARN+ log line, and writes output_dir/bundle/ when the supervisor asks (a
+       mission that did not complete, or any with keep_evidence). Not a lockstep consumer;
+       publishes nothing the mission reads. -->
+  <node if="$(arg bundle)" pkg="go2_rescue" type="mission_evidence" name="mission_evidence" output="screen">
+    <param name="output_dir" value="$(arg output_dir)"/>
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="window_s" value="$(arg bundle_window_s)" type="double"/>
+    <rosparam param="extra_topics" subst_value="true">$(arg bundle_extra_topics)</rosparam>
   </node>
 
   <group if="$(arg rviz)">

@@ -90,6 +90,8 @@ std::string resultJson(const MissionInfo& info, const MissionMetrics& m, double 
   for (const auto& kv : info.scorer_weights)
     weights[kv.first] = kv.second;
   j["params"] = {{"weights", weights}, {"overrides", info.overrides}};
+  if (!info.bundle_dir.empty())
+    j["bundle"] = {{"dir", info.bundle_dir}, {"files", info.bundle_files}};
   return j.dump(1) + "\n";
 }
 

@@ -42,6 +42,11 @@ struct MissionInfo {
   std::string version = "unknown";
   std::map<std::string, double> scorer_weights;  // params.weights
   std::vector<std::string> overrides;            // params.overrides ("key=value")
+  // Failure bundle (issue 14) beside the result file: its folder relative to the result's
+  // folder and its files relative to the result's folder. Written as "bundle" only when
+  // bundle_dir is not empty.
+  std::string bundle_dir;
+  std::vector<std::string> bundle_files;
 };
 
 struct Confirmation {

@@ -117,11 +117,15 @@ def load_for_trial(path, trial):
 
 
 def bundle_path(result_path, doc=None):
-    """The failure bundle of a result (issue 14), or None: the result's `bundle` key (a path
-    relative to the result's folder) or a folder named bundle/ beside it."""
+    """The failure bundle of a result (issue 14), or None: the result's `bundle` key (an
+    object {"dir": ..., "files": [...]} as the supervisor writes it, or a path; relative to
+    the result's folder) or a folder named bundle/ beside it."""
     folder = os.path.dirname(os.path.abspath(result_path))
-    if doc is not None and isinstance(doc.get("bundle"), str):
-        p = os.path.join(folder, doc["bundle"])
+    named = doc.get("bundle") if doc is not None else None
+    if isinstance(named, dict) and isinstance(named.get("dir"), str):
+        named = named["dir"]
+    if isinstance(named, str):
+        p = os.path.join(folder, named)
         return p if os.path.exists(p) else None
     p = os.path.join(folder, BUNDLE_NAME)
     return p if os.path.isdir(p) else None

@@ -2,12 +2,18 @@
 
 #include <go2_params_ros/ros_param_source.h>
 #include <go2_sim_bullet/scenario_loader.h>
+#include <std_srvs/Trigger.h>
 
 #include <sys/stat.h>
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <future>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 namespace go2_rescue {
 namespace {
@@ -71,6 +77,15 @@ SupervisorRos::SupervisorRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   p.getDouble("rtf", rtf);
   std::string sim_ns = "sim";
   p.getString("sim_node", sim_ns);
+  p.getString("bundle/service", bundle_service_);
+  p.getBool("bundle/keep_evidence", keep_evidence_);
+  p.getDouble("bundle/timeout_s", bundle_timeout_s_);
+  p.getDouble("bundle/wait_s", bundle_wait_s_);
+  if (!std::isfinite(bundle_wait_s_) || bundle_wait_s_ < 0.0)
+    go2_params::fail(p, "bundle/wait_s", std::to_string(bundle_wait_s_), "must be >= 0 (wall s)");
+  if (!std::isfinite(bundle_timeout_s_) || bundle_timeout_s_ <= 0.0)
+    go2_params::fail(p, "bundle/timeout_s", std::to_string(bundle_timeout_s_),
+                     "must be > 0 (wall s)");
 
   go2_sim_bullet::Scenario scenario;
   try {
@@ -212,6 +227,8 @@ bool SupervisorRos::ready(const go2_lockstep::Watermark& w) const {
 void SupervisorRos::tryProcess() {
   if (!have_ground_truth_ || finished_)
     return;
+  if (!bundle_waited_ && (!lockstep_ || !pending_.empty()))
+    waitForEvidence();
   if (!lockstep_) {
     if (odom_.queued() > 0)
       process(kAll, nullptr);
@@ -381,6 +398,9 @@ void SupervisorRos::finish() {
   const MissionMetrics metrics = core_->metrics();
   const std::string path = output_dir_ + "/result.json";
   publishStatus(last_t_s_, true);
+  writeBundle(
+      metrics
+          .outcome);  // before the result: a reader never sees a result whose bundle is unfinished
   try {
     writeResultJson(path, info_, metrics, (ros::WallTime::now() - wall_start_).toSec());
     ROS_INFO("supervisor: mission %s (%s) at %.1f s; result %s", toString(metrics.outcome),
@@ -390,6 +410,76 @@ void SupervisorRos::finish() {
   }
   // The mission is over: end the launch (the supervisor is required).
   ros::requestShutdown();
+}
+
+void SupervisorRos::waitForEvidence() {
+  // Before the first step is judged (in lockstep: acknowledged), so the evidence node's bag
+  // starts with the mission. A wall-clock wait at the start only, as LockstepClient's wait
+  // for its inputs' publishers: it changes no message of any consumer.
+  bundle_waited_ = true;
+  if (bundle_service_.empty())
+    return;
+  const ros::WallTime t0 = ros::WallTime::now();
+  while (!ros::service::exists(bundle_service_, false) && ros::ok()) {
+    if ((ros::WallTime::now() - t0).toSec() > bundle_wait_s_) {
+      ROS_WARN(
+          "supervisor: %s not there after %.0f s (bundle/wait_s); a failure bundle will lack "
+          "the start of the mission",
+          bundle_service_.c_str(), bundle_wait_s_);
+      return;
+    }
+    ros::WallDuration(0.02).sleep();
+  }
+}
+
+void SupervisorRos::writeBundle(Outcome outcome) {
+  if (bundle_service_.empty() || (outcome == Outcome::Completed && !keep_evidence_))
+    return;
+  const ros::WallTime t0 = ros::WallTime::now();
+  auto elapsed = [&] { return (ros::WallTime::now() - t0).toSec(); };
+  bool up = false;
+  while (!(up = ros::service::exists(bundle_service_, false)) &&
+         elapsed() < std::min(10.0, bundle_timeout_s_) && ros::ok())
+    ros::WallDuration(0.1).sleep();
+  if (!up) {
+    ROS_WARN("supervisor: no failure bundle: service %s is not there", bundle_service_.c_str());
+    return;
+  }
+  // The call in its own thread, so a hung evidence node cannot keep the result from being
+  // written: after bundle_timeout_s the result lists whatever is there (nothing, as the
+  // node renames its folder into place last).
+  auto done = std::make_shared<std::promise<std::string>>();  // "" = success, else why not
+  std::future<std::string> reply = done->get_future();
+  std::thread([done, name = bundle_service_]() {
+    std_srvs::Trigger srv;
+    if (!ros::service::call(name, srv))
+      done->set_value("the call of " + name + " failed");
+    else
+      done->set_value(srv.response.success ? std::string() : srv.response.message);
+  }).detach();
+  const double left_s = std::max(0.0, bundle_timeout_s_ - elapsed());
+  if (reply.wait_for(std::chrono::duration<double>(left_s)) != std::future_status::ready) {
+    ROS_WARN("supervisor: the failure bundle took more than %.0f s (bundle/timeout_s); not waiting",
+             bundle_timeout_s_);
+  } else {
+    const std::string err = reply.get();
+    if (!err.empty())
+      ROS_WARN("supervisor: failure bundle incomplete: %s", err.c_str());
+  }
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(output_dir_) / "bundle";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    return;
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.is_regular_file(ec))
+      files.push_back("bundle/" + e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  info_.bundle_dir = "bundle";
+  info_.bundle_files = files;
+  ROS_INFO("supervisor: failure bundle %s (%zu files) in %.1f s wall", dir.c_str(), files.size(),
+           elapsed());
 }
 
 }  // namespace go2_rescue

@@ -5,6 +5,11 @@
 // watermark (go2_sim_bullet/README.md, "Lockstep protocol"): step k is evaluated on exactly
 // the messages that sim time fixes, so two runs give the same result file. It is the
 // periodic lockstep consumer `supervisor` (every step): the simulator waits for it.
+// A mission that does not end COMPLETED (or any, with ~bundle/keep_evidence) first has its
+// failure bundle written (issue 14): the supervisor calls ~bundle/service (the
+// mission_evidence node, std_srvs/Trigger) while the simulator still waits for its
+// acknowledgement, so the bundle shows the world as it was at the end; the result file then
+// lists the bundle's files.
 #pragma once
 
 #include <go2_lockstep_ros/lockstep_client.h>
@@ -41,6 +46,12 @@ class SupervisorRos {
                 std::int64_t limit_maps, std::int64_t limit_cov, std::int64_t limit_sim);
   void publishStatus(double t_s, bool force);
   void finish();
+  // Issue 14: asks the evidence node for the bundle (at most bundle_timeout_s_ wall s) and
+  // lists what it wrote into info_.bundle_dir / bundle_files.
+  void writeBundle(Outcome outcome);
+  // Issue 14: once, before the first step: waits (at most bundle_wait_s_ wall s) until the
+  // evidence node is up, so its bag holds the mission from the start.
+  void waitForEvidence();
 
   ros::NodeHandle nh_, pnh_;
   bool lockstep_ = false;
@@ -75,6 +86,11 @@ class SupervisorRos {
   int last_victims_ = 0;
   double last_t_s_ = 0.0;
   ros::WallTime wall_start_;
+  std::string bundle_service_;      // ~bundle/service; empty: no bundle
+  bool keep_evidence_ = false;      // ~bundle/keep_evidence: a bundle for COMPLETED too
+  double bundle_timeout_s_ = 60.0;  // ~bundle/timeout_s (wall s)
+  double bundle_wait_s_ = 15.0;     // ~bundle/wait_s (wall s)
+  bool bundle_waited_ = false;
 };
 
 }  // namespace go2_rescue
