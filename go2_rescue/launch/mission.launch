@@ -91,15 +91,16 @@
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="lockstep/enabled" value="$(arg lockstep)"/>
     <param name="rtf" value="$(arg rtf)" type="double"/>
-    <param if="$(arg bundle)" name="bundle/service" value="/mission_evidence/write_bundle"/>
+    <param if="$(arg bundle)" name="bundle/service" value="mission_evidence/write_bundle"/>
     <param name="bundle/keep_evidence" value="$(arg keep_evidence)"/>
   </node>
 
   <!-- The failure bundle (issue 14): keeps the last bundle_window_s of the low-rate topics
        and every WARN+ log line, and writes output_dir/bundle/ when the supervisor asks (a
        mission that did not complete, or any with keep_evidence). Not a lockstep consumer;
-       publishes nothing the mission reads. -->
-  <node if="$(arg bundle)" pkg="go2_rescue" type="mission_evidence" name="mission_evidence" output="screen">
+       publishes nothing the mission reads. Required: a bad parameter ends the launch. -->
+  <node if="$(arg bundle)" pkg="go2_rescue" type="mission_evidence" name="mission_evidence" output="screen"
+        required="true">
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="scenario" value="$(arg scenario)"/>
     <param name="window_s" value="$(arg bundle_window_s)" type="double"/>

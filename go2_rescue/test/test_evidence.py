@@ -198,6 +198,46 @@ def _replay(result_path, out_dir):
                             stderr=subprocess.PIPE, text=True)
 
 
+class TestBundleParameters(unittest.TestCase):
+    def test_a_bad_bundle_parameter_ends_the_launch_naming_it(self):
+        m = Mission(method="sa", budget_s=BUDGET_S, extra=["bundle_window_s:=-1"])
+        self.addCleanup(m.close)
+        m.wait(120)  # roslaunch exits 0 when a required node ends it
+        log = m.tail(2000)
+        self.assertIn("mission_evidence: ~window_s: must be > 0 (sim s) (got -1.0)", log)
+        self.assertIn("REQUIRED process [mission_evidence", log)
+        self.assertFalse(os.path.exists(os.path.join(m.dir, "result.json")))
+
+
+class TestReplayInProcess(unittest.TestCase):
+    def test_replay_of_an_inprocess_result_uses_mission_runner_and_its_overrides(self):
+        d = tempfile.mkdtemp(prefix="go2_replay_ip_")
+        self.addCleanup(shutil.rmtree, d, True)
+        path = os.path.join(d, "result.json")
+        run = subprocess.run(["rosrun", "go2_rescue", "mission_runner", "--scenario", S1, "--method", "ig",
+                              "--seed", "4", "--spawn-seed", "7", "--budget-s", "8", "--out", path,
+                              "--set", "planner/InformationGainScorer/w_info=1.5"],
+                             capture_output=True, text=True, timeout=300)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        with open(path) as f:
+            doc = json.load(f)
+        self.assertEqual(doc["runner"], "inprocess")
+        p = subprocess.run([sys.executable, os.path.join(os.path.dirname(S1), "..", "scripts", "replay"), path],
+                           capture_output=True, text=True, timeout=300)
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        self.assertIn("runner inprocess", p.stdout)
+        self.assertIn("replay: IDENTICAL", p.stdout)
+        doc["params"]["overrides"] = []  # without its override the trial is another one
+        with open(path, "w") as f:
+            json.dump(doc, f)
+        p = subprocess.run([sys.executable, os.path.join(os.path.dirname(S1), "..", "scripts", "replay"), path],
+                           capture_output=True, text=True, timeout=300)
+        self.assertEqual(p.returncode, rp.EXIT_DIFFERENT, p.stdout + p.stderr)
+        verdict = [ln for ln in p.stdout.splitlines() if ln.startswith("replay: DIFFERENT")]
+        self.assertEqual(len(verdict), 1, p.stdout)
+        self.assertIn("params", verdict[0].split(": ")[-1].split(", "))  # the weights differ
+
+
 class TestBundleAndReplay(unittest.TestCase):
     """Two missions at once (a failed and a COMPLETED one), then three replays at once."""
 
