@@ -398,9 +398,8 @@ void SupervisorRos::finish() {
   const MissionMetrics metrics = core_->metrics();
   const std::string path = output_dir_ + "/result.json";
   publishStatus(last_t_s_, true);
-  writeBundle(
-      metrics
-          .outcome);  // before the result: a reader never sees a result whose bundle is unfinished
+  // Before the result: a reader never sees a complete result whose bundle is unfinished.
+  writeBundle(metrics.outcome);
   try {
     writeResultJson(path, info_, metrics, (ros::WallTime::now() - wall_start_).toSec());
     ROS_INFO("supervisor: mission %s (%s) at %.1f s; result %s", toString(metrics.outcome),
