@@ -130,8 +130,9 @@ class TestMission(unittest.TestCase):
         self.assertEqual(inproc["runner"], "inprocess")
         self.assertEqual(graph["outcome"], "TIMED_OUT")
         self.assertGreater(graph["path_length_m"], 2.0)
+        self.assertIn("bundle", graph)  # the graph's failure bundle; the runner writes none
         for r in (graph, inproc):
-            for k in ("wall_time_s", "runner"):
+            for k in ("wall_time_s", "runner", "bundle"):
                 r.pop(k, None)
         differing = sorted(k for k in set(graph) | set(inproc) if graph.get(k) != inproc.get(k))
         self.assertEqual(differing, [], "fields that differ between the graph and the runner")
