@@ -198,22 +198,21 @@ void OctomapServer::tryBoundary() {
   }
 }
 
+void OctomapServer::markHandled(bool scan, const ros::Time& stamp) {
+  if (!lockstep_)
+    return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::int64_t& done = scan ? scan_done_ns_ : depth_done_ns_;
+    done = std::max(done, go2_lockstep::toNs(stamp));
+    (scan ? scan_unacked_ : depth_unacked_) = true;
+  }
+  tryBoundary();
+}
+
 void OctomapServer::onPoints(const sensor_msgs::PointCloud2ConstPtr& msg) {
   // Lockstep: every scan is marked handled (inserted or dropped), then the boundary may go.
-  struct DoneOnExit {
-    OctomapServer* self;
-    ros::Time stamp;
-    ~DoneOnExit() {
-      if (!self->lockstep_)
-        return;
-      {
-        std::lock_guard<std::mutex> lock(self->mutex_);
-        self->scan_done_ns_ = std::max(self->scan_done_ns_, go2_lockstep::toNs(stamp));
-        self->scan_unacked_ = true;
-      }
-      self->tryBoundary();
-    }
-  } done_on_exit{this, msg->header.stamp};
+  const HandledOnExit handled{this, msg->header.stamp, true};
   Eigen::Isometry3d T_map_sensor, T_base_sensor;
   const bool have_tf =
       lookup(params_.frame_id, msg->header.frame_id, msg->header.stamp, &T_map_sensor) &&
@@ -310,20 +309,7 @@ void OctomapServer::onDepth(const sensor_msgs::ImageConstPtr& msg) {
 }
 
 void OctomapServer::processDepth(const sensor_msgs::ImageConstPtr& msg) {
-  struct DoneOnExit {
-    OctomapServer* self;
-    ros::Time stamp;
-    ~DoneOnExit() {
-      if (!self->lockstep_)
-        return;
-      {
-        std::lock_guard<std::mutex> lock(self->mutex_);
-        self->depth_done_ns_ = std::max(self->depth_done_ns_, go2_lockstep::toNs(stamp));
-        self->depth_unacked_ = true;
-      }
-      self->tryBoundary();
-    }
-  } done_on_exit{this, msg->header.stamp};
+  const HandledOnExit handled{this, msg->header.stamp, false};
   Eigen::Isometry3d T_map_camera;
   const bool have_tf =
       lookup(params_.frame_id, msg->header.frame_id, msg->header.stamp, &T_map_camera);

@@ -55,6 +55,14 @@ class OctomapServer {
   // Lockstep: the boundary's publication and acknowledgements (see octomap_server.cpp).
   void onWatermark(const go2_lockstep::Watermark& w);
   void tryBoundary();
+  // Lockstep: a scan (or depth frame) is handled, however its callback returns.
+  void markHandled(bool scan, const ros::Time& stamp);
+  struct HandledOnExit {
+    OctomapServer* self;
+    ros::Time stamp;
+    bool scan;
+    ~HandledOnExit() { self->markHandled(scan, stamp); }
+  };
 
   ros::NodeHandle nh_, pnh_;
   MapperNodeConfig params_;  // readMapperNodeConfig over pnh, once

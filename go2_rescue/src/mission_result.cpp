@@ -211,6 +211,18 @@ std::string codeVersion() {
   return rc == 0 && !out.empty() ? out : "unknown";
 }
 
+std::string scorerOfMethod(const std::string& method) {
+  static const std::map<std::string, std::string> kMethods = {
+      {"sa", "go2_frontier/SituationAwareScorer"},
+      {"ig", "go2_frontier/InformationGainScorer"},
+      {"nf", "go2_frontier/NearestFrontierScorer"},
+      {"ra", "go2_frontier/RiskAwareScorer"}};
+  const auto it = kMethods.find(method);
+  if (it != kMethods.end())
+    return it->second;
+  return method.find('/') != std::string::npos ? method : std::string();
+}
+
 double knownAreaM2(const std::int8_t* data, std::size_t n, double resolution_m) {
   std::size_t known = 0;
   for (std::size_t i = 0; i < n; ++i)

@@ -107,18 +107,11 @@ std::string source(const std::string& rel) {
 }  // namespace
 
 std::string scorerForMethod(const std::string& method) {
-  if (method == "sa")
-    return "go2_frontier/SituationAwareScorer";
-  if (method == "ig")
-    return "go2_frontier/InformationGainScorer";
-  if (method == "nf")
-    return "go2_frontier/NearestFrontierScorer";
-  if (method == "ra")
-    return "go2_frontier/RiskAwareScorer";
-  if (method.find('/') != std::string::npos)
-    return method;
-  throw BadInput("--method '" + method +
-                 "': must be sa, ig, nf, ra or a scorer plugin name (package/Class)");
+  const std::string scorer = scorerOfMethod(method);
+  if (scorer.empty())
+    throw BadInput("--method '" + method +
+                   "': must be sa, ig, nf, ra or a scorer plugin name (package/Class)");
+  return scorer;
 }
 
 struct MissionRunner::Impl {

@@ -100,4 +100,9 @@ std::string codeVersion();
 double knownAreaM2(const std::int8_t* data, std::size_t n, double resolution_m);
 double cameraCoveredAreaM2(const std::int8_t* data, std::size_t n, double resolution_m);
 
+// The paper's methods and their pluginlib scorers (the one table; interfaces.md):
+// sa, ig, nf, ra -> go2_frontier/...Scorer; a name with a '/' is a plugin name itself;
+// anything else -> "" (the callers name the bad input).
+std::string scorerOfMethod(const std::string& method);
+
 }  // namespace go2_rescue

@@ -24,18 +24,6 @@ std::int64_t ns(const ros::Time& t) {
   return static_cast<std::int64_t>(t.toNSec());
 }
 
-std::string scorerOf(const std::string& method) {
-  if (method == "sa")
-    return "go2_frontier/SituationAwareScorer";
-  if (method == "ig")
-    return "go2_frontier/InformationGainScorer";
-  if (method == "nf")
-    return "go2_frontier/NearestFrontierScorer";
-  if (method == "ra")
-    return "go2_frontier/RiskAwareScorer";
-  return method;  // a plugin name
-}
-
 void makeDirs(const std::string& dir) {
   std::string cur;
   for (std::size_t i = 0; i < dir.size(); ++i) {
@@ -96,7 +84,9 @@ SupervisorRos::SupervisorRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   info_.scenario = scenario.name;
   info_.scenario_file = scenario_file;
   info_.scenario_sha1 = sha1OfFile(scenario_file);
-  info_.scorer = scorerOf(info_.method);
+  info_.scorer = scorerOfMethod(info_.method);
+  if (info_.scorer.empty())
+    info_.scorer = info_.method;  // check_mission has named it before the launch
   info_.seed = seed;
   info_.spawn_seed = spawn_seed < 0 ? scenario.seed : spawn_seed;
   const go2_sim_bullet::Pose2D start =
