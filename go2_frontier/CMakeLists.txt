@@ -113,12 +113,13 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(record_s2_map_sequence SYSTEM PRIVATE ${go2_sim_bullet_INCLUDE_DIRS})
     target_link_libraries(record_s2_map_sequence go2_frontier_core go2_mapping_core
                           ${go2_sim_bullet_LIBRARIES})
+    # S2 (go2_rescue's scenarios/s2.yaml) and the URDF are found at run time through the
+    # package path (go2_params::findPackageFile), not through source paths compiled in.
     catkin_add_gtest(test_s2_recording_fresh test/test_s2_recording_fresh.cpp test/gtest_main.cpp)
     add_dependencies(test_s2_recording_fresh record_s2_map_sequence)
+    target_link_libraries(test_s2_recording_fresh go2_params)
     target_compile_definitions(test_s2_recording_fresh PRIVATE
       GO2_RECORDER="$<TARGET_FILE:record_s2_map_sequence>"
-      GO2_S2_SCENARIO="${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios/s2.yaml"
-      GO2_URDF="${go2_sim_bullet_SOURCE_DIR}/urdf/go2.urdf"
       GO2_SEQUENCE="${PROJECT_SOURCE_DIR}/test/data/s2_map_sequence.bin")
   endif()
 

@@ -78,7 +78,6 @@ install(FILES sim_nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINA
 
 if(CATKIN_ENABLE_TESTING)
   set(_go2_test_defs GO2_URDF_PATH="${PROJECT_SOURCE_DIR}/urdf/go2.urdf"
-      GO2_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios"
       GO2_PACKAGE_DIR="${PROJECT_SOURCE_DIR}")
   foreach(_t test_lockstep_barrier test_sim_step_scheduler test_sim_node_config
              test_sensor_sim_inputs)

@@ -42,16 +42,16 @@ target_link_libraries(victim_node go2_victims_nodelet ${catkin_LIBRARIES})
 # Tests and bench render their frames with the simulator's own scenario loader
 # (go2_sim_physics) and camera model (go2_sim_sensors); the core, nodelet and node
 # do not depend on go2_sim_bullet.
+# The bench's worlds are go2_rescue's files (scenarios/s1.yaml, s2.yaml and
+# scripts/generate_scenario) and its default config is config/victims.yaml, all found at
+# run time through the package path (go2_params::findPackageFile), so the bench runs from
+# an install space too; go2_rescue is not a dependency of go2_victims (it depends on it).
 find_package(go2_sim_bullet REQUIRED)
-set(GO2_SCENARIO_DIR "${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios")
-set(GO2_GENERATOR "${PROJECT_SOURCE_DIR}/../go2_rescue/scripts/generate_scenario")
 
 add_executable(bench_victims bench/bench_victims.cpp test/sim_frames.cpp)
 target_include_directories(bench_victims PRIVATE test)
 target_include_directories(bench_victims SYSTEM PRIVATE ${go2_sim_bullet_INCLUDE_DIRS})
 target_link_libraries(bench_victims go2_victims_core ${go2_sim_bullet_LIBRARIES})
-target_compile_definitions(bench_victims PRIVATE GO2_SCENARIO_DIR="${GO2_SCENARIO_DIR}"
-  GO2_GENERATOR="${GO2_GENERATOR}" GO2_VICTIMS_CONFIG="${PROJECT_SOURCE_DIR}/config/victims.yaml")
 
 install(TARGETS go2_victims_core go2_victims_nodelet victim_node bench_victims
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -21,7 +21,9 @@ if(CATKIN_ENABLE_TESTING)
   foreach(_t test_urdf_builder test_leg_ik test_scenario_loader test_locomotion test_collisions)
     catkin_add_gtest(${_t} test/${_t}.cpp)
     target_link_libraries(${_t} go2_sim_physics gtest_main)
-    target_compile_definitions(${_t} PRIVATE GO2_URDF_PATH="${PROJECT_SOURCE_DIR}/urdf/go2.urdf"
-      GO2_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/../go2_rescue/scenarios")
+    target_compile_definitions(${_t} PRIVATE GO2_URDF_PATH="${PROJECT_SOURCE_DIR}/urdf/go2.urdf")
   endforeach()
+  # The shipped scenarios and generator: go2_rescue's files, found at run time through the
+  # package path (go2_params::findPackageFile), not a source path compiled in.
+  target_link_libraries(test_scenario_loader go2_params)
 endif()

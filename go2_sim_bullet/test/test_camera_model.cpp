@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "s2_test_world.h"
 #include "sensor_test_worlds.h"
 
 namespace go2_sim_bullet {
@@ -181,7 +182,7 @@ INSTANTIATE_TEST_SUITE_P(Backends, CameraModelTest,
 // cast on its own with rtcIntersect1 (Embree single mode, RayCaster::cast) and shaded
 // by the documented formulas. Same image within float rounding.
 TEST(CameraModel, OptimisedRenderMatchesPerPixelSingleRayReference) {
-  const World w = makeS2LikeWorld();
+  const World w = test::loadS2World();
   const auto poses = freeSensorPoses(w, 6, 0.35);
   ASSERT_EQ(poses.size(), 6u);
   RayCasterOptions single_opt;

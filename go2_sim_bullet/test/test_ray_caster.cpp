@@ -7,8 +7,11 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
+
+#include "s2_test_world.h"
 
 namespace go2_sim_bullet {
 namespace {
@@ -212,9 +215,11 @@ INSTANTIATE_TEST_SUITE_P(
         BackendCase{RayBackend::Embree, EmbreeRayMode::Stream, true, "embree_stream"}),
     [](const ::testing::TestParamInfo<BackendCase>& info) { return info.param.label; });
 
-// Exact reference: slab test for boxes, quadric + caps for cylinders, ground.
-// Returns the range (or -1 for a miss within max_range) and the object.
-double exactRange(const World& w, const Ray& r, double max_range, int& obj) {
+// Exact reference: slab test for boxes, quadric + caps for cylinders (radius scaled by
+// `cylinder_radius_scale`), ground. Returns the range (or -1 for a miss within
+// max_range) and the object.
+double exactRange(const World& w, const Ray& r, double max_range, int& obj,
+                  double cylinder_radius_scale = 1.0) {
   double best = max_range;
   obj = RayHit::kMissIndex;
   if (r.direction.z() < 0 && -r.origin_m.z() / r.direction.z() < best) {
@@ -246,7 +251,8 @@ double exactRange(const World& w, const Ray& r, double max_range, int& obj) {
       slab(1);
     } else {
       const double qa = d.x() * d.x() + d.y() * d.y(), qb = 2 * (p.x() * d.x() + p.y() * d.y());
-      const double qc = p.x() * p.x() + p.y() * p.y() - h.x() * h.x();
+      const double radius = cylinder_radius_scale * h.x();
+      const double qc = p.x() * p.x() + p.y() * p.y() - radius * radius;
       const double disc = qb * qb - 4 * qa * qc;
       if (qa < 1e-12 || disc < 0) {
         if (qc > 0)
@@ -265,11 +271,16 @@ double exactRange(const World& w, const Ray& r, double max_range, int& obj) {
   return obj == RayHit::kMissIndex ? -1.0 : best;
 }
 
-// Every backend against the exact reference on lidar scans of the S2-like world
-// (338 objects). Embree and the Bullet mesh are exact up to a few grazing edge
-// rays; Bullet's GJK on primitives misses some thin walls at close range.
+// Every backend against the exact reference on lidar scans of the real S2 (go2_rescue's
+// scenarios/s2.yaml, 297 objects). Embree and the Bullet mesh are exact up to a few
+// grazing edge rays; Bullet's GJK on primitives misses some thin walls at close range.
+// Cylinders are meshed as the documented prisms (cylinder_segments sides, vertex radius
+// 2 r / (1 + cos(pi / n)), facet midpoints at that times cos(pi / n)), so a beam tangent
+// to a cylinder within that band may hit or miss it: such a beam is right if it matches
+// the reference with either bounding radius (elsewhere both references agree within
+// 1.5 mm); the true cylinder of the Bullet primitives lies between the two.
 TEST(RayCasterS2, BackendsAgreeWithExactReference) {
-  const World w = makeS2LikeWorld();
+  const World w = test::loadS2World();
   LidarModel lidar{LidarConfig()};
   const auto poses = freeSensorPoses(w, 10, 0.45);
   ASSERT_EQ(poses.size(), 10u);
@@ -299,20 +310,26 @@ TEST(RayCasterS2, BackendsAgreeWithExactReference) {
       rays[i].origin_m = T.translation().cast<float>();
       rays[i].direction = T.linear().cast<float>() * lidar.directions()[i];
     }
-    std::vector<double> expected(rays.size());
+    const double n_sides = RayCasterOptions().cylinder_segments;
+    const double outer = 2.0 / (1.0 + std::cos(M_PI / n_sides)),
+                 inner = outer * std::cos(M_PI / n_sides);
+    std::vector<double> expected(rays.size()), expected_in(rays.size()), expected_out(rays.size());
     std::vector<int> expected_obj(rays.size());
     for (std::size_t i = 0; i < rays.size(); ++i) {
       expected[i] = exactRange(w, rays[i], 12.0, expected_obj[i]);
+      int unused = 0;
+      expected_in[i] = exactRange(w, rays[i], 12.0, unused, inner);
+      expected_out[i] = exactRange(w, rays[i], 12.0, unused, outer);
       hits += expected[i] >= 0;
     }
     total += static_cast<int>(rays.size());
     for (std::size_t c = 0; c < cases.size(); ++c) {
       casters[c]->cast(rays, 0.f, 12.f, out);
       for (std::size_t i = 0; i < rays.size(); ++i) {
-        const bool ok = expected[i] < 0
-                            ? !out[i].hit
-                            : out[i].hit && std::abs(out[i].range_m - expected[i]) < 0.02;
-        wrong[c] += !ok;
+        auto matches = [&](double e) {
+          return e < 0 ? !out[i].hit : out[i].hit && std::abs(out[i].range_m - e) < 0.02;
+        };
+        wrong[c] += !matches(expected_in[i]) && !matches(expected_out[i]);
       }
     }
   }
@@ -320,6 +337,7 @@ TEST(RayCasterS2, BackendsAgreeWithExactReference) {
   for (std::size_t c = 0; c < cases.size(); ++c) {
     EXPECT_LE(wrong[c], cases[c].max_wrong_fraction * total)
         << casters[c]->name() << ": " << wrong[c] << " of " << total << " beams wrong";
+    std::printf("%s: %d of %d beams wrong\n", casters[c]->name().c_str(), wrong[c], total);
   }
 }
 
@@ -327,7 +345,7 @@ TEST(RayCasterS2, BackendsAgreeWithExactReference) {
 // normal table) gives the same hits as cast() for every mode, backend and pattern,
 // including a partial last packet (5759 beams).
 TEST(RayCasterS2, CastFanMatchesCast) {
-  const World w = makeS2LikeWorld();
+  const World w = test::loadS2World();
   LidarModel lidar{LidarConfig()};
   const auto poses = freeSensorPoses(w, 4, 0.45);
   ASSERT_EQ(poses.size(), 4u);

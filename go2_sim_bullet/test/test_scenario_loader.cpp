@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "s2_test_world.h"
+
 using namespace go2_sim_bullet;
 
 namespace {
@@ -128,7 +130,9 @@ TEST(ScenarioLoader, ValidFileBuildsTheWorld) {
 
 TEST(ScenarioLoader, ShippedScenariosLoad) {
   for (const char* f : {"s1.yaml", "s2.yaml"}) {
-    const Scenario s = ScenarioLoader::loadFile(std::string(GO2_SCENARIO_DIR) + "/" + f);
+    // go2_rescue's shipped files, through the package path (throws naming the package
+    // and the file when it is not found).
+    const Scenario s = ScenarioLoader::loadFile(test::rescueFile(std::string("scenarios/") + f));
     EXPECT_FALSE(s.victims.empty()) << f;
     EXPECT_GT(s.world.objects.size(), 10u) << f;
   }
@@ -245,7 +249,7 @@ TEST(ScenarioLoader, SpawnInsideAnObstacle) {
 }
 
 TEST(ScenarioLoader, GeneratedScenariosLoad) {
-  const std::string script = std::string(GO2_SCENARIO_DIR) + "/../scripts/generate_scenario";
+  const std::string script = test::rescueFile("scripts/generate_scenario");
   for (const char* d : {"easy", "medium", "hard"}) {
     for (int seed : {1, 2, 3, 17}) {
       const std::string out = ::testing::TempDir() + "gen_" + d + std::to_string(seed) + ".yaml";

@@ -15,6 +15,7 @@
 // its drives in sequence (sim time continues, 2 s between drives), so an object seen again
 // in another drive must not be counted twice. Ground truth per frame: the camera's
 // per-pixel object index.
+#include <go2_params/package_path.h>
 #include <go2_params/yaml_param_source.h>
 #include <go2_sim_bullet/camera_model.h>
 #include <go2_sim_bullet/ray_caster.h>
@@ -32,20 +33,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "sim_frames.h"
-
-#ifndef GO2_SCENARIO_DIR
-#define GO2_SCENARIO_DIR "go2_rescue/scenarios"
-#endif
-#ifndef GO2_VICTIMS_CONFIG
-#define GO2_VICTIMS_CONFIG "go2_victims/config/victims.yaml"
-#endif
-#ifndef GO2_GENERATOR
-#define GO2_GENERATOR "go2_rescue/scripts/generate_scenario"
-#endif
 
 namespace {
 
@@ -384,9 +376,20 @@ WorldResult runWorld(const Scenario& sc, const go2_victims::DetectorConfig& dcfg
   return r;
 }
 
-Scenario generated(const std::string& difficulty, int seed) {
-  const std::string cmd = std::string("/usr/bin/python3 ") + GO2_GENERATOR + " --difficulty " +
-                          difficulty + " --seed " + std::to_string(seed);
+// go2_rescue's files (S1, S2, the generator) through the package path: go2_rescue is not
+// a dependency of go2_victims, so they are looked up at run time (findPackageFile throws
+// naming the package and the file when they are missing).
+std::string rescueFile(const std::string& relative) {
+  try {
+    return go2_params::findPackageFile("go2_rescue", relative);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("cannot find go2_rescue's " + relative + ": " + e.what());
+  }
+}
+
+Scenario generated(const std::string& generator, const std::string& difficulty, int seed) {
+  const std::string cmd = "/usr/bin/python3 " + generator + " --difficulty " + difficulty +
+                          " --seed " + std::to_string(seed);
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) {
     throw std::runtime_error("cannot run " + cmd);
@@ -407,7 +410,7 @@ Scenario generated(const std::string& difficulty, int seed) {
 
 int main(int argc, char** argv) {
   bool verbose = false;
-  std::string config_path = GO2_VICTIMS_CONFIG, out_name = "victims";
+  std::string config_path, out_name = "victims";
   int first_seed = 101;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--verbose") == 0) {
@@ -425,15 +428,24 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const go2_victims::VictimConfig config =
-      go2_victims::readVictimConfig(go2_params::YamlParamSource::fromFile(config_path));
+  go2_victims::VictimConfig config;
   std::vector<Scenario> worlds;
-  worlds.push_back(go2_sim_bullet::ScenarioLoader::loadFile(GO2_SCENARIO_DIR "/s1.yaml"));
-  worlds.push_back(go2_sim_bullet::ScenarioLoader::loadFile(GO2_SCENARIO_DIR "/s2.yaml"));
-  for (const char* d : {"medium", "hard"}) {
-    for (int seed = first_seed; seed < first_seed + 5; ++seed) {
-      worlds.push_back(generated(d, seed));
+  try {
+    if (config_path.empty()) {  // the shipped config, as the node's launch file loads it
+      config_path = go2_params::findPackageFile("go2_victims", "config/victims.yaml");
     }
+    config = go2_victims::readVictimConfig(go2_params::YamlParamSource::fromFile(config_path));
+    worlds.push_back(go2_sim_bullet::ScenarioLoader::loadFile(rescueFile("scenarios/s1.yaml")));
+    worlds.push_back(go2_sim_bullet::ScenarioLoader::loadFile(rescueFile("scenarios/s2.yaml")));
+    const std::string generator = rescueFile("scripts/generate_scenario");
+    for (const char* d : {"medium", "hard"}) {
+      for (int seed = first_seed; seed < first_seed + 5; ++seed) {
+        worlds.push_back(generated(generator, d, seed));
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_victims: %s\n", e.what());
+    return 1;
   }
   const go2_victims::DetectorConfig& dcfg = config.detector;
   const go2_victims::TrackerConfig& tcfg = config.tracker;

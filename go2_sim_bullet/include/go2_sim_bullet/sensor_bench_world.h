@@ -1,7 +1,5 @@
-// A deterministic S2-like building for the sensor benchmark and tests until the
-// scenario loader provides the real S2 world: ~40 x 30 m, outer and interior
-// walls with doors (a corridor with rooms on both sides), ~300 boxes and
-// cylinders, rubble patches, a few victims and distractors. ROS-free.
+// Seeded free sensor poses in a World (e.g. the real S2 from the scenario loader) for
+// the sensor benchmark, the sensor gtests and go2_mapping's S2 recording. ROS-free.
 #pragma once
 
 #include <go2_sim_bullet/world.h>
@@ -12,8 +10,6 @@
 #include <vector>
 
 namespace go2_sim_bullet {
-
-World makeS2LikeWorld(std::uint32_t seed = 7);
 
 // `count` sensor poses (x forward, z up, random heading) at height `height_m`,
 // uniformly inside the world's extent and at least `clearance_m` from the
