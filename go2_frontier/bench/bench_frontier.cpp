@@ -1,6 +1,6 @@
 // bench_frontier: one full planning cycle (inflation + distance field, Dijkstra,
-// extraction, goals, features, normalisation, scoring, goal choice, A*) on an
-// S2-sized synthetic building (40 x 30 m at 0.1 m, deterministic), plus a
+// extraction, goals, features, normalisation, scoring, goal choice, A*) on a
+// seeded synthetic building (40 x 30 m at 0.1 m, deterministic; not S2), plus a
 // per-stage breakdown and, as the in-process baseline, D computed by one A* per
 // candidate instead of one Dijkstra; full rebuild vs incremental extraction on
 // a moving robot; a closed-loop exploration per method; the footprint-aware

@@ -1,4 +1,5 @@
-// FrontierPlannerCore on the S2-sized synthetic building: invariants of a full cycle.
+// FrontierPlannerCore on the seeded synthetic building (40 x 30 m, larger than S2's
+// 28 x 20 m; not a copy of S2): invariants of a full cycle.
 #include <go2_frontier/frontier_planner_core.h>
 #include <go2_frontier/situation_aware_scorer.h>
 #include <gtest/gtest.h>
