@@ -14,6 +14,7 @@
 //   bench_control --dead-end test/dead_end.yaml [--trials N]: only the rostest's dead end with
 //       perturbed spawns (prints the outcomes, writes no JSON).
 #include <go2_control/controller.h>
+#include <go2_params/package_path.h>
 #include <go2_sim_bullet/scenario_loader.h>
 #include <go2_sim_bullet/sensor_suite.h>
 #include <go2_sim_bullet/simulator.h>
@@ -43,7 +44,8 @@ namespace {
 constexpr double kControlDt = 0.02;
 
 const sim::RobotModel& go2() {
-  static const sim::RobotModel m = sim::RobotModel::fromUrdfFile(GO2_URDF_PATH);
+  static const sim::RobotModel m =
+      sim::RobotModel::fromUrdfFile(go2_params::findPackageFile("go2_sim_bullet", "urdf/go2.urdf"));
   return m;
 }
 
@@ -193,7 +195,7 @@ double percentile(std::vector<double> v, double q) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string s2_path = GO2_S2_SCENARIO;
+  std::string s2_path;  // --s2, else go2_rescue's S2 (looked up at run time)
   int trials = 20, walled_trials = 5;
   bool quiet = false;
   std::string dead_end;
@@ -211,6 +213,15 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: bench_control [--s2 path] [--trials N] [--quiet] [--dead-end yaml]\n");
       return 2;
+    }
+  }
+  if (s2_path.empty()) {
+    try {
+      s2_path = go2_params::findPackageFile("go2_rescue", "scenarios/s2.yaml");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_control: cannot find go2_rescue's scenarios/s2.yaml: %s\n",
+                   e.what());
+      return 1;
     }
   }
   const go2_control::ControllerConfig cfg;  // the shipped defaults (= config/controller.yaml)
