@@ -46,6 +46,13 @@
        (or crashes). A component that dies or fails to load stops acknowledging; the
        simulator then reports it on sim/status and the supervisor ends the mission FAILED,
        naming it, with a result file. -->
+  <!-- The `nodelet load` clients only wait (their bonds run on steady timers), but under
+       use_sim_time each would take /clock at 50 Hz of sim time: about 1 CPU s per S2 mission
+       each. Their /clock is remapped to a topic nobody publishes; a remap given to a loader is
+       also the nodelet's, and no nodelet but the simulator (whose loader keeps /clock) names
+       /clock. -->
+  <arg name="loader_clock" value="/mission_loaders_unused_clock"/>
+
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
         required="true" launch-prefix="$(arg manager_prefix)">
     <param name="num_worker_threads" value="4"/>
@@ -62,27 +69,32 @@
 
   <node pkg="nodelet" type="nodelet" name="mapper" output="screen"
         args="load go2_mapping/OctomapServerNodelet $(arg manager)">
+    <remap from="/clock" to="$(arg loader_clock)"/>
     <param name="lockstep/enabled" value="$(arg lockstep)"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="planner" output="screen"
         args="load go2_frontier/FrontierPlannerNodelet $(arg manager)">
+    <remap from="/clock" to="$(arg loader_clock)"/>
     <param name="scorer" value="$(eval {'sa': 'go2_frontier/SituationAwareScorer', 'ig': 'go2_frontier/InformationGainScorer', 'nf': 'go2_frontier/NearestFrontierScorer', 'ra': 'go2_frontier/RiskAwareScorer'}.get(method, method))"/>
     <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="victims" output="screen"
         args="load go2_victims/VictimNodelet $(arg manager)">
+    <remap from="/clock" to="$(arg loader_clock)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="controller" output="screen"
         args="load go2_control/ControllerNodelet $(arg manager)">
+    <remap from="/clock" to="$(arg loader_clock)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="supervisor" output="screen"
         args="load go2_rescue/SupervisorNodelet $(arg manager)">
+    <remap from="/clock" to="$(arg loader_clock)"/>
     <param name="scenario" value="$(arg scenario)"/>
     <param name="method" value="$(arg method)"/>
     <param name="seed" value="$(arg seed)" type="int"/>
