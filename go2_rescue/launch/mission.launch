@@ -121,6 +121,8 @@
 
   <group if="$(arg rviz)">
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+      <!-- the simulator publishes every fixed frame: one source, so rviz runs are headless runs -->
+      <remap from="/tf_static" to="robot_state_publisher/tf_static_unused"/>
       <param name="publish_frequency" value="20.0"/>
     </node>
     <node pkg="rviz" type="rviz" name="rviz" args="-d $(find go2_rescue)/rviz/mission.rviz"/>

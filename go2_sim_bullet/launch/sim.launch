@@ -32,6 +32,8 @@
 
   <node if="$(arg robot_state_publisher)" pkg="robot_state_publisher" type="robot_state_publisher"
         name="robot_state_publisher">
+    <!-- the simulator publishes every fixed frame; one source (README, "Node") -->
+    <remap from="/tf_static" to="robot_state_publisher/tf_static_unused"/>
     <param name="publish_frequency" value="50.0"/>
   </node>
 </launch>

@@ -170,20 +170,9 @@ void SimPublishers::publishGroundTruth(double t, const Scenario& scenario) {
 void SimPublishers::publishFixedFrames(const RobotModel& model) {
   const auto& links = model.links();
   const auto& joints = model.joints();
-  // A link is rigid to the root when every joint on its way up is fixed.
-  auto rigid = [&](int link) {
-    while (link >= 0 && links[static_cast<std::size_t>(link)].parent_joint >= 0) {
-      const JointSpec& j =
-          joints[static_cast<std::size_t>(links[static_cast<std::size_t>(link)].parent_joint)];
-      if (j.type != JointSpec::Type::Fixed)
-        return false;
-      link = j.parent_link;
-    }
-    return true;
-  };
   std::vector<geometry_msgs::TransformStamped> out;
   for (const JointSpec& j : joints) {
-    if (j.type != JointSpec::Type::Fixed || !rigid(j.parent_link))
+    if (j.type != JointSpec::Type::Fixed)
       continue;
     geometry_msgs::TransformStamped t;
     t.header.stamp = ros::Time(0.0);

@@ -31,10 +31,12 @@ class SimPublishers {
   // `rtf`: measured sim s per wall s; `message` replaces the state name (errors).
   void publishStatus(const Simulator& sim, double rtf, const std::string& message = "");
   void publishGroundTruth(double t_s, const Scenario& scenario);
-  // The URDF's fixed joints whose parent is rigidly attached to the root (the sensor
-  // frames: base -> lidar_link, camera_link -> camera_optical_frame, imu_link, ...) as
-  // static tf, so the stack needs no robot_state_publisher (which the mission runs only
-  // with rviz, for the legs).
+  // Every fixed joint of the URDF (the sensor frames base -> lidar_link, camera_link ->
+  // camera_optical_frame, imu_link, and the feet) as static tf, so the stack needs no
+  // robot_state_publisher (which runs only with rviz, for the moving legs). The simulator is
+  // the only source of static frames: a robot_state_publisher next to it must have its
+  // /tf_static remapped away, or the two publishers' roundings of the same transforms would
+  // race in every tf buffer (whichever arrives last wins) and lockstep runs would differ.
   void publishFixedFrames(const RobotModel& model);
 
  private:
