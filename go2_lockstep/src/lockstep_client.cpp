@@ -2,9 +2,24 @@
 #include <go2_msgs/LockstepAck.h>
 
 #include <chrono>
+#include <functional>
 #include <thread>
 
 namespace go2_lockstep {
+namespace {
+
+// Polls `done` every 5 ms for up to `timeout_s` wall seconds (or until ROS shuts down).
+bool waitUntil(const std::function<bool()>& done, double timeout_s) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > until || !ros::ok())
+      return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+}  // namespace
 
 Watermark fromMsg(const go2_msgs::LockstepWatermark& msg) {
   Watermark w;
@@ -49,18 +64,11 @@ void LockstepClient::waitForInputs() {
     }
     return list;
   };
-  const auto until =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(input_timeout_s_);
-  std::string still = missing();
-  while (!still.empty() && std::chrono::steady_clock::now() < until && ros::ok()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    still = missing();
-  }
-  if (!still.empty() && input_timeout_s_ > 0.0)
+  if (input_timeout_s_ > 0.0 && !waitUntil([&] { return missing().empty(); }, input_timeout_s_))
     ROS_WARN(
         "lockstep: %s: no publisher connected after %.1f s on %s; messages published "
         "before the connection are missed and runs may differ",
-        name_.c_str(), input_timeout_s_, still.c_str());
+        name_.c_str(), input_timeout_s_, missing().c_str());
 }
 
 void LockstepClient::acknowledge(const ros::Time& stamp, const std::string& consumer) {
@@ -84,13 +92,7 @@ void LockstepClient::acknowledge(const ros::Time& stamp, const std::string& cons
 }
 
 bool LockstepClient::waitConnected(double timeout_s) const {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (!connected()) {
-    if (std::chrono::steady_clock::now() > until || !ros::ok())
-      return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
+  return waitUntil([this] { return connected(); }, timeout_s);
 }
 
 }  // namespace go2_lockstep

@@ -57,10 +57,7 @@ SupervisorRos::SupervisorRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   if (!std::isfinite(budget_s) || (budget_s <= 0.0 && budget_s != -1.0))
     go2_params::fail(p, "budget_s", std::to_string(budget_s), "must be > 0, or -1 (scenario's)");
   p.getBool("lockstep/enabled", lockstep_);
-  p.getDouble("lockstep/input_timeout_s", input_timeout_s_);
-  if (!std::isfinite(input_timeout_s_) || input_timeout_s_ < 0.0)
-    go2_params::fail(p, "lockstep/input_timeout_s", std::to_string(input_timeout_s_),
-                     "must be >= 0 (wall s)");
+  go2_params::readNonNegative(p, "lockstep/input_timeout_s", input_timeout_s_);
   double rtf = 0.0;
   p.getDouble("rtf", rtf);
   std::string sim_ns = "sim";
