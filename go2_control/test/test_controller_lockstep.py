@@ -22,6 +22,18 @@ def key(o):
     return (o.header.stamp.to_nsec(), p.x, p.y, p.z, q.x, q.y, q.z, q.w, v.x, v.y, v.z, w.x, w.y, w.z)
 
 
+def delivered(msgs):
+    # The odometry as published: a latched message that rospy delivered twice (a second
+    # connection made while the first was set up) is one publication, so an exact repeat
+    # of the previous message is dropped; a different message with the same stamp is kept
+    # (and fails the stamp check below).
+    out = []
+    for k in (key(o) for o in msgs):
+        if not out or out[-1] != k:
+            out.append(k)
+    return out
+
+
 class LockstepTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -47,10 +59,10 @@ class LockstepTest(unittest.TestCase):
                 header=Header(stamp=rospy.Time(0), frame_id="tester"),
                 outputs=[TopicStamp(topic=r["plan"].resolved_name, stamp=rospy.Time(1, 0))]))
         for ns, r in runs.items():
-            self.assertTrue(r["odom"].wait(lambda m: len(m) >= STEPS, 150.0),
+            self.assertTrue(r["odom"].wait(lambda m: len(delivered(m)) >= STEPS, 150.0),
                             "%s: only %d odoms" % (ns, len(r["odom"].msgs)))
-        a = [key(o) for o in runs["run_a"]["odom"].msgs[:STEPS]]
-        b = [key(o) for o in runs["run_b"]["odom"].msgs[:STEPS]]
+        a = delivered(runs["run_a"]["odom"].msgs)[:STEPS]
+        b = delivered(runs["run_b"]["odom"].msgs)[:STEPS]
         self.assertEqual([k[0] for k in a], [i * 20000000 for i in range(STEPS)])
         for k, (oa, ob) in enumerate(zip(a, b)):
             self.assertEqual(oa, ob, "odometry differs at step %d" % k)
