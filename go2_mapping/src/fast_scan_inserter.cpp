@@ -12,6 +12,8 @@ namespace {
 constexpr unsigned kTreeDepth = 16;
 // Largest block table (8^3-voxel blocks); bigger scan boxes fall back to sort+unique.
 constexpr size_t kMaxBlockTable = size_t(1) << 22;
+// Clamped-free bits of a block nothing is remembered for.
+constexpr uint64_t kNoClampedBits[8] = {0, 0, 0, 0, 0, 0, 0, 0};
 
 uint64_t spreadBits(uint64_t v) {  // 16 bits -> every third bit of 48
   v &= 0xffff;
@@ -81,6 +83,10 @@ inline FastScanInserter::Block* FastScanInserter::blockOf(const octomap::OcTreeK
   if (idx < 0) {
     idx = int32_t(blocks_.size());
     blocks_.push_back(Block{});
+    const octomap::OcTreeKey bk(uint16_t(x + unsigned(bx0_)), uint16_t(y + unsigned(by0_)),
+                                uint16_t(z + unsigned(bz0_)));
+    const auto it = clamped_.find(mortonEncode(bk));
+    blocks_.back().clamped = it != clamped_.end() ? it->second.data() : kNoClampedBits;
   }
   return &blocks_[size_t(idx)];
 }
@@ -210,7 +216,10 @@ void FastScanInserter::extractSortedCodes() {
     const uint64_t base = bo.first << 9;
     for (unsigned w = 0; w < 8; ++w) {
       const uint64_t occ = b.occ[w];
-      uint64_t any = occ | b.free[w];  // occupied wins over free (computeUpdate)
+      // A free update of a voxel at clamp_min is a no-op (OctoMap's early abort).
+      const uint64_t free = b.free[w] & ~occ;
+      skipped_ += size_t(__builtin_popcountll(free & b.clamped[w]));
+      uint64_t any = occ | (free & ~b.clamped[w]);  // occupied wins over free (computeUpdate)
       while (any) {
         const unsigned bit = unsigned(__builtin_ctzll(any));
         any &= any - 1;
@@ -272,8 +281,11 @@ inline bool FastScanInserter::updateLeaf(octomap::OcTreeNode* node, bool node_is
   float v = 0.0f;  // a new node starts at log-odds 0
   if (!node_is_new) {
     v = node->getLogOdds();
-    if (isNoOp(v, update, clamp_min_, clamp_max_))
+    if (isNoOp(v, update, clamp_min_, clamp_max_)) {
+      if (v <= clamp_min_)
+        rememberClamped(code, true);
       return false;
+    }
     before = v >= occ_thres_ ? VoxelClass::kOccupied : VoxelClass::kFree;
   }
   // OccupancyOcTreeBase::updateNodeLogOdds inlined: add, then clamp.
@@ -283,6 +295,7 @@ inline bool FastScanInserter::updateLeaf(octomap::OcTreeNode* node, bool node_is
   else if (v > clamp_max_)
     v = clamp_max_;
   node->setLogOdds(v);
+  rememberClamped(code, v <= clamp_min_);
   const VoxelClass after = v >= occ_thres_ ? VoxelClass::kOccupied : VoxelClass::kFree;
   if (changes_ && before != after)
     changes_->push_back(VoxelChange{mortonDecode(code >> 1), before, after});
@@ -323,8 +336,13 @@ bool FastScanInserter::applyRecursive(octomap::OcTree& tree, octomap::OcTreeNode
     for (size_t i = begin; i < end && all_noop; ++i) {
       all_noop = isNoOp(v, (codes_[i] & 1) ? hit_log_ : miss_log_, clamp_min_, clamp_max_);
     }
-    if (all_noop)
+    if (all_noop) {
+      if (v <= clamp_min_) {  // every update here is a miss on clamped-free voxels
+        for (size_t i = begin; i < end; ++i)
+          rememberClamped(codes_[i], true);
+      }
       return false;
+    }
     tree.expandNode(node);
     changed = true;
   }
@@ -374,6 +392,59 @@ bool FastScanInserter::applyRecursive(octomap::OcTree& tree, octomap::OcTreeNode
   return changed;
 }
 
+void FastScanInserter::forget() {
+  clamped_.clear();
+  cached_block_ = ~uint64_t(0);
+  cached_bits_ = nullptr;
+  remembered_tree_ = nullptr;
+}
+
+size_t FastScanInserter::rememberedClampedFree() const {
+  size_t n = 0;
+  for (const auto& kv : clamped_) {
+    for (uint64_t w : kv.second)
+      n += size_t(__builtin_popcountll(w));
+  }
+  return n;
+}
+
+void FastScanInserter::checkTree(const octomap::OcTree& tree) {
+  // The memory holds for the tree and the lower clamping bound it was made with, and
+  // only while a miss lowers log-odds (then a miss on a clamp_min voxel is a no-op).
+  const float clamp_min = tree.getClampingThresMinLog(), miss = tree.getProbMissLog();
+  if (&tree != remembered_tree_ || clamp_min != remembered_clamp_min_ || miss != remembered_miss_ ||
+      miss > 0.0f || tree.getRoot() == nullptr) {
+    forget();
+  }
+  remembered_tree_ = &tree;
+  remembered_clamp_min_ = clamp_min;
+  remembered_miss_ = miss;
+}
+
+// Codes arrive in Morton order, so the voxels of one block come together: one
+// lookup per block.
+inline void FastScanInserter::rememberClamped(uint64_t code, bool clamped_free) {
+  const uint64_t key = code >> 1;
+  const uint64_t block = key >> 9;
+  if (block != cached_block_) {
+    if (!clamped_free) {
+      const auto it = clamped_.find(block);
+      if (it == clamped_.end())
+        return;  // nothing remembered: nothing to clear
+      cached_bits_ = &it->second;
+    } else {
+      cached_bits_ = &clamped_.try_emplace(block, ClampedBits{}).first->second;
+    }
+    cached_block_ = block;
+  }
+  const unsigned l = unsigned(key & 511);
+  const uint64_t bit = uint64_t(1) << (l & 63);
+  if (clamped_free)
+    (*cached_bits_)[l >> 6] |= bit;
+  else
+    (*cached_bits_)[l >> 6] &= ~bit;
+}
+
 InsertStats FastScanInserter::insert(octomap::OcTree& tree, const octomap::point3d& origin,
                                      const std::vector<octomap::point3d>& hits,
                                      const std::vector<octomap::point3d>& free_only,
@@ -400,6 +471,8 @@ InsertStats FastScanInserter::insert(octomap::OcTree& tree, const octomap::point
     }
   }
   stats.rays = endpoints_.size();
+  checkTree(tree);
+  skipped_ = 0;
   codes_.clear();
   overflow_codes_.clear();
   setupBlocks(tree, origin);
@@ -424,6 +497,7 @@ InsertStats FastScanInserter::insert(octomap::OcTree& tree, const octomap::point
     sortAndMergeCodes();
   }
   stats.bbox_overflow = overflow_;
+  stats.skipped_clamped = skipped_;
   for (uint64_t c : codes_)
     (c & 1) ? ++stats.occupied_keys : ++stats.free_keys;
   if (codes_.empty())
@@ -450,6 +524,8 @@ InsertStats FastScanInserter::insert(octomap::OcTree& tree, const octomap::point
   if (first < codes_.size())
     applyRecursive(tree, tree.getRoot(), 0, false, first, codes_.size());
   changes_ = nullptr;
+  cached_block_ = ~uint64_t(0);  // the next scan may forget() and rehash
+  cached_bits_ = nullptr;
   return stats;
 }
 

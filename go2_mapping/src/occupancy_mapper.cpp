@@ -25,6 +25,7 @@ OccupancyMapper::OccupancyMapper(const MapperConfig& config)
 void OccupancyMapper::makeTree() {
   const OccupancyConfig& o = config_.occupancy;
   tree_ = std::make_unique<octomap::OcTree>(o.resolution_m);
+  inserter_.forget();  // a new tree may reuse the old one's address
   tree_->setProbHit(o.prob_hit);
   tree_->setProbMiss(o.prob_miss);
   tree_->setClampingThresMin(o.clamp_min);

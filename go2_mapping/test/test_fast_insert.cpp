@@ -94,6 +94,78 @@ TEST(FastScanInserter, BuildingScansMatchInsertPointCloud) {
   expectIdentical(plain, fast);
 }
 
+TEST(FastScanInserter, SkipsClampedFreeVoxelsAndStillMatches) {
+  // 30 scans from nearly the same spot: the free space saturates at clamp_min, so
+  // later scans drop most of their free keys before the tree pass; the tree stays
+  // OctoMap's. An obstacle then appears inside the clamped free space (a hit on a
+  // remembered voxel must clear its memory) and the scans go on.
+  octomap::OcTree plain(0.1), fast(0.1);
+  FastScanInserter inserter;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  size_t skipped_late = 0, free_late = 0;
+  for (int scan = 0; scan < 30; ++scan) {
+    const octomap::point3d origin(float(0.05 * u(rng)), float(0.05 * u(rng)), 0.5f);
+    std::vector<octomap::point3d> pts;
+    for (int i = 0; i < 1500; ++i) {
+      const double a = 2.0 * M_PI * i / 1500.0;
+      pts.emplace_back(float(4.0 * std::cos(a)), float(3.0 * std::sin(a)),
+                       float(0.5 + 0.3 * u(rng)));
+    }
+    if (scan >= 20)  // a box 2 m away, inside what was clamped free
+      for (int i = 0; i < 50; ++i)
+        pts.emplace_back(float(2.0 + 0.02 * i), 0.05f, 0.5f);
+    plain.insertPointCloud(toCloud(pts), origin, 10.0);
+    const auto st = inserter.insert(fast, origin, pts, {}, 10.0, nullptr);
+    if (scan >= 15) {
+      skipped_late += st.skipped_clamped;
+      free_late += st.free_keys + st.skipped_clamped;
+    }
+    expectIdentical(plain, fast);
+  }
+  EXPECT_GT(inserter.rememberedClampedFree(), 1000u);
+  EXPECT_GT(skipped_late, free_late / 2);  // most free keys were no-ops
+}
+
+TEST(FastScanInserter, ForgetsWhatItRememberedForAnotherTree) {
+  // The same inserter on a second tree (and on a tree changed behind its back, after
+  // forget()) must not skip keys that are not clamped there.
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<octomap::point3d> pts;
+  for (int i = 0; i < 800; ++i) {
+    const double a = 2.0 * M_PI * i / 800.0;
+    pts.emplace_back(float(3.0 * std::cos(a)), float(3.0 * std::sin(a)), float(0.5 + 0.2 * u(rng)));
+  }
+  const octomap::point3d origin(0.0f, 0.0f, 0.5f);
+  octomap::OcTree first(0.1), second(0.1), plain_first(0.1), plain_second(0.1);
+  FastScanInserter inserter;
+  for (int i = 0; i < 12; ++i) {
+    inserter.insert(first, origin, pts, {}, -1.0, nullptr);
+    plain_first.insertPointCloud(toCloud(pts), origin, -1.0);
+  }
+  ASSERT_GT(inserter.rememberedClampedFree(), 100u);
+  inserter.insert(second, origin, pts, {}, -1.0, nullptr);
+  plain_second.insertPointCloud(toCloud(pts), origin, -1.0);
+  expectIdentical(plain_second, second);
+  // Back on the first tree, which OctoMap then changes directly: obstacles in its free space.
+  for (int i = 0; i < 12; ++i) {
+    inserter.insert(first, origin, pts, {}, -1.0, nullptr);
+    plain_first.insertPointCloud(toCloud(pts), origin, -1.0);
+  }
+  for (int k = 0; k < 20; ++k) {
+    for (octomap::OcTree* t : {&first, &plain_first})
+      t->updateNode(octomap::point3d(1.0f + 0.1f * k, 0.05f, 0.55f), true);
+  }
+  inserter.forget();
+  EXPECT_EQ(inserter.rememberedClampedFree(), 0u);
+  for (int i = 0; i < 3; ++i) {
+    inserter.insert(first, origin, pts, {}, -1.0, nullptr);
+    plain_first.insertPointCloud(toCloud(pts), origin, -1.0);
+  }
+  expectIdentical(plain_first, first);
+}
+
 TEST(FastScanInserter, HugeScanBoxFallsBackToSortingAndStillMatches) {
   // Points 1 km apart: the block table would be too large, every key goes
   // through the radix-sort + merge path (duplicates, occupied wins over free).

@@ -11,9 +11,18 @@
 //    instead of one root-to-leaf search + update per key (children are
 //    prefetched: the pass is memory bound),
 //  - a pruned node whose keys would all be no-ops (already clamped) is
-//    skipped as a whole, as OctoMap's early abort does key by key.
+//    skipped as a whole, as OctoMap's early abort does key by key,
+//  - free keys of voxels already at the lower clamping bound are dropped
+//    before the tree pass (OctoMap's early abort makes their update a no-op):
+//    the inserter remembers, per 8x8x8 block, which voxels of the tree it
+//    last left at clamp_min. That memory is only right while the tree changes
+//    through this inserter alone: it is dropped when another tree (or other
+//    clamping parameters) is passed, and forget() drops it explicitly (call
+//    it after changing the tree any other way).
 // The pass also reports every voxel whose free/occupied/unknown class changed.
+#include <array>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include <octomap/OcTree.h>
@@ -23,11 +32,12 @@
 namespace go2_mapping {
 
 struct InsertStats {
-  size_t rays = 0;           // rays cast (hits + free-only + truncated)
-  size_t truncated = 0;      // points beyond max range: free space only
-  size_t free_keys = 0;      // unique free keys updated (after removing occupied ones)
-  size_t occupied_keys = 0;  // unique occupied keys updated
-  size_t bbox_overflow = 0;  // keys outside the dedup block table (handled by sorting)
+  size_t rays = 0;             // rays cast (hits + free-only + truncated)
+  size_t truncated = 0;        // points beyond max range: free space only
+  size_t free_keys = 0;        // unique free keys updated (after removing occupied ones)
+  size_t occupied_keys = 0;    // unique occupied keys updated
+  size_t bbox_overflow = 0;    // keys outside the dedup block table (handled by sorting)
+  size_t skipped_clamped = 0;  // free keys dropped: voxel already at clamp_min (a no-op)
 };
 
 class FastScanInserter {
@@ -40,6 +50,10 @@ class FastScanInserter {
                      const std::vector<octomap::point3d>& hits,
                      const std::vector<octomap::point3d>& free_only, double max_range_m,
                      std::vector<VoxelChange>* changes);
+  // Drops the remembered clamped-free voxels (the next scan updates every key).
+  void forget();
+  // Voxels remembered as clamped free (statistics, tests).
+  size_t rememberedClampedFree() const;
 
  private:
   struct Endpoint {
@@ -49,7 +63,9 @@ class FastScanInserter {
   struct Block {  // 8x8x8 voxels, bit i = local Morton index i
     uint64_t free[8];
     uint64_t occ[8];
+    const uint64_t* clamped;  // remembered clamped-free bits of this block (never null)
   };
+  using ClampedBits = std::array<uint64_t, 8>;
   void setupBlocks(const octomap::OcTree& tree, const octomap::point3d& origin);
   Block* blockOf(const octomap::OcTreeKey& k);
   void castRay(const octomap::OcTree& tree, const octomap::point3d& origin,
@@ -57,6 +73,8 @@ class FastScanInserter {
   void extractSortedCodes();
   void sortAndMergeCodes();
   bool updateLeaf(octomap::OcTreeNode* node, bool node_is_new, uint64_t code);
+  void rememberClamped(uint64_t code, bool clamped_free);
+  void checkTree(const octomap::OcTree& tree);
   bool applyLeaves(octomap::OcTree& tree, octomap::OcTreeNode* node, size_t begin, size_t end);
   bool applyRecursive(octomap::OcTree& tree, octomap::OcTreeNode* node, unsigned depth,
                       bool node_is_new, size_t begin, size_t end);
@@ -72,9 +90,16 @@ class FastScanInserter {
   int bx0_ = 0, by0_ = 0, bz0_ = 0;  // block table base (block coordinates)
   int nx_ = 0, ny_ = 0, nz_ = 0;
   size_t overflow_ = 0;
+  size_t skipped_ = 0;
   // Per-insert context for the tree pass.
   float hit_log_ = 0, miss_log_ = 0, clamp_min_ = 0, clamp_max_ = 0, occ_thres_ = 0;
   std::vector<VoxelChange>* changes_ = nullptr;
+  // Clamped-free voxels per block (key: block Morton code), kept between scans.
+  std::unordered_map<uint64_t, ClampedBits> clamped_;
+  uint64_t cached_block_ = ~uint64_t(0);
+  ClampedBits* cached_bits_ = nullptr;
+  const octomap::OcTree* remembered_tree_ = nullptr;
+  float remembered_clamp_min_ = 0, remembered_miss_ = 0;
 };
 
 // Morton code of a key: bits interleaved z,y,x from the most significant
