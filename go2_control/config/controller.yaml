@@ -32,6 +32,7 @@ footprint_width_m: 0.36
 footprint_offset_x_m: 0.0
 footprint_padding_m: 0.05
 recovery_padding_m: 0.03        # padding of the slow recovery moves and of reversing
+narrow_speed_mps: 0.12          # collision-slowed tracking below this: creep at this speed with recovery_padding_m at the sides; 0 = off
 base_height_m: 0.322            # base origin above the ground when standing
 obstacle_min_height_m: 0.08     # lidar points in this band above the ground are obstacles
 obstacle_max_height_m: 1.0

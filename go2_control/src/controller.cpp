@@ -206,8 +206,8 @@ void Controller::handlePlan(const std::shared_ptr<const Plan>& plan, const Pose2
   progress_time_s_ = now;
 }
 
-Twist2D Controller::collisionScaled(const Twist2D& t, ControllerDiagnostics& diag,
-                                    double padding_m) const {
+Twist2D Controller::collisionScaled(const Twist2D& t, ControllerDiagnostics& diag, double padding_m,
+                                    double side_padding_m) const {
   const double s = obstacles_.speedMeasure(t);
   // The slow recovery moves (smaller padding) stop at half the distance.
   const double stop = padding_m < config_.footprint_padding_m ? 0.5 * config_.stop_distance_m
@@ -215,8 +215,8 @@ Twist2D Controller::collisionScaled(const Twist2D& t, ControllerDiagnostics& dia
   double k = 1.0;
   if (s > 1e-9) {
     const double reach = s * config_.collision_lookahead_s;
-    const double d =
-        obstacles_.firstContactDistance(t, reach + stop, config_.collision_step_m, padding_m);
+    const double d = obstacles_.firstContactDistance(t, reach + stop, config_.collision_step_m,
+                                                     padding_m, side_padding_m);
     if (std::isfinite(d)) {
       k = std::clamp((d - stop) / reach, 0.0, 1.0);
     }
@@ -363,7 +363,36 @@ Twist2D Controller::track(const ControllerInput& in, ControllerDiagnostics& diag
         -std::sin(in.pose.yaw_rad) * corr.x() + std::cos(in.pose.yaw_rad) * corr.y();
     t.vy_mps = std::clamp(base_y, -config_.lateral_max_speed_mps, config_.lateral_max_speed_mps);
   }
-  return collisionScaled(t, diag, config_.footprint_padding_m);
+  return narrowPassage(t, collisionScaled(t, diag, config_.footprint_padding_m), diag);
+}
+
+// A gap barely wider than the padded footprint (S2's drum in the 2 m corridor leaves
+// 0.62 m for a 0.46 m padded footprint) stops the full-padding check at every lidar
+// jitter. Slowly, the sides need less margin: the same command at up to narrow_speed_mps
+// with recovery_padding_m at the sides; front and back (what the robot drives into) keep
+// the full padding and stop distance, so nothing is approached closer head-on.
+Twist2D Controller::narrowPassage(const Twist2D& desired, const Twist2D& scaled,
+                                  ControllerDiagnostics& diag) const {
+  const double v_desired = std::hypot(desired.vx_mps, desired.vy_mps);
+  const double v_scaled = std::hypot(scaled.vx_mps, scaled.vy_mps);
+  if (config_.narrow_speed_mps <= 0.0 || v_desired < 1e-9 || diag.collision_factor >= 1.0 ||
+      v_scaled >= config_.narrow_speed_mps ||
+      config_.recovery_padding_m >= config_.footprint_padding_m) {
+    return scaled;
+  }
+  // At the creep speed (also up from a command the proximity slowdown made slower: beside
+  // the drum it is ~0.05 m/s, and a metre of gap took 20 s), the same curvature.
+  const double cap = config_.narrow_speed_mps / v_desired;
+  const Twist2D slow{desired.vx_mps * cap, desired.vy_mps * cap, desired.wz_radps * cap};
+  ControllerDiagnostics narrow = diag;
+  const Twist2D out =
+      collisionScaled(slow, narrow, config_.footprint_padding_m, config_.recovery_padding_m);
+  if (std::hypot(out.vx_mps, out.vy_mps) <= v_scaled + 1e-9) {
+    return scaled;
+  }
+  narrow.narrow_passage = true;
+  diag = narrow;
+  return out;
 }
 
 void Controller::startLadder(double now, const Pose2D& pose) {

@@ -37,6 +37,7 @@ void visitRanges(Config& c, F&& f) {
   f("footprint_offset_x_m", c.footprint_offset_x_m, -1.0, 1.0);
   f("footprint_padding_m", c.footprint_padding_m, 0.0, 1.0);
   f("recovery_padding_m", c.recovery_padding_m, 0.0, 1.0);
+  f("narrow_speed_mps", c.narrow_speed_mps, 0.0, 1.0);
   f("base_height_m", c.base_height_m, 0.0, 2.0);
   f("obstacle_min_height_m", c.obstacle_min_height_m, -1.0, 3.0);
   f("obstacle_max_height_m", c.obstacle_max_height_m, -1.0, 5.0);

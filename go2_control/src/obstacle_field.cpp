@@ -109,10 +109,10 @@ double ObstacleField::speedMeasure(const Twist2D& t) const {
 }
 
 double ObstacleField::firstContactDistance(const Twist2D& t, double max_distance_m, double step_m,
-                                           double padding_m) const {
+                                           double padding_m, double side_padding_m) const {
   Footprint fp = footprint_;
   fp.half_length_m += padding_m;
-  fp.half_width_m += padding_m;
+  fp.half_width_m += side_padding_m >= 0.0 ? side_padding_m : padding_m;
   const double measure = speedMeasure(t);
   if (measure < 1e-9) {
     return std::numeric_limits<double>::infinity();

@@ -315,6 +315,40 @@ TEST(ControllerCollision, StopsShortOfAnObstacleInTheSweptFootprint) {
   EXPECT_EQ(h.last.status.state, ControllerState::Active);  // not yet stuck (6 s)
 }
 
+TEST(ControllerCollision, CreepsThroughAGapNarrowerThanThePaddedFootprint) {
+  // A 1 m long slot 0.44 m wide: wider than the footprint with the slow moves' side
+  // padding (0.36 + 2 x 0.03 = 0.42 m), narrower than with the tracking padding (0.46 m).
+  auto run = [](double narrow_speed, double* max_x, double* max_speed_in_slot,
+                double* min_side_gap) {
+    ControllerConfig c;
+    c.narrow_speed_mps = narrow_speed;
+    Harness h(c);
+    h.plan = straightPlan(0, 0, 4, 0, 1);
+    h.addWall(1.5, 0.22, 2.5, 0.22, 0.02);
+    h.addWall(1.5, -0.22, 2.5, -0.22, 0.02);
+    *max_x = -1.0;
+    *max_speed_in_slot = 0.0;
+    *min_side_gap = 1.0;
+    const bool reached = h.runUntil(
+        [&](const ControllerOutput& o) {
+          *max_x = std::max(*max_x, h.pose.x_m);
+          if (h.pose.x_m + 0.35 > 1.5 && h.pose.x_m - 0.35 < 2.5) {
+            *max_speed_in_slot =
+                std::max(*max_speed_in_slot, std::hypot(o.cmd.vx_mps, o.cmd.vy_mps));
+            *min_side_gap = std::min(*min_side_gap, 0.22 - 0.18 - std::abs(h.pose.y_m));
+          }
+          return stateIs(o, ControllerState::Reached);
+        },
+        60.0);
+    return reached;
+  };
+  double max_x = 0, v_slot = 0, gap = 0;
+  EXPECT_FALSE(run(0.0, &max_x, &v_slot, &gap));  // the full padding alone: stuck at the entry
+  EXPECT_LT(max_x + 0.35, 1.5);
+  ASSERT_TRUE(run(ControllerConfig().narrow_speed_mps, &max_x, &v_slot, &gap));
+  EXPECT_GT(gap, 0.0);  // never touching a side
+}
+
 // ---------------------------------------------------------------- stuck and recovery
 TEST(ControllerRecovery, StuckIsDetectedOnSimTimeAfterTheProgressTimeout) {
   ControllerConfig c;

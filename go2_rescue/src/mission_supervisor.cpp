@@ -42,6 +42,8 @@ SupervisorConfig readSupervisorConfig(const go2_params::ParamSource& s, Supervis
   readInRange(s, "supervisor/flip_flop_window", c.flip_flop_window, 1, 1000);
   readPositive(s, "supervisor/same_goal_radius_m", c.same_goal_radius_m);
   readPositive(s, "supervisor/standstill_min_move_m", c.standstill_min_move_m);
+  readPositive(s, "supervisor/stalled_max_move_m", c.stalled_max_move_m);
+  readPositive(s, "supervisor/stalled_max_turn_rad", c.stalled_max_turn_rad);
   go2_params::readBool(s, "supervisor/end_when_all_confirmed", c.end_when_all_confirmed);
   return c;
 }
@@ -76,6 +78,8 @@ MissionSupervisor::MissionSupervisor(const SupervisorConfig& config,
   require(positive(config_.same_goal_radius_m), "same_goal_radius_m", "must be finite and > 0");
   require(positive(config_.standstill_min_move_m), "standstill_min_move_m",
           "must be finite and > 0");
+  require(positive(config_.stalled_max_move_m), "stalled_max_move_m", "must be finite and > 0");
+  require(positive(config_.stalled_max_turn_rad), "stalled_max_turn_rad", "must be finite and > 0");
   for (const std::string& w : config_.watched) {
     require(w == "planner" || w == "controller" || w == "victims", "watched",
             "'" + w + "' is not one of planner, controller, victims");
@@ -219,12 +223,17 @@ void MissionSupervisor::sample(double t_s, double x_m, double y_m, double yaw_ra
   m_.curves.path_m.push_back(r(m_.path_length_m, 1e4));
   m_.curves.victims.push_back(m_.victims_confirmed);
   if (next_sample_ > 0 && active_whole_sample_ && has_controller_ &&
-      last_controller_.state == ControllerState::Active &&
-      std::hypot(x_m - sample_x_m_, y_m - sample_y_m_) < config_.standstill_min_move_m) {
-    m_.standstill_s += config_.sample_period_s;
+      last_controller_.state == ControllerState::Active) {
+    const double moved = std::hypot(x_m - sample_x_m_, y_m - sample_y_m_);
+    const double turned = std::abs(std::remainder(yaw_rad - sample_yaw_rad_, 2.0 * M_PI));
+    if (moved < config_.standstill_min_move_m)
+      m_.standstill_s += config_.sample_period_s;
+    if (moved < config_.stalled_max_move_m && turned < config_.stalled_max_turn_rad)
+      m_.stalled_s += config_.sample_period_s;
   }
   sample_x_m_ = x_m;
   sample_y_m_ = y_m;
+  sample_yaw_rad_ = yaw_rad;
   active_whole_sample_ = has_controller_ && last_controller_.state == ControllerState::Active;
   ++next_sample_;
 }

@@ -319,6 +319,7 @@ TEST(MissionSupervisor, ControllerAbortsRecoveriesAndStandstill) {
   h.speed = 0.0;  // standing still with an ACTIVE goal
   EXPECT_FALSE(h.run(0, periods(5.02)));
   EXPECT_NEAR(h.sup.metrics().standstill_s, 5.0, 1e-9);
+  EXPECT_NEAR(h.sup.metrics().stalled_s, 5.0, 1e-9);
   h.controller = {ControllerState::Aborted, 1};
   h.run(periods(5.02), periods(6));
   h.controller = {ControllerState::Aborted, 2};  // a second plan aborted
@@ -333,6 +334,23 @@ TEST(MissionSupervisor, ControllerAbortsRecoveriesAndStandstill) {
   EXPECT_EQ(m.aborted_goals, 2);
   EXPECT_EQ(m.recoveries, 2);
   EXPECT_NEAR(m.standstill_s, 5.0, 1e-9);  // not ACTIVE for whole seconds since
+}
+
+TEST(MissionSupervisor, CreepingAndTurningInPlaceAreStandstillButNotStalled) {
+  Harness h;
+  h.speed = 0.05;  // creeping: < 0.1 m per second, > 0.02 m
+  EXPECT_FALSE(h.run(0, periods(4.02)));
+  EXPECT_NEAR(h.sup.metrics().standstill_s, 4.0, 1e-9);
+  EXPECT_NEAR(h.sup.metrics().stalled_s, 0.0, 1e-9);
+  // Turning in place at 0.5 rad/s.
+  MissionSupervisor s(SupervisorConfig(), {});
+  for (int k = 0; k <= periods(3.0); ++k) {
+    const double t = k * kDt;
+    s.onControllerStatus(t, {ControllerState::Active, 1});
+    s.step(t, 1.0, 2.0, std::remainder(0.5 * t + 3.0, 2.0 * M_PI));  // across +-pi too
+  }
+  EXPECT_NEAR(s.metrics().standstill_s, 3.0, 1e-9);
+  EXPECT_NEAR(s.metrics().stalled_s, 0.0, 1e-9);
 }
 
 TEST(MissionSupervisor, GoalSwitchesAndFlipFlops) {
@@ -460,6 +478,7 @@ TEST(ResultFile, HoldsEveryKeyOfTheFormat) {
                           "goal_switches",
                           "flip_flops",
                           "standstill_s",
+                          "stalled_s",
                           "trajectory",
                           "confirmations",
                           "curves",

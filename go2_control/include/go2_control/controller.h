@@ -57,7 +57,10 @@ class Controller {
   Twist2D recover(const ControllerInput& in, ControllerDiagnostics& diag);
   void startLadder(double now, const Pose2D& pose);
   void startTurn(double now, const Pose2D& pose);
-  Twist2D collisionScaled(const Twist2D& t, ControllerDiagnostics& diag, double padding_m) const;
+  Twist2D collisionScaled(const Twist2D& t, ControllerDiagnostics& diag, double padding_m,
+                          double side_padding_m = -1.0) const;
+  Twist2D narrowPassage(const Twist2D& desired, const Twist2D& scaled,
+                        ControllerDiagnostics& diag) const;
   double terrainFactor(const Grid2D* terrain, double from_arc_m) const;
   Twist2D rateLimited(const Twist2D& desired, double dt) const;
   ControllerStatus makeStatus() const;

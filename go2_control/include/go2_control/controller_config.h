@@ -41,6 +41,10 @@ struct ControllerConfig {
   double footprint_padding_m = 0.05;
   // Padding of the slow recovery moves (back-off, turn in place, reversing along the path).
   double recovery_padding_m = 0.03;
+  // Narrow passages: when the check with footprint_padding_m slows the tracking command
+  // below this, it may go at this speed with only recovery_padding_m at the footprint's
+  // sides (front and back keep footprint_padding_m); 0 = off.
+  double narrow_speed_mps = 0.12;
   // Obstacle points: height band above the ground (base is base_height_m above it),
   // range, 2-D cell for de-duplication, scans remembered (fixed in map).
   double base_height_m = 0.322, obstacle_min_height_m = 0.08, obstacle_max_height_m = 1.0;

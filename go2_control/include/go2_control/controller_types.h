@@ -98,7 +98,8 @@ struct ControllerInput {
 struct ControllerDiagnostics {
   Twist2D desired;  // the command before the acceleration limits
   bool rotating_to_heading = false;
-  bool reversing = false;  // backing up along the path (turning in place blocked)
+  bool reversing = false;       // backing up along the path (turning in place blocked)
+  bool narrow_passage = false;  // creeping with the smaller side padding (narrow_speed_mps)
   double lookahead_m = 0.0;
   Eigen::Vector2d lookahead_point_map = Eigen::Vector2d::Zero();
   double curvature_1pm = 0.0;

@@ -45,9 +45,10 @@ class ObstacleField {
   // Distance travelled (in the speed measure) along the arc of the constant twist `t`
   // until the footprint padded by `padding_m` would contain a point more deeply than it
   // does now (points it already overlaps only block motion further into them), checked
-  // every `step_m`; +inf if none within `max_distance_m`.
+  // every `step_m`; +inf if none within `max_distance_m`. `side_padding_m` >= 0 pads the
+  // footprint's sides by that instead (front and back keep `padding_m`).
   double firstContactDistance(const Twist2D& t, double max_distance_m, double step_m,
-                              double padding_m) const;
+                              double padding_m, double side_padding_m = -1.0) const;
   // Free distance ahead of the footprint's front face within its corridor widened by
   // `lateral_margin_m` (+inf if none within range). Negative velocity: behind.
   double clearanceAhead(double lateral_margin_m, bool backwards = false) const;

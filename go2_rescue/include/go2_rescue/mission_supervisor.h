@@ -30,6 +30,11 @@ struct SupervisorConfig {
   int flip_flop_window = 5;            // supervisor/flip_flop_window [decisions]
   double same_goal_radius_m = 0.5;     // supervisor/same_goal_radius_m
   double standstill_min_move_m = 0.1;  // supervisor/standstill_min_move_m per sample period
+  // supervisor/stalled_max_move_m, stalled_max_turn_rad: a sample period with the
+  // controller ACTIVE throughout in which the base moved less than this AND turned less
+  // than this is stalled (standstill also counts slow creeping and turning in place).
+  double stalled_max_move_m = 0.02;
+  double stalled_max_turn_rad = 0.1;
   // supervisor/end_when_all_confirmed: false keeps the mission going after the last
   // victim (exploration benchmarks); the rule order is otherwise unchanged.
   bool end_when_all_confirmed = true;
@@ -137,7 +142,8 @@ class MissionSupervisor {
   double last_x_m_ = 0.0, last_y_m_ = 0.0;
   std::uint64_t next_sample_ = 0;
   double sample_x_m_ = 0.0, sample_y_m_ = 0.0;  // pose at the last sample (standstill)
-  bool active_whole_sample_ = false;            // controller ACTIVE since the last sample
+  double sample_yaw_rad_ = 0.0;
+  bool active_whole_sample_ = false;  // controller ACTIVE since the last sample
 
   std::map<std::string, double> last_heard_s_;  // watched component -> last report time
   std::vector<char> victim_matched_;
