@@ -293,7 +293,7 @@ int main(int argc, char** argv) {
 
   Json runs = Json::array();
   Json per = Json::object();
-  std::vector<double> standstill, fraction_1000;
+  std::vector<double> standstill, stalled, fraction_1000;
   int flip_flops = 0, failed = 0;
   double sim_total = 0, wall_total = 0, cpu_total = 0;
   std::map<std::string, double> comp;
@@ -321,6 +321,7 @@ int main(int argc, char** argv) {
       ++path95_missed[m.scenario][m.method];
     flip_flops += m.r["flip_flops"].get<int>();
     standstill.push_back(m.r["standstill_s"]);
+    stalled.push_back(m.r.value("stalled_s", std::nan("")));
     fraction_1000.push_back(frac);
     sim_total += m.r["sim_time_s"].get<double>();
     wall_total += m.r["wall_time_s"].get<double>();
@@ -340,6 +341,7 @@ int main(int argc, char** argv) {
                     {"flip_flops", m.r["flip_flops"]},
                     {"goal_switches", m.r["goal_switches"]},
                     {"standstill_s", m.r["standstill_s"]},
+                    {"stalled_s", m.r.value("stalled_s", Json())},
                     {"aborted_goals", m.r["aborted_goals"]},
                     {"recoveries", m.r["recoveries"]},
                     {"falls", m.r["falls"]},
@@ -376,6 +378,8 @@ int main(int argc, char** argv) {
   out["jobs"] = jobs;
   out["flip_flops"] = flip_flops;
   out["standstill_s"] = numberOrNull(mean(standstill));
+  // The part of standstill_s neither creeping (>= 2 cm/s) nor turning (>= 0.1 rad/s).
+  out["stalled_s"] = numberOrNull(mean(stalled));
   out["explored_fraction_at_1000s"] = numberOrNull(mean(fraction_1000));
   if (per.contains("s2/nf"))
     out["path_to_95pct_explored_m_s2_nf"] = per["s2/nf"]["path_to_95pct_explored_m"];

@@ -49,8 +49,8 @@
   <!-- The `nodelet load` clients only wait (their bonds run on steady timers), but under
        use_sim_time each would take /clock at 50 Hz of sim time: about 1 CPU s per S2 mission
        each. Their /clock is remapped to a topic nobody publishes; a remap given to a loader is
-       also the nodelet's, and no nodelet but the simulator (whose loader keeps /clock) names
-       /clock. -->
+       also the nodelet's; no nodelet names /clock but the simulator, which publishes it through
+       a handle without its loader's remappings, so all six loaders are off /clock. -->
   <arg name="loader_clock" value="/mission_loaders_unused_clock"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
@@ -60,6 +60,8 @@
 
   <node pkg="nodelet" type="nodelet" name="sim" output="screen"
         args="load go2_sim_bullet/SimNodelet $(arg manager)">
+    <!-- the simulator publishes /clock whatever its loader's remappings (go2_sim_bullet/README.md) -->
+    <remap from="/clock" to="$(arg loader_clock)"/>
     <param name="scenario" value="$(arg scenario)"/>
     <param name="real_time_factor" value="$(arg rtf)"/>
     <param name="spawn_seed" value="$(arg spawn_seed)"/>

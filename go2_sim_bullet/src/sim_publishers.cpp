@@ -48,7 +48,10 @@ SimPublishers::SimPublishers(ros::NodeHandle& nh, const SimNodeConfig& config)
       dynamic_map_odom_(config.sensors.odom_drift.enabled &&
                         config.odom_drift_correct_map_to_odom) {
   const bool latch = config_.lockstep;
-  clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10, latch);
+  // Through a handle without the nodelet's remappings: the simulator is the clock, and a
+  // launch may keep its loader process (a node under use_sim_time like any other) off
+  // /clock by remapping /clock for it, which would otherwise move this publisher too.
+  clock_pub_ = ros::NodeHandle().advertise<rosgraph_msgs::Clock>("/clock", 10, latch);
   joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10, latch);
   status_pub_ = nh.advertise<go2_msgs::SimStatus>("sim/status", 10, true);
