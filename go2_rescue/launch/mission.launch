@@ -24,6 +24,7 @@
   <arg name="config" default="$(find go2_rescue)/config/mission.yaml"/>
   <arg name="methods" default="$(find go2_rescue)/config/methods.yaml"/>
   <arg name="manager" default="mission_manager"/>
+  <arg name="worker_threads" default="4" doc="the manager's callback threads (lockstep: the result does not depend on it)"/>
   <arg name="manager_prefix" default="" doc="e.g. 'gdb -batch -ex run -ex bt --args' to debug"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -55,7 +56,7 @@
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
         required="true" launch-prefix="$(arg manager_prefix)">
-    <param name="num_worker_threads" value="4"/>
+    <param name="num_worker_threads" value="$(arg worker_threads)"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="sim" output="screen"
