@@ -87,6 +87,7 @@ std::string resultJson(const MissionInfo& info, const MissionMetrics& m, double 
                    {"odom_drift", info.sim_mode.odom_drift}};
   j["study_valid"] = info.sim_mode.studyValid();
   j["version"] = info.version;
+  j["host"] = {{"cpu", hostCpuModel()}, {"simd", hostSimdLevel()}};
   Json weights = Json::object();
   for (const auto& kv : info.scorer_weights)
     weights[kv.first] = kv.second;
@@ -192,6 +193,37 @@ std::string sha1OfFile(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return sha1Hex(s.str());
+}
+
+std::string hostCpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      std::string v = colon == std::string::npos ? "" : line.substr(colon + 1);
+      const auto b = v.find_first_not_of(" \t");
+      return b == std::string::npos ? "unknown" : v.substr(b);
+    }
+  }
+  return "unknown";
+}
+
+std::string hostSimdLevel() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f"))
+    return "avx512f";
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+    return "avx2+fma";
+  if (__builtin_cpu_supports("avx"))
+    return "avx";
+  if (__builtin_cpu_supports("sse4.2"))
+    return "sse4.2";
+  return "x86-64";
+#else
+  return "non-x86";
+#endif
 }
 
 std::string codeVersion() {

@@ -227,6 +227,18 @@ class TestReplayInProcess(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
         self.assertIn("runner inprocess", p.stdout)
         self.assertIn("replay: IDENTICAL", p.stdout)
+        # Made on another CPU type: still compared (here it is the same), with a warning naming both.
+        self.assertIn("simd", doc["host"])
+        other_host = dict(doc, host={"cpu": "Some Other CPU", "simd": "sse4.2"})
+        other_path = os.path.join(d, "other_host.json")
+        with open(other_path, "w") as f:
+            json.dump(other_host, f)
+        p = subprocess.run([sys.executable, os.path.join(os.path.dirname(S1), "..", "scripts", "replay"),
+                            other_path], capture_output=True, text=True, timeout=300)
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        self.assertIn("replay: IDENTICAL", p.stdout)
+        self.assertIn("made on Some Other CPU (sse4.2), this machine is %s (%s)"
+                      % (doc["host"]["cpu"], doc["host"]["simd"]), p.stderr)
         doc["params"]["overrides"] = []  # without its override the trial is another one
         with open(path, "w") as f:
             json.dump(doc, f)

@@ -487,6 +487,7 @@ TEST(ResultFile, HoldsEveryKeyOfTheFormat) {
                           "sim_mode",
                           "study_valid",
                           "version",
+                          "host",
                           "params"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }

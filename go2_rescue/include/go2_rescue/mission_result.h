@@ -94,6 +94,12 @@ std::string sha1OfFile(const std::string& path);
 
 // `git describe --always --dirty` of the source tree this was built from, or "unknown".
 std::string codeVersion();
+// The machine a result was made on (result field `host`): lockstep missions are the same
+// bit for bit on one CPU type, not across types (Embree picks its ray kernels per SIMD
+// level at run time; docs/mission.md, "Determinism"). /proc/cpuinfo's model name, and the
+// highest of avx512f, avx2+fma, avx, sse4.2 the CPU has.
+std::string hostCpuModel();
+std::string hostSimdLevel();
 
 // Areas of nav_msgs/OccupancyGrid-like data (row-major int8, -1 unknown) [m^2]:
 // known cells (projected_map: explored), and cells the camera has seen

@@ -21,7 +21,7 @@ from . import results
 from . import trials as trials_mod
 
 EXIT_IDENTICAL, EXIT_DIFFERENT, EXIT_BAD_INPUT, EXIT_NO_RESULT = 0, 1, 2, 3
-ALWAYS_IGNORED = ("wall_time_s", "version", "code_version", "bundle")
+ALWAYS_IGNORED = ("wall_time_s", "version", "code_version", "bundle", "host")
 NEEDED = {"scenario_file": str, "method": str, "seed": int, "spawn_seed": int, "budget_s": (int, float),
           "runner": str}
 
@@ -217,6 +217,13 @@ def main(argv=None):
         print("replay: the replay gave no usable result (%s: %s)" % (new_path, e), file=sys.stderr)
         return EXIT_NO_RESULT
     version_warning(recorded_version, code_version_of(new))
+    old_host, new_host = old.get("host"), new.get("host")
+    if old_host is not None and new_host is not None and old_host != new_host:
+        print("replay: warning: %s was made on %s (%s), this machine is %s (%s); lockstep missions "
+              "are the same bit for bit on one CPU type, not across types (docs/mission.md, "
+              "\"Determinism\"), so a difference may come from the machine"
+              % (path, old_host.get("cpu"), old_host.get("simd"), new_host.get("cpu"), new_host.get("simd")),
+              file=sys.stderr, flush=True)
     ignore = []
     if a.rviz:
         ignore.append("sim_mode.rtf")
@@ -225,7 +232,7 @@ def main(argv=None):
         print("replay: warning: recorded with the %s runner, replayed with %s" % (old["runner"], runner),
               file=sys.stderr)
     fields, by_field = compare(old, new, ignore)
-    ignored = ", ".join(list(ALWAYS_IGNORED[:2]) + ["bundle"] + ignore)
+    ignored = ", ".join(list(ALWAYS_IGNORED[:2]) + ["bundle", "host"] + ignore)
     if not fields:
         print("replay: IDENTICAL: %s reproduces %s (%s %s in %.1f s of sim time; ignored: %s)" % (
             new_path, path, new.get("outcome"), new.get("reason", ""), new.get("mission_time_s", 0.0), ignored))
