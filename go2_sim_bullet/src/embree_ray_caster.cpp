@@ -127,12 +127,12 @@ struct EmbreeRayCaster::Impl {
     for (std::size_t start = 0; start < rays.size(); start += N) {
       const std::size_t count = std::min<std::size_t>(N, rays.size() - start);
       for (int k = 0; k < N; ++k) {
-        if (static_cast<std::size_t>(k) >= count) {
-          valid[k] = 0;
-          continue;
-        }
-        const Ray& r = rays[start + k];
-        valid[k] = -1;
+        // Unused lanes of the last packet repeat its first ray, masked off: with them
+        // uninitialised, Embree's 16-wide packets on an AVX2 CPU (no native 16 lanes)
+        // aborted ("all(valid, ray.valid())"); the AVX-512 path had not.
+        const bool used = static_cast<std::size_t>(k) < count;
+        const Ray& r = rays[start + (used ? static_cast<std::size_t>(k) : 0)];
+        valid[k] = used ? -1 : 0;
         rh.ray.org_x[k] = r.origin_m.x();
         rh.ray.org_y[k] = r.origin_m.y();
         rh.ray.org_z[k] = r.origin_m.z();

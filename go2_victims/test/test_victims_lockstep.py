@@ -25,6 +25,7 @@ class Run:
         self.ns = ns + "/"
         self.lock = threading.Lock()
         self.odoms = 0
+        self.last_odom_stamp = None
         self.frames, self.acks, self.tracks = [], [], []
         self.done = threading.Event()
         self.cmd_pub = rospy.Publisher(self.ns + "sim/lockstep_cmd_vel", TwistStamped,
@@ -61,6 +62,13 @@ class Run:
 
     def on_odom(self, msg):
         with self.lock:
+            # rospy can deliver a latched message twice over a doubled connection (seen in CI
+            # for the t = 0 odom): counting it twice stopped this run one step early, so
+            # one frame fewer than the other run. One answer per odom stamp, as the controller.
+            stamp = msg.header.stamp.to_nsec()
+            if stamp == self.last_odom_stamp:
+                return
+            self.last_odom_stamp = stamp
             self.odoms += 1
             n = self.odoms
         if n >= STEPS:
