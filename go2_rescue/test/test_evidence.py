@@ -83,9 +83,12 @@ class TestBundleParts(unittest.TestCase):
         # arrived after a newer message, here /b 0.3 s late)
         self.assertGreaterEqual(min(e.stamp_ns for e in b.entries), 29900000000 - 11000000000 - 300000000)
 
-    def test_record_stamp_is_the_header_stamp_unless_stale(self):
+    def test_record_stamp_is_the_header_stamp_unless_republished(self):
         self.assertEqual(ev.record_stamp_ns(5000000000, 5200000000), 5000000000)
-        self.assertEqual(ev.record_stamp_ns(2000000000, 5200000000), 5200000000)  # republished old plan
+        self.assertEqual(ev.record_stamp_ns(2000000000, 5200000000, 2000000000), 5200000000)  # republished plan
+        self.assertEqual(ev.record_stamp_ns(2000000000, 5200000000, 2500000000), 5200000000)  # older than the last
+        self.assertEqual(ev.record_stamp_ns(2000000000, 5200000000), 2000000000)  # late, but new: its stamp
+        self.assertEqual(ev.record_stamp_ns(2000000000, 5200000000, 1980000000), 2000000000)
         self.assertEqual(ev.record_stamp_ns(0, 5200000000), 5200000000)  # no header / stamp 0
         self.assertEqual(ev.record_stamp_ns(None, 5200000000), 5200000000)
         self.assertEqual(ev.record_stamp_ns(5000000000, 0), 5000000000)  # no clock yet
@@ -320,7 +323,8 @@ class TestBundleAndReplay(unittest.TestCase):
             self.assertAlmostEqual(end, r["mission_time_s"], delta=1e-6)
             odom = [(msg.header.stamp, t) for _, msg, t in bag.read_messages(topics=["/odom"])]
             self.assertGreater(len(odom), 0.9 * WINDOW_S / 0.02)  # odom every lockstep period
-            # recorded at its stamp (unless it arrived more than 1 s of sim time late)
+            # recorded at its stamp, however late the node took it (every odom stamp is new;
+            # only a repeated delivery of one would be kept at its arrival)
             self.assertGreater(sum(stamp == t for stamp, t in odom), 0.9 * len(odom))
             # the plan in force is republished with its first stamp: kept at its arrival
             self.assertGreater(bag.get_message_count(topic_filters=["/plan"]), 0.5 * WINDOW_S)

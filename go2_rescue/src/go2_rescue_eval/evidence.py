@@ -51,16 +51,20 @@ def header_stamp_ns(data):
     return secs * 1000000000 + nsecs
 
 
-def record_stamp_ns(header_ns, arrival_ns, stale_s=1.0, ahead_s=10.0):
+def record_stamp_ns(header_ns, arrival_ns, previous_header_ns=None, ahead_s=10.0):
     """The sim time a message is kept (and bagged) at: its header stamp; the sim time it
-    arrived at when it has no header stamp, or one more than stale_s older (a message
-    republished with its first stamp, e.g. the plan in force) or ahead_s newer than that
-    (nonsense); the header stamp when no clock has been received yet."""
+    arrived at when it has no header stamp, a stamp not newer than the previous message's
+    of its topic (`previous_header_ns`: a message republished with its first stamp, e.g.
+    the plan in force), or one more than ahead_s newer than the arrival (nonsense); the
+    header stamp when no clock has been received yet. How late a message arrives does not
+    matter (a node under load takes its queue late: that is still the stamp's data)."""
     if not header_ns:
         return arrival_ns
     if arrival_ns <= 0:
         return header_ns
-    if header_ns < arrival_ns - stale_s * 1e9 or header_ns > arrival_ns + ahead_s * 1e9:
+    if previous_header_ns is not None and header_ns <= previous_header_ns:
+        return arrival_ns
+    if header_ns > arrival_ns + ahead_s * 1e9:
         return arrival_ns
     return header_ns
 
