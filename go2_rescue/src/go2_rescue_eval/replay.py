@@ -232,7 +232,7 @@ def main(argv=None):
         print("replay: warning: recorded with the %s runner, replayed with %s" % (old["runner"], runner),
               file=sys.stderr)
     fields, by_field = compare(old, new, ignore)
-    ignored = ", ".join(list(ALWAYS_IGNORED[:2]) + ["bundle", "host"] + ignore)
+    ignored = ", ".join([f for f in ALWAYS_IGNORED if f != "code_version"] + ignore)  # its old name
     if not fields:
         print("replay: IDENTICAL: %s reproduces %s (%s %s in %.1f s of sim time; ignored: %s)" % (
             new_path, path, new.get("outcome"), new.get("reason", ""), new.get("mission_time_s", 0.0), ignored))
