@@ -1,10 +1,21 @@
 #!/usr/bin/python3
 """Totals over every JUnit XML catkin wrote; exits non-zero on any failure,
-on zero tests, or when a test did not run (catkin writes MISSING-*.xml then)."""
+on zero tests, or when a test did not run (catkin writes MISSING-*.xml then).
+Each failed case is followed by the last lines of its failure text."""
 import glob
 import os
 import sys
 import xml.etree.ElementTree as ET
+
+MESSAGE_LINES = 8
+
+
+def failure_lines(element, n=MESSAGE_LINES):
+    """The last n non-empty lines of a failure's text (the assertion and its values), or its
+    message attribute: CI shows only the end of the output, so the reason must be here."""
+    text = (element.text or "").strip() or element.get("message", "")
+    lines = [line.rstrip() for line in text.splitlines() if line.strip()]
+    return [line[:300] for line in lines[-n:]]
 
 
 def main():
@@ -29,9 +40,13 @@ def main():
             suites = [root]
         for suite in suites:
             for case in suite.iter("testcase"):
-                if case.find("failure") is not None or case.find("error") is not None:
+                bad = case.find("failure")
+                if bad is None:
+                    bad = case.find("error")
+                if bad is not None:
                     failed += 1
                     problems.append(f"{name}: {case.get('classname', '')}.{case.get('name', '')} FAILED")
+                    problems.extend("    " + line for line in failure_lines(bad))
                 elif wrapper:
                     continue
                 elif case.find("skipped") is not None:

@@ -78,20 +78,25 @@ class TestBundleParts(unittest.TestCase):
         self.assertEqual(sum(e.topic == "/a" for e in tail), 100)  # (19.9, 29.9]
         self.assertEqual(b.received["/a"], 300)
         self.assertEqual(b.evicted_for_size, 0)
-        # everything older than the window and its slack is gone from memory
         # everything older than the window and its slack is gone from memory (but what
         # arrived after a newer message, here /b 0.3 s late)
         self.assertGreaterEqual(min(e.stamp_ns for e in b.entries), 29900000000 - 11000000000 - 300000000)
 
     def test_record_stamp_is_the_header_stamp_unless_republished(self):
         self.assertEqual(ev.record_stamp_ns(5000000000, 5200000000), 5000000000)
-        self.assertEqual(ev.record_stamp_ns(2000000000, 5200000000, 2000000000), 5200000000)  # republished plan
-        self.assertEqual(ev.record_stamp_ns(2000000000, 5200000000, 2500000000), 5200000000)  # older than the last
+        self.assertEqual(ev.record_stamp_ns(2000000000, 5200000000, True), 5200000000)  # republished plan
         self.assertEqual(ev.record_stamp_ns(2000000000, 5200000000), 2000000000)  # late, but new: its stamp
-        self.assertEqual(ev.record_stamp_ns(2000000000, 5200000000, 1980000000), 2000000000)
         self.assertEqual(ev.record_stamp_ns(0, 5200000000), 5200000000)  # no header / stamp 0
         self.assertEqual(ev.record_stamp_ns(None, 5200000000), 5200000000)
         self.assertEqual(ev.record_stamp_ns(5000000000, 0), 5000000000)  # no clock yet
+        # a repeat is the same message but for the header's seq; a new message with the
+        # previous one's stamp (the final mission/status, in the step of the last RUNNING
+        # one) is not, and is kept at its stamp however late it arrives
+        running, final = b"\x01\0\0\0" + b"S" * 8 + b"\x00", b"\x02\0\0\0" + b"S" * 8 + b"\x04"
+        self.assertTrue(ev.is_repeat(b"\x09\0\0\0" + running[4:], running))
+        self.assertFalse(ev.is_repeat(final, running))
+        self.assertFalse(ev.is_repeat(running, None))
+        self.assertFalse(ev.is_repeat(running + b"x", running))
         self.assertEqual(ev.record_stamp_ns(10 ** 18, 5200000000), 5200000000)  # nonsense stamp
 
     def test_tail_buffer_is_bounded_in_bytes(self):

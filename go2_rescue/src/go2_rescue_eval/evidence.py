@@ -51,22 +51,30 @@ def header_stamp_ns(data):
     return secs * 1000000000 + nsecs
 
 
-def record_stamp_ns(header_ns, arrival_ns, previous_header_ns=None, ahead_s=10.0):
+def record_stamp_ns(header_ns, arrival_ns, repeat=False, ahead_s=10.0):
     """The sim time a message is kept (and bagged) at: its header stamp; the sim time it
-    arrived at when it has no header stamp, a stamp not newer than the previous message's
-    of its topic (`previous_header_ns`: a message republished with its first stamp, e.g.
-    the plan in force), or one more than ahead_s newer than the arrival (nonsense); the
-    header stamp when no clock has been received yet. How late a message arrives does not
-    matter (a node under load takes its queue late: that is still the stamp's data)."""
+    arrived at when it has no header stamp, when it is a `repeat` (the same message as its
+    topic's last one, stamp included, but for the header's seq: the plan in force,
+    republished with its first stamp), or when its stamp is more than ahead_s newer than
+    the arrival (nonsense); the header stamp when no clock has been received yet. How late a
+    message arrives does not matter (a node under load takes its queue late: that is still
+    the stamp's data), nor does a new message carrying the stamp of the one before (the
+    final mission/status, published in the step of the last RUNNING one)."""
     if not header_ns:
         return arrival_ns
     if arrival_ns <= 0:
         return header_ns
-    if previous_header_ns is not None and header_ns <= previous_header_ns:
+    if repeat:
         return arrival_ns
     if header_ns > arrival_ns + ahead_s * 1e9:
         return arrival_ns
     return header_ns
+
+
+def is_repeat(data, previous):
+    """True when the serialised message `data` equals `previous` (its topic's last one, or
+    None) after the header's seq (bytes 0..4)."""
+    return previous is not None and len(data) == len(previous) and data[4:] == previous[4:]
 
 
 Entry = collections.namedtuple("Entry", "topic stamp_ns data conn")
