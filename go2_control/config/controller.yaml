@@ -64,6 +64,7 @@ backoff_speed_mps: 0.2
 backoff_timeout_s: 4.0
 turn_timeout_s: 4.0
 turn_tolerance_rad: 0.2
+shift_distance_m: 0.15          # wedged (turn blocked both ways): step this far to where the nearest point is farthest, then turn; 0 = off
 open_direction_range_m: 2.0
 open_direction_sectors: 36
 reapproach_timeout_s: 6.0

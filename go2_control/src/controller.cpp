@@ -9,6 +9,10 @@
 namespace go2_control {
 namespace {
 
+// A recovery turn is blocked when less than this fraction of its lookahead is free (it
+// stalls: a creeping turn that small makes no headway).
+constexpr double kTurnBlocked = 0.1;
+
 double wrap(double a) {
   return std::remainder(a, 2.0 * M_PI);
 }
@@ -78,6 +82,8 @@ const char* Controller::stepName() const {
       return "back_off";
     case Step::Turn:
       return "turn";
+    case Step::Shift:
+      return "shift";
     case Step::Reapproach:
       return "reapproach";
   }
@@ -402,6 +408,7 @@ void Controller::startLadder(double now, const Pose2D& pose) {
   ladder_best_remaining_m_ = best_remaining_m_;
   backoff_start_ = Eigen::Vector2d(pose.x_m, pose.y_m);
   backoff_blocked_since_s_ = -1.0;
+  shifts_in_ladder_ = 0;
   // Along the way it came: the newest trail point at least backoff_distance_m away.
   bool found = false;
   for (auto it = trail_.rbegin(); it != trail_.rend(); ++it) {
@@ -462,6 +469,50 @@ void Controller::startTurn(double now, const Pose2D& pose) {
   ladder_log_ += std::string(ladder_log_.empty() ? "" : ", ") + fmt("turn %+.2f rad", best_a);
 }
 
+bool Controller::startShift(double now, const Pose2D& pose) {
+  if (config_.shift_distance_m <= 0.0)
+    return false;
+  // Free of new contact with the slow moves' padding, up to half the stop distance short;
+  // scored by the nearest point's distance from there (a turn in place needs the
+  // footprint's half-diagonal plus padding).
+  const double stop = 0.5 * config_.stop_distance_m, radius = 1.5;
+  const double here = obstacles_.nearestPointDistance(Eigen::Vector2d::Zero(), radius);
+  double best = here + 0.01, best_s = 0.0;
+  Eigen::Vector2d best_u = Eigen::Vector2d::Zero();
+  const int n = 16;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * M_PI * i / n;
+    const Eigen::Vector2d u(std::cos(a), std::sin(a));
+    const double free = obstacles_.firstContactDistance(
+        Twist2D{u.x() * config_.backoff_speed_mps, u.y() * config_.backoff_speed_mps, 0.0},
+        config_.shift_distance_m + stop, config_.collision_step_m, config_.recovery_padding_m);
+    const double s = std::min(config_.shift_distance_m, free - stop);
+    if (s < 0.03)
+      continue;
+    const double score = obstacles_.nearestPointDistance(s * u, radius);
+    if (score > best + 1e-9) {
+      best = score;
+      best_s = s;
+      best_u = u;
+    }
+  }
+  if (best_s <= 0.0)
+    return false;
+  ++shifts_in_ladder_;
+  step_ = Step::Shift;
+  step_start_s_ = now;
+  backoff_blocked_since_s_ = -1.0;
+  shift_start_ = Eigen::Vector2d(pose.x_m, pose.y_m);
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  const Eigen::Vector2d d = best_s * best_u;
+  shift_target_ = shift_start_ + Eigen::Vector2d(c * d.x() - s * d.y(), s * d.x() + c * d.y());
+  message_ = "recovery " + std::to_string(failed_ladders_ + 1) + "/" +
+             std::to_string(config_.max_recoveries) + ": shift";
+  ladder_log_ += fmt(", wedged: shift %.2f m at %+.2f rad (nearest point %.2f -> %.2f m)", best_s,
+                     std::atan2(best_u.y(), best_u.x()), here, best);
+  return true;
+}
+
 Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& diag) {
   const double now = in.time_s;
   const Eigen::Vector2d p(in.pose.x_m, in.pose.y_m);
@@ -488,6 +539,29 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
     ladder_log_ = fmt("backed off %.2f m", backed);
     startTurn(now, in.pose);
   }
+  if (step_ == Step::Shift) {
+    const double moved = (p - shift_start_).norm();
+    const Eigen::Vector2d l = toLocal(in.pose, shift_target_);
+    const bool done = l.norm() < 0.02 || now - step_start_s_ >= config_.backoff_timeout_s ||
+                      (backoff_blocked_since_s_ >= 0.0 && now - backoff_blocked_since_s_ > 1.0);
+    if (!done) {
+      // Straight at the target, at most backoff_speed_mps and max_vy_mps sideways.
+      Eigen::Vector2d v = l.normalized() * std::min(config_.backoff_speed_mps, 2.0 * l.norm());
+      if (std::abs(v.y()) > config_.max_vy_mps)
+        v *= config_.max_vy_mps / std::abs(v.y());
+      const Twist2D t =
+          collisionScaled(Twist2D{v.x(), v.y(), 0.0}, diag, config_.recovery_padding_m);
+      if (diag.collision_factor <= 0.0) {
+        if (backoff_blocked_since_s_ < 0.0)
+          backoff_blocked_since_s_ = now;
+      } else {
+        backoff_blocked_since_s_ = -1.0;
+      }
+      return t;
+    }
+    ladder_log_ += fmt(", shifted %.2f m", moved);
+    startTurn(now, in.pose);
+  }
   if (step_ == Step::Turn) {
     const double err = wrap(turn_target_yaw_ - in.pose.yaw_rad);
     if (std::abs(err) > config_.turn_tolerance_rad &&
@@ -495,7 +569,21 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
       Twist2D t;
       t.wz_radps = std::clamp(config_.heading_gain * err, -config_.rotate_to_heading_wz_radps,
                               config_.rotate_to_heading_wz_radps);
-      return collisionScaled(t, diag, config_.recovery_padding_m);
+      const Twist2D turn = collisionScaled(t, diag, config_.recovery_padding_m);
+      // Blocked this way round: the other way (the long way) if that is free; wedged
+      // (neither is: each sweeps a corner into a point), a shift first.
+      if (diag.collision_factor < kTurnBlocked) {
+        ControllerDiagnostics other = diag;
+        const Twist2D back =
+            collisionScaled(Twist2D{0.0, 0.0, -t.wz_radps}, other, config_.recovery_padding_m);
+        if (other.collision_factor >= kTurnBlocked) {
+          diag = other;
+          return back;
+        }
+        if (shifts_in_ladder_ < 2 && startShift(now, in.pose))
+          return Twist2D();
+      }
+      return turn;
     }
     step_ = Step::Reapproach;
     step_start_s_ = now;

@@ -65,6 +65,7 @@ void visitRanges(Config& c, F&& f) {
   f("backoff_timeout_s", c.backoff_timeout_s, 0.0, 100.0);
   f("turn_timeout_s", c.turn_timeout_s, 0.0, 100.0);
   f("turn_tolerance_rad", c.turn_tolerance_rad, 0.01, M_PI);
+  f("shift_distance_m", c.shift_distance_m, 0.0, 1.0);
   f("open_direction_range_m", c.open_direction_range_m, 0.1, 50.0);
   f("open_direction_sectors", c.open_direction_sectors, 4, 720);
   f("reapproach_timeout_s", c.reapproach_timeout_s, 0.1, 1000.0);

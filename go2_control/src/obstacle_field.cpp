@@ -198,6 +198,19 @@ std::vector<double> ObstacleField::freeRanges(int sectors, double range_m, doubl
   return free;
 }
 
+double ObstacleField::nearestPointDistance(const Eigen::Vector2d& from, double radius_m) const {
+  double best2 = radius_m * radius_m;
+  bool found = false;
+  for (const Eigen::Vector2d& p : local_) {
+    const double d2 = (p - from).squaredNorm();
+    if (d2 <= best2) {
+      best2 = d2;
+      found = true;
+    }
+  }
+  return found ? std::sqrt(best2) : std::numeric_limits<double>::infinity();
+}
+
 int ObstacleField::countNear(double x_m, double y_m, double radius_m) const {
   int n = 0;
   const double r2 = radius_m * radius_m;

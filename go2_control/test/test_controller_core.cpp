@@ -440,6 +440,54 @@ TEST(ControllerRecovery, EscapesADeadEndWithTheGoalBehind) {
       << h.last.status.message;
 }
 
+TEST(ControllerRecovery, ShiftsOutOfAWedgeToTurn) {
+  // Generated hard world 21 (seed 21), the rubble room: the robot stopped between two
+  // boxes, a box face 0.02-0.08 m behind its rear, another box's corner 0.15 m ahead; the
+  // path leaves to its left. Turning in place needs the half-diagonal (0.39 m) plus the
+  // padding: both ways round sweep the rear corners into the face behind. Box corners in
+  // the base frame, as they were.
+  std::string log;
+  auto run = [&log](double shift_m, double* min_gap) {
+    ControllerConfig c;
+    c.shift_distance_m = shift_m;
+    Harness h(c);
+    const std::vector<std::vector<Eigen::Vector2d>> boxes = {
+        {{-0.43, -0.64}, {-0.37, 0.62}, {-1.44, 0.67}, {-1.5, -0.59}},
+        {{1.13, -0.47}, {1.0, 0.15}, {0.5, 0.04}, {0.63, -0.57}},
+        {{0.47, -2.3}, {0.8, -1.13}, {-0.09, -0.88}, {-0.41, -2.06}}};
+    for (const auto& b : boxes)
+      for (std::size_t i = 0; i < b.size(); ++i)
+        h.addWall(b[i].x(), b[i].y(), b[(i + 1) % b.size()].x(), b[(i + 1) % b.size()].y(), 0.02);
+    h.plan = straightPlan(0, 0, 0, 2.0, 1);
+    Footprint fp;
+    *min_gap = 1.0;
+    return h.runUntil(
+               [&](const ControllerOutput& o) {
+                 const double c = std::cos(h.pose.yaw_rad), s = std::sin(h.pose.yaw_rad);
+                 for (const auto& w : h.world) {
+                   const double dx = w.x() - h.pose.x_m, dy = w.y() - h.pose.y_m;
+                   *min_gap =
+                       std::min(*min_gap, fp.signedDistance(c * dx + s * dy, -s * dx + c * dy));
+                 }
+                 const std::string line = std::string(toString(o.status.state)) + " " +
+                                          o.diag.recovery_step + " " + o.status.message + "\n";
+                 if (log.size() < line.size() ||
+                     log.compare(log.size() - line.size(), line.size(), line) != 0)
+                   log += std::to_string(h.t) + " " + line;
+                 return stateIs(o, ControllerState::Reached) ||
+                        stateIs(o, ControllerState::Aborted);
+               },
+               90.0) &&
+           stateIs(h.last, ControllerState::Reached);
+  };
+  double gap = 0.0;
+  EXPECT_FALSE(run(0.0, &gap));  // without the shift: stuck until the ladder aborts
+  log.clear();
+  ASSERT_TRUE(run(ControllerConfig().shift_distance_m, &gap)) << log;
+  EXPECT_GT(gap, 0.0);  // never touching a box
+  EXPECT_NE(log.find("RECOVERING shift"), std::string::npos) << log;
+}
+
 // ---------------------------------------------------------------- states and plans
 TEST(ControllerStates, IdleWithoutAPlanAndPlanIdsAreCopied) {
   Harness h;

@@ -1,6 +1,7 @@
 #include "go2_frontier/frontier_mission.h"
 #include "go2_frontier/param_checks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -27,6 +28,11 @@ FrontierMission::FrontierMission(const FrontierPlannerParams& core, const Missio
     : params_(mission), core_(core, std::move(scorer)) {
   requireIntInRange("finished_after_cycles", mission.finished_after_cycles, 1, 1000000);
   requireNonNegative("goal_replan_shift_m", mission.goal_replan_shift_m);
+  requireNonNegative("blocked_spot_s", mission.blocked_spot_s);
+  requireNonNegative("blocked_spot_radius_m", mission.blocked_spot_radius_m);
+  requireNonNegative("blocked_spot_ahead_m", mission.blocked_spot_ahead_m);
+  requireNonNegative("stuck_window_s", mission.stuck_window_s);
+  requireNonNegative("stuck_max_move_m", mission.stuck_max_move_m);
 }
 
 void FrontierMission::makePlan(const std::vector<Eigen::Vector2d>& poses_m,
@@ -48,7 +54,21 @@ MissionStep FrontierMission::step(const CycleInput& in) {
     start_m_ = in.robot_m;
     have_start_ = true;
   }
-  out.cycle = core_.runCycle(in);
+  now_s_ = in.now_s;
+  history_.emplace_back(in.now_s, in.robot_m);
+  // Keep one sample at or before the window's start (it shows the window is covered).
+  while (history_.size() > 1 && history_[1].first <= in.now_s - params_.stuck_window_s) {
+    history_.erase(history_.begin());
+  }
+  blocked_.erase(std::remove_if(blocked_.begin(), blocked_.end(),
+                                [&](const BlockedSpot& b) { return b.until_s <= in.now_s; }),
+                 blocked_.end());
+  CycleInput with_blocked = in;
+  for (const BlockedSpot& b : blocked_) {
+    with_blocked.blocked_m.push_back(b.centre_m);
+  }
+  with_blocked.blocked_radius_m = params_.blocked_spot_radius_m;
+  out.cycle = core_.runCycle(with_blocked);
   const CycleResult& r = out.cycle;
   out.switch_reason = r.goal_changed ? r.switch_reason : GoalSwitchReason::kNone;
   switch (r.status) {
@@ -135,6 +155,7 @@ bool FrontierMission::onControllerStatus(ControllerState state, int64_t plan_sta
       handled_stamp_ns_ = plan_stamp_ns;
       if (!settled) {
         core_.selector().reportAborted();
+        blockAhead();
       }
       force_plan_ = true;
       return true;
@@ -144,6 +165,43 @@ bool FrontierMission::onControllerStatus(ControllerState state, int64_t plan_sta
     default:
       return false;
   }
+}
+
+void FrontierMission::blockAhead() {
+  if (params_.blocked_spot_s <= 0.0 || plan_.poses_m.size() < 2 || history_.empty() ||
+      history_.front().first > now_s_ - params_.stuck_window_s) {
+    return;  // off, no path, or not watched for a whole window yet
+  }
+  const Eigen::Vector2d robot = history_.back().second;
+  for (const auto& h : history_) {
+    if ((h.second - robot).norm() > params_.stuck_max_move_m) {
+      return;  // it moved: not stuck on the way (e.g. the goal was seen inside an obstacle)
+    }
+  }
+  // The plan pose nearest the robot, then blocked_spot_ahead_m along the plan.
+  const std::vector<Eigen::Vector2d>& p = plan_.poses_m;
+  size_t k = 0;
+  for (size_t i = 1; i < p.size(); ++i) {
+    if ((p[i] - robot).squaredNorm() < (p[k] - robot).squaredNorm()) {
+      k = i;
+    }
+  }
+  double left = params_.blocked_spot_ahead_m;
+  Eigen::Vector2d spot = p[k];
+  for (size_t i = k; i + 1 < p.size(); ++i) {
+    const double seg = (p[i + 1] - p[i]).norm();
+    if (seg >= left) {
+      spot = p[i] + (p[i + 1] - p[i]) * (left / seg);
+      left = 0.0;
+      break;
+    }
+    left -= seg;
+    spot = p[i + 1];
+  }
+  if (left > 0.0) {
+    return;  // stuck within blocked_spot_ahead_m of the goal: the goal's blacklist covers it
+  }
+  blocked_.push_back({spot, now_s_ + params_.blocked_spot_s});
 }
 
 }  // namespace go2_frontier

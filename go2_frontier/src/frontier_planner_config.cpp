@@ -35,6 +35,11 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readBool(s, "return_to_start", m.return_to_start);
   readInRange(s, "finished_after_cycles", m.finished_after_cycles, 1, 1000000);
   readNonNegative(s, "goal_replan_shift_m", m.goal_replan_shift_m);
+  readNonNegative(s, "blocked_spot_s", m.blocked_spot_s);
+  readNonNegative(s, "blocked_spot_radius_m", m.blocked_spot_radius_m);
+  readNonNegative(s, "blocked_spot_ahead_m", m.blocked_spot_ahead_m);
+  readNonNegative(s, "stuck_window_s", m.stuck_window_s);
+  readNonNegative(s, "stuck_max_move_m", m.stuck_max_move_m);
 
   FrontierPlannerParams& p = c.core;
   GridPlannerParams& gp = p.planner;

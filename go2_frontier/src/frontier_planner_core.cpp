@@ -107,6 +107,7 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
   }
   const OccupancyGrid& map = withFootprintCleared(*in.map, in.robot_m);
   planner_.setMap(map);
+  planner_.blockDiscs(in.blocked_m, in.blocked_radius_m);
   if (!planner_.computeDistancesFrom(in.robot_m)) {
     result.status = CycleResult::Status::kRobotBlocked;
     return result;  // remembered candidates stay as they were

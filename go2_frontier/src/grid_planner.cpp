@@ -97,6 +97,29 @@ void GridPlanner::setMap(const OccupancyGrid& map) {
   start_cell_ = -1;
 }
 
+void GridPlanner::blockDiscs(const std::vector<Eigen::Vector2d>& centres_m, double radius_m) {
+  if (!map_ || !(radius_m > 0.0)) {
+    return;
+  }
+  const double res = map_->resolution_m();
+  const int r = static_cast<int>(std::ceil(radius_m / res));
+  for (const Eigen::Vector2d& c : centres_m) {
+    if (!c.allFinite()) {
+      continue;
+    }
+    // A centre off the map can still block its edge.
+    const int cx = static_cast<int>(std::floor((c.x() - map_->origin_m().x()) / res));
+    const int cy = static_cast<int>(std::floor((c.y() - map_->origin_m().y()) / res));
+    for (int y = std::max(0, cy - r); y <= std::min(map_->height() - 1, cy + r); ++y) {
+      for (int x = std::max(0, cx - r); x <= std::min(map_->width() - 1, cx + r); ++x) {
+        if ((map_->cellCenter(map_->index(x, y)) - c).norm() <= radius_m) {
+          traversable_[map_->index(x, y)] = 0;
+        }
+      }
+    }
+  }
+}
+
 int GridPlanner::nearestTraversable(const Eigen::Vector2d& p_m) const {
   int x0 = 0;
   int y0 = 0;

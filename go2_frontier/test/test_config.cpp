@@ -72,6 +72,11 @@ TEST(FrontierPlannerConfig, ThePackageYamlHoldsTheCodeDefaults) {
   EXPECT_EQ(c.mission.return_to_start, d.mission.return_to_start);
   EXPECT_EQ(c.mission.finished_after_cycles, d.mission.finished_after_cycles);
   EXPECT_EQ(c.mission.goal_replan_shift_m, d.mission.goal_replan_shift_m);
+  EXPECT_EQ(c.mission.blocked_spot_s, d.mission.blocked_spot_s);
+  EXPECT_EQ(c.mission.blocked_spot_radius_m, d.mission.blocked_spot_radius_m);
+  EXPECT_EQ(c.mission.blocked_spot_ahead_m, d.mission.blocked_spot_ahead_m);
+  EXPECT_EQ(c.mission.stuck_window_s, d.mission.stuck_window_s);
+  EXPECT_EQ(c.mission.stuck_max_move_m, d.mission.stuck_max_move_m);
   const GridPlannerParams &g = c.core.planner, &gd = d.core.planner;
   EXPECT_EQ(g.robot_radius_m, gd.robot_radius_m);
   EXPECT_EQ(g.circumscribed_radius_m, gd.circumscribed_radius_m);
@@ -152,6 +157,8 @@ TEST(FrontierPlannerConfig, BadValuesNameTheParameter) {
       << errorOf("robot_radius_m: -1\n");
   EXPECT_NE(errorOf("planner_frequency: fast\n").find("planner_frequency"), std::string::npos);
   EXPECT_NE(errorOf("finished_after_cycles: 0\n").find("finished_after_cycles"), std::string::npos);
+  EXPECT_NE(errorOf("blocked_spot_radius_m: -0.1\n").find("blocked_spot_radius_m"),
+            std::string::npos);
   EXPECT_NE(errorOf("robot_radius_m: 0.4\n").find("circumscribed_radius_m"), std::string::npos);
   EXPECT_NE(errorOf("inflation_radius_m: 0.2\n").find("inflation_radius_m"), std::string::npos);
   EXPECT_NE(errorOf("occupied_threshold: 101\n").find("occupied_threshold"), std::string::npos);

@@ -214,3 +214,76 @@ TEST(FrontierMission, RejectsBadParameters) {
   EXPECT_THROW(FrontierMission(FrontierPlannerParams{}, MissionParams{}, nullptr),
                std::invalid_argument);
 }
+
+TEST(FrontierMission, StuckAbortBlocksTheSpotAheadAndPlansRouteAroundIt) {
+  // The robot stands still in the 2 m corridor for a whole stuck window, then the
+  // controller aborts: the plan's point 0.5 m ahead becomes a lethal disc; the next plans
+  // keep clear of it, until it expires.
+  MissionParams mp;
+  FrontierPlannerParams core;
+  core.selector.progress_timeout_s = 0.0;  // the planner's own no-progress blacklist: off
+  FrontierMission m(core, mp, nf());
+  const OccupancyGrid map = go2_frontier_test::corridorMap();
+  MissionStep s;
+  for (int t = 0; t <= 40; ++t) {
+    s = m.step(at(map, t));
+  }
+  ASSERT_FALSE(s.plan.poses_m.empty());
+  const Eigen::Vector2d west_goal = s.plan.goal_m;
+  EXPECT_LT(west_goal.x(), 6.0);
+  ASSERT_TRUE(m.onControllerStatus(ControllerState::kAborted, s.plan.stamp_ns));
+  ASSERT_EQ(m.blockedSpots().size(), 1u);
+  const BlockedSpot b = m.blockedSpots()[0];
+  EXPECT_NEAR((b.centre_m - kRobot).norm(), mp.blocked_spot_ahead_m, 0.11);
+  EXPECT_LT(b.centre_m.x(), kRobot.x());  // on the way west
+  EXPECT_DOUBLE_EQ(b.until_s, 40.0 + mp.blocked_spot_s);
+  // A frontier near the aborted goal is blacklisted; the next plan (east) and any plan
+  // back west keep out of the disc.
+  s = m.step(at(map, 41.0));
+  ASSERT_TRUE(s.new_plan);
+  for (const Eigen::Vector2d& p : s.plan.poses_m) {
+    EXPECT_GT((p - b.centre_m).norm(), mp.blocked_spot_radius_m) << p.transpose();
+  }
+  std::vector<Eigen::Vector2d> west;
+  double length_m = 0.0;
+  ASSERT_TRUE(m.core().planTo(kRobot, west_goal, west, length_m));  // around the disc
+  for (const Eigen::Vector2d& p : west) {
+    EXPECT_GT((p - b.centre_m).norm(), mp.blocked_spot_radius_m) << p.transpose();
+  }
+  // Expired: gone.
+  m.step(at(map, 40.0 + mp.blocked_spot_s + 1.0));
+  EXPECT_TRUE(m.blockedSpots().empty());
+}
+
+TEST(FrontierMission, AbortWhileMovingOrWatchedTooBrieflyBlocksNothing) {
+  const OccupancyGrid map = go2_frontier_test::corridorMap();
+  {  // moving: 1 m in the window (an abort for a goal seen inside an obstacle, say)
+    FrontierMission m(FrontierPlannerParams{}, MissionParams{}, nf());
+    MissionStep s;
+    for (int t = 0; t <= 40; ++t) {
+      s = m.step(at(map, t, Eigen::Vector2d(7.5 + (t >= 30 ? 1.0 : 0.0), 4.0)));
+    }
+    ASSERT_TRUE(m.onControllerStatus(ControllerState::kAborted, s.plan.stamp_ns));
+    EXPECT_TRUE(m.blockedSpots().empty());
+  }
+  {  // watched for 10 s only
+    FrontierMission m(FrontierPlannerParams{}, MissionParams{}, nf());
+    MissionStep s;
+    for (int t = 0; t <= 10; ++t) {
+      s = m.step(at(map, t));
+    }
+    ASSERT_TRUE(m.onControllerStatus(ControllerState::kAborted, s.plan.stamp_ns));
+    EXPECT_TRUE(m.blockedSpots().empty());
+  }
+  {  // off
+    MissionParams mp;
+    mp.blocked_spot_s = 0.0;
+    FrontierMission m(FrontierPlannerParams{}, mp, nf());
+    MissionStep s;
+    for (int t = 0; t <= 40; ++t) {
+      s = m.step(at(map, t));
+    }
+    ASSERT_TRUE(m.onControllerStatus(ControllerState::kAborted, s.plan.stamp_ns));
+    EXPECT_TRUE(m.blockedSpots().empty());
+  }
+}

@@ -8,9 +8,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <sstream>
@@ -104,6 +106,26 @@ std::string source(const std::string& rel) {
   return std::string(GO2_SOURCE_ROOT) + "/" + rel;
 }
 
+const char* controllerStateName(ControllerState s) {
+  static const char* const kNames[] = {"IDLE",    "ACTIVE",    "REACHED",
+                                       "ABORTED", "PREEMPTED", "RECOVERING"};
+  const int i = int(s);
+  return i >= 0 && i < 6 ? kNames[i] : "?";
+}
+
+// One JSON line: the controller's state, message and command, the base pose.
+void traceController(std::FILE* f, double t, const ControllerOutputSnapshot& c,
+                     const SimBoundary& b) {
+  std::string msg;
+  for (char ch : c.message)
+    msg += ch == '"' || ch == '\\' ? '\'' : ch;
+  std::fprintf(f,
+               "{\"t\": %.2f, \"controller\": \"%s\", \"message\": \"%s\", "
+               "\"cmd\": [%.3f, %.3f, %.3f], \"pose\": [%.2f, %.2f, %.3f]}\n",
+               t, controllerStateName(c.report.state), msg.c_str(), c.cmd.vx_mps, c.cmd.vy_mps,
+               c.cmd.wz_radps, b.base_pose.x_m, b.base_pose.y_m, b.base_pose.yaw_rad);
+}
+
 }  // namespace
 
 std::string scorerForMethod(const std::string& method) {
@@ -129,6 +151,7 @@ struct MissionRunner::Impl {
   std::unique_ptr<ControllerStage> controller;
   std::unique_ptr<VictimStage> victims;
   std::unique_ptr<MissionSupervisor> supervisor;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace{nullptr, &std::fclose};
 };
 
 MissionRunner::MissionRunner(const RunnerOptions& o) : impl_(std::make_unique<Impl>()) {
@@ -267,6 +290,12 @@ MissionRunner::MissionRunner(const RunnerOptions& o) : impl_(std::make_unique<Im
     i.version = codeVersion();
     i.scorer_weights = m.planner->scorerWeights();
     i.overrides = o.overrides;
+    if (!o.trace_path.empty()) {  // last: nothing is half-started by a bad path
+      m.trace.reset(std::fopen(o.trace_path.c_str(), "w"));
+      if (!m.trace)
+        throw BadInput("--trace " + o.trace_path + ": cannot write (" + std::strerror(errno) + ")");
+      m.planner->setTrace(m.trace.get());
+    }
   } catch (const std::invalid_argument& e) {
     throw BadInput(e.what());
   } catch (const go2_sim_bullet::ScenarioError& e) {
@@ -339,6 +368,9 @@ RunnerResult MissionRunner::run() {
       CpuTimer timer(cpu.controller_s);
       ctrl_cur = m.controller->update(t, b, plan_prev, maps_prev);
     }
+    if (m.trace && (k == 0 || ctrl_cur.report.state != ctrl_prev.report.state ||
+                    ctrl_cur.message != ctrl_prev.message))
+      traceController(m.trace.get(), t, ctrl_cur, b);
     // Supervisor, as the node: the components' outputs of k-1 (what the watermark of k
     // announces), each with its message's stamp, then the simulator's status and the base
     // pose at t_k.

@@ -18,7 +18,7 @@ namespace {
 const char* kUsage =
     "usage: mission_runner --scenario FILE --out RESULT.json [--method sa|ig|nf|ra|pkg/Class]\n"
     "       [--seed N] [--spawn-seed M] [--budget-s B] [--set section/key=value ...]\n"
-    "       [--config-dir DIR] [--progress] [--cpu]\n"
+    "       [--config-dir DIR] [--progress] [--cpu] [--trace TRACE.jsonl]\n"
     "       mission_runner --check --scenario FILE [--method M]: validate and exit\n";
 
 std::int64_t toInt(const std::string& flag, const std::string& v) {
@@ -76,6 +76,8 @@ int main(int argc, char** argv) {
         o.config_dir = value();
       else if (a == "--progress")
         o.progress = true;
+      else if (a == "--trace")
+        o.trace_path = value();
       else if (a == "--check")
         check_only = true;
       else if (a == "--cpu")

@@ -460,6 +460,8 @@ void PlannerStage::cycle(double t_s, const MapSnapshot& maps, const VictimOutput
     in.robot_m = robot_xy;
     in.now_s = t_s;
     const go2_frontier::MissionStep step = mission_->step(in);
+    if (trace_)
+      writeTrace(t_s, robot_xy, step);
     report.exploration_finished = step.exploration_finished;
     if (step.cycle.selected >= 0) {
       const auto& g = step.cycle.candidates[std::size_t(step.cycle.selected)].cluster.goal_m;
@@ -475,6 +477,37 @@ void PlannerStage::cycle(double t_s, const MapSnapshot& maps, const VictimOutput
     plan.poses_m = p.poses_m;
     plan.look_at_m = p.look_at_m;
   }
+}
+
+void PlannerStage::writeTrace(double t_s, const Eigen::Vector2d& robot_xy,
+                              const go2_frontier::MissionStep& step) {
+  const go2_frontier::CycleResult& c = step.cycle;
+  std::fprintf(
+      trace_,
+      "{\"t\": %.2f, \"planner\": \"%s\", \"robot\": [%.2f, %.2f], \"clusters\": %d, "
+      "\"unreachable_dropped\": %d, \"open_unreachable\": %d, \"held\": %d, "
+      "\"switch\": \"%s\", \"new_plan\": %s, \"astar_failed\": %s, \"plan_length_m\": %.2f",
+      t_s, go2_frontier::toString(step.state), robot_xy.x(), robot_xy.y(), c.clusters_found,
+      c.unreachable_dropped, c.open_unreachable, c.held, go2_frontier::toString(step.switch_reason),
+      step.new_plan ? "true" : "false", step.astar_failed ? "true" : "false", step.plan.length_m);
+  if (c.selected >= 0) {
+    const auto& g = c.candidates[std::size_t(c.selected)].cluster.goal_m;
+    std::fprintf(trace_, ", \"goal\": [%.2f, %.2f]", g.x(), g.y());
+  }
+  std::fputs(", \"candidates\": [", trace_);
+  for (std::size_t i = 0; i < c.candidates.size(); ++i) {
+    const go2_frontier::FrontierCandidate& f = c.candidates[i];
+    std::fprintf(trace_, "%s[%.2f, %.2f, %.3f, %.1f, %d%s%s%s]", i ? ", " : "",
+                 f.cluster.goal_m.x(), f.cluster.goal_m.y(), f.score, f.features.travel_cost_m,
+                 f.unreachable_cycles, f.reachable ? "" : ", \"unreachable\"",
+                 f.blacklisted ? ", \"blacklisted\"" : "", f.suppressed ? ", \"suppressed\"" : "");
+  }
+  std::fputs("], \"blocked\": [", trace_);
+  const std::vector<go2_frontier::BlockedSpot>& bl = mission_->blockedSpots();
+  for (std::size_t i = 0; i < bl.size(); ++i)
+    std::fprintf(trace_, "%s[%.2f, %.2f, %.0f]", i ? ", " : "", bl[i].centre_m.x(),
+                 bl[i].centre_m.y(), bl[i].until_s);
+  std::fputs("]}\n", trace_);
 }
 
 // ----------------------------------------------------------------------- ControllerStage
@@ -581,6 +614,7 @@ ControllerOutputSnapshot ControllerStage::update(double t_s, const SimBoundary& 
   out.plan_stamp_ns = o.status.plan_stamp_ns;
   out.report.state = ControllerState(int(o.status.state));
   out.report.plan_id = std::uint64_t(o.status.plan_stamp_ns);
+  out.message = o.status.message;
   return out;
 }
 

@@ -173,6 +173,7 @@ struct ControllerOutputSnapshot {
   Twist cmd;
   ControllerReport report;  // plan_id = the plan's stamp_ns
   std::int64_t plan_stamp_ns = 0;
+  std::string message;  // the status message (what the controller is doing, why it aborted)
 };
 
 class PlannerStage {
@@ -188,8 +189,13 @@ class PlannerStage {
   // Without a map yet no frontiers are computed, but the cycle still reports.
   void cycle(double t_s, const MapSnapshot& maps, const VictimOutput& victims,
              const Eigen::Vector2d& robot_xy, PlanSnapshot& plan, PlannerReport& report);
+  // Each cycle then writes one JSON line to `trace` (not owned; nullptr = none).
+  void setTrace(std::FILE* trace) { trace_ = trace; }
 
  private:
+  void writeTrace(double t_s, const Eigen::Vector2d& robot_xy,
+                  const go2_frontier::MissionStep& step);
+  std::FILE* trace_ = nullptr;
   double planner_frequency_hz_ = 1.0;
   std::unique_ptr<pluginlib::ClassLoader<go2_frontier::FrontierScorer>> loader_;
   std::shared_ptr<go2_frontier::FrontierScorer> scorer_;

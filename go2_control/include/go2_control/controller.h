@@ -46,7 +46,7 @@ class Controller {
   int failedRecoveries() const { return failed_ladders_; }
 
  private:
-  enum class Step { None, BackOff, Turn, Reapproach };
+  enum class Step { None, BackOff, Turn, Shift, Reapproach };
 
   void handlePlan(const std::shared_ptr<const Plan>& plan, const Pose2D& pose, double now,
                   ControllerOutput& out);
@@ -57,6 +57,8 @@ class Controller {
   Twist2D recover(const ControllerInput& in, ControllerDiagnostics& diag);
   void startLadder(double now, const Pose2D& pose);
   void startTurn(double now, const Pose2D& pose);
+  // Wedged: picks the shift (none if no direction makes the nearest point farther).
+  bool startShift(double now, const Pose2D& pose);
   Twist2D collisionScaled(const Twist2D& t, ControllerDiagnostics& diag, double padding_m,
                           double side_padding_m = -1.0) const;
   Twist2D narrowPassage(const Twist2D& desired, const Twist2D& scaled,
@@ -92,6 +94,8 @@ class Controller {
                   backoff_target_ = Eigen::Vector2d::Zero();
   double backoff_blocked_since_s_ = -1.0;
   double turn_target_yaw_ = 0.0;
+  Eigen::Vector2d shift_start_ = Eigen::Vector2d::Zero(), shift_target_ = Eigen::Vector2d::Zero();
+  int shifts_in_ladder_ = 0;
   std::string ladder_log_;
   // Motion history.
   bool have_last_ = false;

@@ -69,6 +69,10 @@ struct ControllerConfig {
   double backoff_distance_m = 0.4, backoff_speed_mps = 0.2, backoff_timeout_s = 4.0;
   double turn_timeout_s = 4.0, turn_tolerance_rad = 0.2, open_direction_range_m = 2.0;
   int open_direction_sectors = 36;
+  // Wedged (the recovery turn blocked both ways, back-off not free): a straight step of at
+  // most this (any direction, the Go2 walks sideways too) to where the nearest point is
+  // farthest, then the turn again; at most twice per ladder. 0 = off.
+  double shift_distance_m = 0.15;
   double reapproach_timeout_s = 6.0;
   int max_recoveries = 3;
   double trail_spacing_m = 0.05, trail_length_m = 3.0;  // the way it came (for backing off)

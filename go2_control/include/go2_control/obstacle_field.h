@@ -55,6 +55,9 @@ class ObstacleField {
   // For `sectors` directions (base frame, angle from -pi), the free distance of a
   // corridor of the footprint's width + 2 padding along it, capped at `range_m`.
   std::vector<double> freeRanges(int sectors, double range_m, double padding_m) const;
+  // Distance from the base-frame position `from` to the nearest point within `radius_m`
+  // of it (+inf if none): how freely the footprint could turn in place there.
+  double nearestPointDistance(const Eigen::Vector2d& from, double radius_m) const;
   // Remembered points (map) within `radius_m` of (x, y).
   int countNear(double x_m, double y_m, double radius_m) const;
 

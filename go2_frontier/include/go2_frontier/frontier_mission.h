@@ -37,6 +37,21 @@ struct MissionParams {
   int finished_after_cycles = 3;     // cycles without a reachable frontier before "finished"
   bool return_to_start = false;      // when finished, one plan back to the first position
   double goal_replan_shift_m = 0.5;  // kept goal moved this far: a new plan
+  // Blocked spots: when the controller aborts the plan in force while the robot moved
+  // less than stuck_max_move_m in the last stuck_window_s (stuck, not a goal seen inside
+  // an obstacle), the plan's point blocked_spot_ahead_m beyond the robot is not
+  // traversable within blocked_spot_radius_m for blocked_spot_s (0 = off): the next
+  // plans route around where the robot could not pass although the map shows it free.
+  double blocked_spot_s = 300.0;
+  double blocked_spot_radius_m = 0.3;
+  double blocked_spot_ahead_m = 0.5;
+  double stuck_window_s = 30.0;
+  double stuck_max_move_m = 0.75;
+};
+
+struct BlockedSpot {
+  Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();
+  double until_s = 0.0;  // sim time it expires at
 };
 
 // go2_msgs/ControllerStatus states (same values).
@@ -101,6 +116,8 @@ class FrontierMission {
   FrontierPlannerCore& core() { return core_; }
   const FrontierPlannerCore& core() const { return core_; }
   const MissionParams& params() const { return params_; }
+  // In force (not expired at the last cycle), oldest first.
+  const std::vector<BlockedSpot>& blockedSpots() const { return blocked_; }
 
  private:
   void makePlan(const std::vector<Eigen::Vector2d>& poses_m, const Eigen::Vector2d& goal_m,
@@ -118,6 +135,10 @@ class FrontierMission {
   bool returned_to_start_ = false;
   bool have_start_ = false;
   Eigen::Vector2d start_m_ = Eigen::Vector2d::Zero();
+  void blockAhead();  // stuck on the plan in force: a blocked spot ahead of the robot
+  std::vector<BlockedSpot> blocked_;
+  std::vector<std::pair<double, Eigen::Vector2d>> history_;  // (now_s, robot_m), stuck_window_s
+  double now_s_ = 0.0;
 };
 
 }  // namespace go2_frontier

@@ -57,6 +57,10 @@ struct CycleInput {
   std::vector<VictimCuePoint> cues;
   Eigen::Vector2d robot_m = Eigen::Vector2d::Zero();
   double now_s = 0.0;
+  // Places the robot got stuck at (FrontierMission's blocked spots): not traversable
+  // within blocked_radius_m.
+  std::vector<Eigen::Vector2d> blocked_m;
+  double blocked_radius_m = 0.0;
 };
 
 struct CycleResult {

@@ -52,6 +52,9 @@ class GridPlanner {
   double costFactor(int idx) const { return 1.0 + factor_[idx]; }
   const DistanceField& distanceField() const { return distance_field_; }
   const GridPlannerParams& params() const { return params_; }
+  // After setMap: cells within radius_m of each centre are not traversable (places the
+  // robot got stuck at although the map shows them free). Call again after each setMap.
+  void blockDiscs(const std::vector<Eigen::Vector2d>& centres_m, double radius_m);
 
   // Dijkstra from the robot position. False when no traversable cell lies
   // within start_search_radius_m of it (then every distance is infinite).

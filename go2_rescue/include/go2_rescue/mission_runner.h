@@ -34,6 +34,9 @@ struct RunnerOptions {
   // Folder with mission.yaml and methods.yaml; empty = go2_rescue/config of the source tree.
   std::string config_dir;
   bool progress = false;  // a progress line on stderr every 10 s of sim time
+  // Non-empty: a JSON-lines trace of every planning cycle (robot, state, candidates, goal,
+  // switch reason) and every controller state change, for debugging a mission.
+  std::string trace_path;
 };
 
 // CPU seconds spent per component (thread CPU time of the runner's thread).
