@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 
 #include <string>
 
@@ -65,6 +66,44 @@ TEST(MissionRunner, SameSeedGivesTheSameResult) {
   const RunnerResult c = MissionRunner(o).run();
   EXPECT_NE(c.info.start_x_m, a.info.start_x_m);
   EXPECT_NE(resultJson(a.info, a.metrics, 0.0), resultJson(c.info, c.metrics, 0.0));
+}
+
+TEST(MissionRunner, TraceHasEveryPlanningCycleAndChangesNothing) {
+  const std::string path = testing::TempDir() + "go2_runner_trace.jsonl";
+  RunnerOptions o = options("sa", 25.0);
+  o.trace_path = path;
+  const RunnerResult traced = MissionRunner(o).run();
+  const RunnerResult plain = MissionRunner(options("sa", 25.0)).run();
+  EXPECT_EQ(resultJson(traced.info, traced.metrics, 0.0),
+            resultJson(plain.info, plain.metrics, 0.0));
+  std::ifstream in(path);
+  std::string line;
+  int cycles = 0, controller = 0;
+  std::set<std::string> states;
+  while (std::getline(in, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);  // every line is one JSON object
+    ASSERT_TRUE(j.contains("t")) << line;
+    if (j.contains("planner")) {
+      ++cycles;
+      EXPECT_TRUE(j.contains("candidates") && j["candidates"].is_array()) << line;
+      EXPECT_TRUE(j.contains("switch") && j.contains("blocked")) << line;
+    } else {
+      ASSERT_TRUE(j.contains("controller")) << line;
+      EXPECT_EQ(j["pose"].size(), 3u) << line;
+      states.insert(j["controller"].get<std::string>());
+      ++controller;
+    }
+  }
+  // One line per planning cycle (at 1 Hz: t = 1 .. 25 s); the supervisor judges each a
+  // period late, so the last one is not among its decisions.
+  EXPECT_EQ(cycles, 25);
+  EXPECT_EQ(cycles, traced.metrics.frontier_decisions + 1);
+  EXPECT_GE(controller, 2);
+  EXPECT_TRUE(states.count("IDLE") && states.count("ACTIVE"));
+  std::remove(path.c_str());
+  o.trace_path = "/nonexistent/dir/trace.jsonl";
+  EXPECT_NE(badInputMessage(o).find("--trace /nonexistent/dir/trace.jsonl"), std::string::npos)
+      << badInputMessage(o);
 }
 
 TEST(MissionRunner, S1WithItsVictimCompletes) {
