@@ -126,7 +126,11 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
     const GoalCandidate& cur = candidates[static_cast<size_t>(current)];
     const double margin =
         std::max(params_.hysteresis_abs, params_.hysteresis_rel * std::abs(cur.score));
+    // A recently abandoned challenger never wins on score (only abandoned goals left, the
+    // plain argmax would flip between two of them as the robot walks: medium:13 with ra,
+    // 32 flip-flops); the current goal is kept until reached, blacklisted or gone.
     const bool beaten = best >= 0 && best != current &&
+                        !candidates[static_cast<size_t>(best)].suppressed &&
                         candidates[static_cast<size_t>(best)].score > cur.score + margin;
     if (beaten) {
       const Eigen::Vector2d& ch = candidates[static_cast<size_t>(best)].goal_m;

@@ -89,6 +89,37 @@ TEST(GoalStability, NoABAB) {
   EXPECT_EQ(sel.reason, GoalSwitchReason::kGoalGone);
 }
 
+TEST(GoalStability, NoABABWhenOnlyAbandonedGoalsAreLeft) {
+  GoalSelectorParams p;
+  p.switch_confirm_cycles = 1;
+  p.abandoned_memory = 5;
+  GoalSelector s(p);
+  auto c = cands({{kA, 1.0}, {kB, 0.5}, {kC, 0.1}});
+  ASSERT_EQ(s.select(c, kRobot, 0.0).index, 0);
+  c = cands({{kA, 1.0}, {kB, 2.0}, {kC, 0.1}});
+  ASSERT_EQ(s.select(c, kRobot, 1.0).index, 1);  // A left
+  c = cands({{kA, 1.0}, {kB, 2.0}, {kC, 3.0}});
+  ASSERT_EQ(s.select(c, kRobot, 2.0).index, 2);  // B left
+  // C's frontier is explored: only A and B, both abandoned; B is taken (the better).
+  c = cands({{kA, 1.0}, {kB, 2.0}});
+  GoalSelection sel = s.select(c, kRobot, 3.0);
+  ASSERT_EQ(sel.index, 1);
+  EXPECT_EQ(sel.reason, GoalSwitchReason::kGoalGone);
+  // As the robot walks, A's score overtakes B's and back, again and again: B is kept.
+  for (int k = 0; k < 6; ++k) {
+    c = k % 2 == 0 ? cands({{kA, 3.0}, {kB, 2.0}}) : cands({{kA, 1.0}, {kB, 2.0}});
+    sel = s.select(c, kRobot, 4.0 + k);
+    EXPECT_EQ(sel.index, 1) << k;
+    EXPECT_FALSE(sel.changed) << k;
+  }
+  // B reached: A, at once.
+  s.reportReached();
+  c = cands({{kA, 3.0}});
+  sel = s.select(c, kRobot, 20.0);
+  EXPECT_EQ(sel.index, 0);
+  EXPECT_EQ(sel.reason, GoalSwitchReason::kReached);
+}
+
 TEST(GoalStability, ProgressTimeoutIsNotResetBySwitching) {
   GoalSelectorParams p;
   p.progress_timeout_s = 10.0;
