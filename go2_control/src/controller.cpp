@@ -29,6 +29,11 @@ Eigen::Vector2d toLocal(const Pose2D& pose, const Eigen::Vector2d& p) {
   return Eigen::Vector2d(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
 }
 
+Eigen::Vector2d toMap(const Pose2D& pose, const Eigen::Vector2d& l) {
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  return Eigen::Vector2d(pose.x_m + c * l.x() - s * l.y(), pose.y_m + s * l.x() + c * l.y());
+}
+
 bool finite(const Pose2D& p) {
   return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad);
 }
@@ -429,8 +434,7 @@ void Controller::startLadder(double now, const Pose2D& pose) {
   const Twist2D t{-v, 0.0, l.x() < 0.0 ? -v * 2.0 * l.y() / std::max(l.squaredNorm(), 1e-6) : 0.0};
   const double free_behind = obstacles_.firstContactDistance(
       t, config_.backoff_distance_m, config_.collision_step_m, config_.recovery_padding_m);
-  message_ = "recovery " + std::to_string(failed_ladders_ + 1) + "/" +
-             std::to_string(config_.max_recoveries);
+  message_ = ladderMessage("");
   if (config_.backoff_distance_m <= 0.0 || l.x() >= 0.0 ||
       free_behind < 0.5 * config_.backoff_distance_m + 0.5 * config_.stop_distance_m) {
     ladder_log_ = "back-off skipped (not free behind)";
@@ -464,9 +468,24 @@ void Controller::startTurn(double now, const Pose2D& pose) {
     }
   }
   turn_target_yaw_ = wrap(pose.yaw_rad + best_a);
-  message_ = "recovery " + std::to_string(failed_ladders_ + 1) + "/" +
-             std::to_string(config_.max_recoveries) + ": turn";
+  message_ = ladderMessage("turn");
   ladder_log_ += std::string(ladder_log_.empty() ? "" : ", ") + fmt("turn %+.2f rad", best_a);
+}
+
+std::string Controller::ladderMessage(const char* step) const {
+  return "recovery " + std::to_string(failed_ladders_ + 1) + "/" +
+         std::to_string(config_.max_recoveries) + (*step ? std::string(": ") + step : "");
+}
+
+void Controller::noteBlocked(double now, double collision_factor) {
+  if (collision_factor > 0.0)
+    backoff_blocked_since_s_ = -1.0;
+  else if (backoff_blocked_since_s_ < 0.0)
+    backoff_blocked_since_s_ = now;
+}
+
+bool Controller::blockedLongerThan(double now, double duration_s) const {
+  return backoff_blocked_since_s_ >= 0.0 && now - backoff_blocked_since_s_ > duration_s;
 }
 
 bool Controller::startShift(double now, const Pose2D& pose) {
@@ -503,11 +522,8 @@ bool Controller::startShift(double now, const Pose2D& pose) {
   step_start_s_ = now;
   backoff_blocked_since_s_ = -1.0;
   shift_start_ = Eigen::Vector2d(pose.x_m, pose.y_m);
-  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
-  const Eigen::Vector2d d = best_s * best_u;
-  shift_target_ = shift_start_ + Eigen::Vector2d(c * d.x() - s * d.y(), s * d.x() + c * d.y());
-  message_ = "recovery " + std::to_string(failed_ladders_ + 1) + "/" +
-             std::to_string(config_.max_recoveries) + ": shift";
+  shift_target_ = toMap(pose, best_s * best_u);
+  message_ = ladderMessage("shift");
   ladder_log_ += fmt(", wedged: shift %.2f m at %+.2f rad (nearest point %.2f -> %.2f m)", best_s,
                      std::atan2(best_u.y(), best_u.x()), here, best);
   return true;
@@ -520,20 +536,14 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
     const double backed = (p - backoff_start_).norm();
     const bool done = backed >= config_.backoff_distance_m - 0.02 ||
                       now - step_start_s_ >= config_.backoff_timeout_s ||
-                      (backoff_blocked_since_s_ >= 0.0 && now - backoff_blocked_since_s_ > 1.0);
+                      blockedLongerThan(now, 1.0);
     if (!done) {
       const Eigen::Vector2d l = toLocal(in.pose, backoff_target_);
       const double v = -config_.backoff_speed_mps;
       Twist2D t{v, 0.0, l.x() < 0.0 ? v * 2.0 * l.y() / std::max(l.squaredNorm(), 1e-6) : 0.0};
       t.wz_radps = std::clamp(t.wz_radps, -config_.max_wz_radps, config_.max_wz_radps);
       t = collisionScaled(t, diag, config_.recovery_padding_m);
-      if (diag.collision_factor <= 0.0) {
-        if (backoff_blocked_since_s_ < 0.0) {
-          backoff_blocked_since_s_ = now;
-        }
-      } else {
-        backoff_blocked_since_s_ = -1.0;
-      }
+      noteBlocked(now, diag.collision_factor);
       return t;
     }
     ladder_log_ = fmt("backed off %.2f m", backed);
@@ -543,7 +553,7 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
     const double moved = (p - shift_start_).norm();
     const Eigen::Vector2d l = toLocal(in.pose, shift_target_);
     const bool done = l.norm() < 0.02 || now - step_start_s_ >= config_.backoff_timeout_s ||
-                      (backoff_blocked_since_s_ >= 0.0 && now - backoff_blocked_since_s_ > 1.0);
+                      blockedLongerThan(now, 1.0);
     if (!done) {
       // Straight at the target, at most backoff_speed_mps and max_vy_mps sideways.
       Eigen::Vector2d v = l.normalized() * std::min(config_.backoff_speed_mps, 2.0 * l.norm());
@@ -551,12 +561,7 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
         v *= config_.max_vy_mps / std::abs(v.y());
       const Twist2D t =
           collisionScaled(Twist2D{v.x(), v.y(), 0.0}, diag, config_.recovery_padding_m);
-      if (diag.collision_factor <= 0.0) {
-        if (backoff_blocked_since_s_ < 0.0)
-          backoff_blocked_since_s_ = now;
-      } else {
-        backoff_blocked_since_s_ = -1.0;
-      }
+      noteBlocked(now, diag.collision_factor);
       return t;
     }
     ladder_log_ += fmt(", shifted %.2f m", moved);
@@ -587,8 +592,7 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
     }
     step_ = Step::Reapproach;
     step_start_s_ = now;
-    message_ = "recovery " + std::to_string(failed_ladders_ + 1) + "/" +
-               std::to_string(config_.max_recoveries) + ": reapproach";
+    message_ = ladderMessage("reapproach");
   }
   // Re-approach: track the path; progress beyond the best before the ladder ends it.
   const Twist2D t = track(in, diag);

@@ -112,7 +112,7 @@ void GridPlanner::blockDiscs(const std::vector<Eigen::Vector2d>& centres_m, doub
     const int cy = static_cast<int>(std::floor((c.y() - map_->origin_m().y()) / res));
     for (int y = std::max(0, cy - r); y <= std::min(map_->height() - 1, cy + r); ++y) {
       for (int x = std::max(0, cx - r); x <= std::min(map_->width() - 1, cx + r); ++x) {
-        if ((map_->cellCenter(map_->index(x, y)) - c).norm() <= radius_m) {
+        if ((map_->cellCenter(x, y) - c).norm() <= radius_m) {
           traversable_[map_->index(x, y)] = 0;
         }
       }

@@ -62,17 +62,25 @@ TEST(GoalStability, AlternatingChallengersDoNotAddUp) {
   }
 }
 
-TEST(GoalStability, NoABAB) {
+// Confirmation 1 cycle, 5 goals remembered; A chosen at t 0, abandoned for B at t 1.
+static GoalSelectorParams abandonParams() {
   GoalSelectorParams p;
   p.switch_confirm_cycles = 1;
   p.abandoned_memory = 5;
-  GoalSelector s(p);
+  return p;
+}
+static void abandonAForB(GoalSelector& s) {
   auto c = cands({{kA, 1.0}, {kB, 0.5}, {kC, 0.1}});
   ASSERT_EQ(s.select(c, kRobot, 0.0).index, 0);
   c = cands({{kA, 1.0}, {kB, 2.0}, {kC, 0.1}});
   ASSERT_EQ(s.select(c, kRobot, 1.0).index, 1);  // A abandoned for B
+}
+
+TEST(GoalStability, NoABAB) {
+  GoalSelector s(abandonParams());
+  ASSERT_NO_FATAL_FAILURE(abandonAForB(s));
   // A now beats B clearly, but was abandoned recently: not chosen while B exists.
-  c = cands({{kA, 3.0}, {kB, 2.0}, {kC, 0.1}});
+  auto c = cands({{kA, 3.0}, {kB, 2.0}, {kC, 0.1}});
   GoalSelection sel = s.select(c, kRobot, 2.0);
   EXPECT_EQ(sel.index, 1);
   EXPECT_TRUE(c[0].suppressed);
@@ -90,15 +98,9 @@ TEST(GoalStability, NoABAB) {
 }
 
 TEST(GoalStability, NoABABWhenOnlyAbandonedGoalsAreLeft) {
-  GoalSelectorParams p;
-  p.switch_confirm_cycles = 1;
-  p.abandoned_memory = 5;
-  GoalSelector s(p);
-  auto c = cands({{kA, 1.0}, {kB, 0.5}, {kC, 0.1}});
-  ASSERT_EQ(s.select(c, kRobot, 0.0).index, 0);
-  c = cands({{kA, 1.0}, {kB, 2.0}, {kC, 0.1}});
-  ASSERT_EQ(s.select(c, kRobot, 1.0).index, 1);  // A left
-  c = cands({{kA, 1.0}, {kB, 2.0}, {kC, 3.0}});
+  GoalSelector s(abandonParams());
+  ASSERT_NO_FATAL_FAILURE(abandonAForB(s));
+  auto c = cands({{kA, 1.0}, {kB, 2.0}, {kC, 3.0}});
   ASSERT_EQ(s.select(c, kRobot, 2.0).index, 2);  // B left
   // C's frontier is explored: only A and B, both abandoned; B is taken (the better).
   c = cands({{kA, 1.0}, {kB, 2.0}});

@@ -3,6 +3,7 @@
 #include <go2_rescue/mission_supervisor.h>
 #include "runner_stages.h"
 
+#include <go2_control/controller_types.h>
 #include <go2_params/yaml_param_source.h>
 #include <go2_sim_bullet/scenario_loader.h>
 
@@ -106,13 +107,6 @@ std::string source(const std::string& rel) {
   return std::string(GO2_SOURCE_ROOT) + "/" + rel;
 }
 
-const char* controllerStateName(ControllerState s) {
-  static const char* const kNames[] = {"IDLE",    "ACTIVE",    "REACHED",
-                                       "ABORTED", "PREEMPTED", "RECOVERING"};
-  const int i = int(s);
-  return i >= 0 && i < 6 ? kNames[i] : "?";
-}
-
 // One JSON line: the controller's state, message and command, the base pose.
 void traceController(std::FILE* f, double t, const ControllerOutputSnapshot& c,
                      const SimBoundary& b) {
@@ -122,8 +116,9 @@ void traceController(std::FILE* f, double t, const ControllerOutputSnapshot& c,
   std::fprintf(f,
                "{\"t\": %.2f, \"controller\": \"%s\", \"message\": \"%s\", "
                "\"cmd\": [%.3f, %.3f, %.3f], \"pose\": [%.2f, %.2f, %.3f]}\n",
-               t, controllerStateName(c.report.state), msg.c_str(), c.cmd.vx_mps, c.cmd.vy_mps,
-               c.cmd.wz_radps, b.base_pose.x_m, b.base_pose.y_m, b.base_pose.yaw_rad);
+               t, go2_control::toString(go2_control::ControllerState(int(c.report.state))),
+               msg.c_str(), c.cmd.vx_mps, c.cmd.vy_mps, c.cmd.wz_radps, b.base_pose.x_m,
+               b.base_pose.y_m, b.base_pose.yaw_rad);
 }
 
 }  // namespace

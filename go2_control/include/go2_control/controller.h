@@ -59,6 +59,12 @@ class Controller {
   void startTurn(double now, const Pose2D& pose);
   // Wedged: picks the shift (none if no direction makes the nearest point farther).
   bool startShift(double now, const Pose2D& pose);
+  // "recovery k/N" (+ ": step"): the status message of the ladder in progress.
+  std::string ladderMessage(const char* step) const;
+  // The slow recovery moves' blocked timer: started when a step's command is fully
+  // blocked, cleared when it is not; blockedLongerThan = blocked for more than that.
+  void noteBlocked(double now, double collision_factor);
+  bool blockedLongerThan(double now, double duration_s) const;
   Twist2D collisionScaled(const Twist2D& t, ControllerDiagnostics& diag, double padding_m,
                           double side_padding_m = -1.0) const;
   Twist2D narrowPassage(const Twist2D& desired, const Twist2D& scaled,
