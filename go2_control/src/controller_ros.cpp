@@ -91,22 +91,15 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
           ls_queue_->push(w);
         });
     ls_client_->start();
-    auto inbox = [this, hints](auto& box, const std::string& topic, auto* tag) {
-      using Msg = std::remove_pointer_t<decltype(tag)>;
-      const boost::function<void(const typename Msg::ConstPtr&)> cb =
-          [this, &box](const typename Msg::ConstPtr& m) {
-            std::lock_guard<std::mutex> lock(gate_mutex_);
-            box.push(static_cast<std::int64_t>(m->header.stamp.toNSec()), m);
-            ls_queue_->poll();
-          };
-      return nh_.subscribe<Msg>(topic, 1000, cb, ros::VoidConstPtr(), hints);
-    };
-    plan_sub_ = inbox(plan_in_, "plan", static_cast<nav_msgs::Path*>(nullptr));
-    points_sub_ = inbox(points_in_, "points", static_cast<sensor_msgs::PointCloud2*>(nullptr));
-    projected_sub_ =
-        inbox(map_in_, "projected_map", static_cast<nav_msgs::OccupancyGrid*>(nullptr));
-    terrain_sub_ =
-        inbox(terrain_in_, "terrain_map", static_cast<nav_msgs::OccupancyGrid*>(nullptr));
+    const auto poll = [this] { ls_queue_->poll(); };
+    using go2_lockstep::subscribeInbox;
+    plan_sub_ = subscribeInbox<nav_msgs::Path>(nh_, "plan", plan_in_, &gate_mutex_, poll, hints);
+    points_sub_ = subscribeInbox<sensor_msgs::PointCloud2>(nh_, "points", points_in_, &gate_mutex_,
+                                                           poll, hints);
+    projected_sub_ = subscribeInbox<nav_msgs::OccupancyGrid>(nh_, "projected_map", map_in_,
+                                                             &gate_mutex_, poll, hints);
+    terrain_sub_ = subscribeInbox<nav_msgs::OccupancyGrid>(nh_, "terrain_map", terrain_in_,
+                                                           &gate_mutex_, poll, hints);
     ls_client_->expectInputs({plan_sub_, projected_sub_, terrain_sub_}, lockstep_input_timeout_s_);
     connect_timer_ =
         nh_.createWallTimer(ros::WallDuration(0.02), &ControllerRos::startWhenConnected, this);

@@ -56,25 +56,19 @@ FrontierPlannerRos::FrontierPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     ls_queue_ = std::make_unique<go2_lockstep::WatermarkQueue>(
         [this](const go2_lockstep::Watermark& w) { return lockstepReady(w); },
         [this](const go2_lockstep::Watermark& w) { lockstepStep(w); });
-    auto inbox = [this](auto& box, const std::string& topic, auto* tag) {
-      using Msg = std::remove_pointer_t<decltype(tag)>;
-      const boost::function<void(const typename Msg::ConstPtr&)> cb =
-          [this, &box](const typename Msg::ConstPtr& m) {
-            std::lock_guard<std::mutex> lock(gate_mutex_);
-            box.push(static_cast<int64_t>(m->header.stamp.toNSec()), m);
-            ls_queue_->poll();
-          };
-      return nh_.subscribe<Msg>(topic, 1000, cb, ros::VoidConstPtr(),
-                                ros::TransportHints().tcpNoDelay());
-    };
-    map_sub_ = inbox(map_in_, "projected_map", static_cast<nav_msgs::OccupancyGrid*>(nullptr));
-    coverage_sub_ =
-        inbox(coverage_in_, "coverage_map", static_cast<nav_msgs::OccupancyGrid*>(nullptr));
-    terrain_sub_ =
-        inbox(terrain_in_, "terrain_map", static_cast<nav_msgs::OccupancyGrid*>(nullptr));
-    cues_sub_ = inbox(cues_in_, "victims/cues", static_cast<go2_msgs::VictimCueArray*>(nullptr));
-    status_sub_ =
-        inbox(status_in_, "controller/status", static_cast<go2_msgs::ControllerStatus*>(nullptr));
+    const auto poll = [this] { ls_queue_->poll(); };
+    const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+    using go2_lockstep::subscribeInbox;
+    map_sub_ = subscribeInbox<nav_msgs::OccupancyGrid>(nh_, "projected_map", map_in_, &gate_mutex_,
+                                                       poll, hints);
+    coverage_sub_ = subscribeInbox<nav_msgs::OccupancyGrid>(nh_, "coverage_map", coverage_in_,
+                                                            &gate_mutex_, poll, hints);
+    terrain_sub_ = subscribeInbox<nav_msgs::OccupancyGrid>(nh_, "terrain_map", terrain_in_,
+                                                           &gate_mutex_, poll, hints);
+    cues_sub_ = subscribeInbox<go2_msgs::VictimCueArray>(nh_, "victims/cues", cues_in_,
+                                                         &gate_mutex_, poll, hints);
+    status_sub_ = subscribeInbox<go2_msgs::ControllerStatus>(nh_, "controller/status", status_in_,
+                                                             &gate_mutex_, poll, hints);
     ls_client_ = std::make_unique<go2_lockstep::LockstepClient>(
         nh_, "planner", [this](const go2_lockstep::Watermark& w) {
           std::lock_guard<std::mutex> lock(gate_mutex_);

@@ -9,6 +9,7 @@
 #include <ros/ros.h>
 
 #include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,24 @@ inline std::int64_t toNs(const ros::Time& t) {
   return static_cast<std::int64_t>(t.toNSec());
 }
 Watermark fromMsg(const go2_msgs::LockstepWatermark& msg);
+
+// Subscribes `topic` (queue 1000) into `box` (a StampedInbox<Msg::ConstPtr>), keyed by
+// the header stamp, then calls `after()` (the consumer's poll): the input side of every
+// lockstep consumer. `mutex` (may be null) is held around the push and `after()`.
+template <class Msg, class Box, class After>
+ros::Subscriber subscribeInbox(ros::NodeHandle& nh, const std::string& topic, Box& box,
+                               std::mutex* mutex, After after,
+                               const ros::TransportHints& hints = ros::TransportHints()) {
+  const boost::function<void(const typename Msg::ConstPtr&)> cb =
+      [&box, mutex, after](const typename Msg::ConstPtr& m) {
+        std::unique_lock<std::mutex> lock;
+        if (mutex)
+          lock = std::unique_lock<std::mutex>(*mutex);
+        box.push(toNs(m->header.stamp), m);
+        after();
+      };
+  return nh.subscribe<Msg>(topic, 1000, cb, ros::VoidConstPtr(), hints);
+}
 
 class LockstepClient {
  public:

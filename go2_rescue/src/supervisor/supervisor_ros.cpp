@@ -134,27 +134,23 @@ SupervisorRos::SupervisorRos(ros::NodeHandle nh, ros::NodeHandle pnh)
 
   mission_pub_ = nh_.advertise<go2_msgs::MissionStatus>("mission/status", 10, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("mission/markers", 2, true);
-  auto sub = [&](auto& inbox, const std::string& topic, std::string& resolved, auto* type_tag) {
+  const auto process = [this] { tryProcess(); };
+  auto sub = [&](auto* type_tag, auto& inbox, const std::string& topic, std::string& resolved) {
     using Msg = std::remove_pointer_t<decltype(type_tag)>;
-    const boost::function<void(const typename Msg::ConstPtr&)> cb =
-        [this, &inbox](const typename Msg::ConstPtr& m) {
-          inbox.push(ns(m->header.stamp), m);
-          tryProcess();
-        };
-    ros::Subscriber s = nh_.subscribe<Msg>(topic, 1000, cb);
+    ros::Subscriber s = go2_lockstep::subscribeInbox<Msg>(nh_, topic, inbox, nullptr, process);
     resolved = s.getTopic();
     return s;
   };
-  odom_sub_ = sub(odom_, "odom", odom_topic_, static_cast<nav_msgs::Odometry*>(nullptr));
-  frontiers_sub_ = sub(frontiers_, "frontiers", frontiers_topic_,
-                       static_cast<go2_msgs::FrontierArray*>(nullptr));
-  status_sub_ = sub(status_, "controller/status", status_topic_,
-                    static_cast<go2_msgs::ControllerStatus*>(nullptr));
+  odom_sub_ = sub(static_cast<nav_msgs::Odometry*>(nullptr), odom_, "odom", odom_topic_);
+  frontiers_sub_ = sub(static_cast<go2_msgs::FrontierArray*>(nullptr), frontiers_, "frontiers",
+                       frontiers_topic_);
+  status_sub_ = sub(static_cast<go2_msgs::ControllerStatus*>(nullptr), status_, "controller/status",
+                    status_topic_);
   tracks_sub_ =
-      sub(tracks_, "victims/tracks", tracks_topic_, static_cast<go2_msgs::VictimArray*>(nullptr));
-  map_sub_ = sub(map_, "projected_map", map_topic_, static_cast<nav_msgs::OccupancyGrid*>(nullptr));
-  coverage_sub_ = sub(coverage_, "coverage_map", coverage_topic_,
-                      static_cast<nav_msgs::OccupancyGrid*>(nullptr));
+      sub(static_cast<go2_msgs::VictimArray*>(nullptr), tracks_, "victims/tracks", tracks_topic_);
+  map_sub_ = sub(static_cast<nav_msgs::OccupancyGrid*>(nullptr), map_, "projected_map", map_topic_);
+  coverage_sub_ = sub(static_cast<nav_msgs::OccupancyGrid*>(nullptr), coverage_, "coverage_map",
+                      coverage_topic_);
   sim_status_sub_ = nh_.subscribe("sim/status", 100, &SupervisorRos::onSimStatus, this);
   sim_status_topic_ = sim_status_sub_.getTopic();
   gt_sub_ = nh_.subscribe("sim/ground_truth/victims", 1, &SupervisorRos::onGroundTruth, this);
