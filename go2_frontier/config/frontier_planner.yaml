@@ -18,14 +18,16 @@ tf_timeout_s: 0.2
 return_to_start: false
 finished_after_cycles: 3
 goal_replan_shift_m: 0.5
-# blocked spots: the controller aborted with the robot stuck (moved < stuck_max_move_m in
-# stuck_window_s): the plan's point blocked_spot_ahead_m ahead is lethal within
+# blocked spots: the controller aborted (or, with blocked_spot_on_timeout, progress_timeout
+# blacklisted the goal) with the robot stuck (moved < stuck_max_move_m in stuck_window_s):
+# the plan's point blocked_spot_ahead_m ahead is lethal within
 # blocked_spot_radius_m for blocked_spot_s (0 = off)
 blocked_spot_s: 300.0
 blocked_spot_radius_m: 0.3
 blocked_spot_ahead_m: 0.5
 stuck_window_s: 30.0
 stuck_max_move_m: 0.75
+blocked_spot_on_timeout: false  # also when progress_timeout blacklists the goal, robot stuck
 
 # footprint-aware cost grid (Go2: trunk 0.376 x 0.094 m, feet ~0.33 m apart
 # outside to outside, ~0.60 m long with the legs)

@@ -71,6 +71,13 @@ MissionStep FrontierMission::step(const CycleInput& in) {
   out.cycle = core_.runCycle(with_blocked);
   const CycleResult& r = out.cycle;
   out.switch_reason = r.goal_changed ? r.switch_reason : GoalSwitchReason::kNone;
+  // blocked_spot_on_timeout: the selector blacklisted the goal for lack of progress (goal
+  // switches keep resetting the controller's own recovery ladder, so it may never
+  // abort); if the robot stood still on the way, the spot ahead is blocked as after an
+  // abort, and the next cycle plans anew even for the same goal.
+  if (params_.blocked_spot_on_timeout && r.goal_timed_out && blockAhead()) {
+    force_plan_ = true;
+  }
   switch (r.status) {
     case CycleResult::Status::kRobotBlocked:
       if (state_ != MissionState::kFinished && state_ != MissionState::kNoReachableFrontier) {
@@ -167,15 +174,15 @@ bool FrontierMission::onControllerStatus(ControllerState state, int64_t plan_sta
   }
 }
 
-void FrontierMission::blockAhead() {
+bool FrontierMission::blockAhead() {
   if (params_.blocked_spot_s <= 0.0 || plan_.poses_m.size() < 2 || history_.empty() ||
       history_.front().first > now_s_ - params_.stuck_window_s) {
-    return;  // off, no path, or not watched for a whole window yet
+    return false;  // off, no path, or not watched for a whole window yet
   }
   const Eigen::Vector2d robot = history_.back().second;
   for (const auto& h : history_) {
     if ((h.second - robot).norm() > params_.stuck_max_move_m) {
-      return;  // it moved: not stuck on the way (e.g. the goal was seen inside an obstacle)
+      return false;  // it moved: not stuck on the way (e.g. the goal was seen inside an obstacle)
     }
   }
   // The plan pose nearest the robot, then blocked_spot_ahead_m along the plan.
@@ -199,9 +206,10 @@ void FrontierMission::blockAhead() {
     spot = p[i + 1];
   }
   if (left > 0.0) {
-    return;  // stuck within blocked_spot_ahead_m of the goal: the goal's blacklist covers it
+    return false;  // stuck within blocked_spot_ahead_m of the goal: the goal's blacklist covers it
   }
   blocked_.push_back({spot, now_s_ + params_.blocked_spot_s});
+  return true;
 }
 
 }  // namespace go2_frontier

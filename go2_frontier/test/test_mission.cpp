@@ -255,6 +255,53 @@ TEST(FrontierMission, StuckAbortBlocksTheSpotAheadAndPlansRouteAroundIt) {
   EXPECT_TRUE(m.blockedSpots().empty());
 }
 
+TEST(FrontierMission, ProgressTimeoutWithTheRobotStuckBlocksTheSpotAhead) {
+  // No controller abort (goal switches reset the controller's ladder): the selector's
+  // progress timeout blacklists the goal while the robot stands still; the spot ahead on
+  // the plan in force is blocked as after an abort and the next plan keeps clear of it.
+  MissionParams mp;
+  mp.blocked_spot_on_timeout = true;
+  FrontierPlannerParams core;
+  core.selector.progress_timeout_s = 35.0;
+  FrontierMission m(core, mp, nf());
+  const OccupancyGrid map = go2_frontier_test::corridorMap();
+  MissionStep s = m.step(at(map, 0.0));
+  const MissionStep first = s;
+  ASSERT_FALSE(first.plan.poses_m.empty());
+  for (int t = 1; t <= 36 && !s.cycle.goal_timed_out; ++t) {
+    s = m.step(at(map, t));
+    EXPECT_TRUE(t < 36 || s.cycle.goal_timed_out) << t;
+  }
+  ASSERT_TRUE(s.cycle.goal_timed_out);
+  ASSERT_EQ(m.blockedSpots().size(), 1u);
+  const BlockedSpot b = m.blockedSpots()[0];
+  EXPECT_NEAR((b.centre_m - kRobot).norm(), mp.blocked_spot_ahead_m, 0.11);
+  EXPECT_LT(b.centre_m.x(), kRobot.x());  // on the way to the first (west) goal
+  s = m.step(at(map, 37.0));
+  ASSERT_FALSE(s.plan.poses_m.empty());
+  EXPECT_NE(s.plan.stamp_ns, first.plan.stamp_ns);
+  for (const Eigen::Vector2d& p : s.plan.poses_m) {
+    EXPECT_GT((p - b.centre_m).norm(), mp.blocked_spot_radius_m) << p.transpose();
+  }
+  // Moving, the same timeout blocks nothing.
+  FrontierMission moving(core, mp, nf());
+  bool timed_out = false;
+  for (int t = 0; t <= 40; ++t) {
+    const Eigen::Vector2d robot(7.5, 4.0 + (t % 2 ? 0.8 : 0.0));  // paces across the corridor
+    timed_out = moving.step(at(map, t, robot)).cycle.goal_timed_out || timed_out;
+  }
+  EXPECT_TRUE(timed_out);
+  EXPECT_TRUE(moving.blockedSpots().empty());
+  // Off (the default): the same stuck timeout blocks nothing.
+  FrontierMission off(core, MissionParams{}, nf());
+  timed_out = false;
+  for (int t = 0; t <= 40; ++t) {
+    timed_out = off.step(at(map, t)).cycle.goal_timed_out || timed_out;
+  }
+  EXPECT_TRUE(timed_out);
+  EXPECT_TRUE(off.blockedSpots().empty());
+}
+
 TEST(FrontierMission, AbortWhileMovingOrWatchedTooBrieflyBlocksNothing) {
   const OccupancyGrid map = go2_frontier_test::corridorMap();
   {  // moving: 1 m in the window (an abort for a goal seen inside an obstacle, say)

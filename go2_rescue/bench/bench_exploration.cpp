@@ -12,6 +12,7 @@
 //
 //   bench_exploration [--full] [--scenarios s1,s2,medium:11,...] [--methods nf,sa,...]
 //                     [--spawn-seeds 1,2,3] [--budget-s 1000] [--jobs N] [--keep DIR]
+//                     [--set section/key=value ...]   (as mission_runner's, every mission)
 //                     [--only-existing]   (aggregate the results already in --keep DIR)
 #include <go2_rescue/mission_runner.h>
 
@@ -86,7 +87,7 @@ std::string scenarioFile(const std::string& name, const fs::path& dir) {
 }
 
 // Runs one mission in a child process pinned to `core`; returns its pid.
-pid_t start(const Mission& m, double budget_s, int core) {
+pid_t start(const Mission& m, double budget_s, const std::vector<std::string>& sets, int core) {
   const pid_t pid = fork();
   if (pid != 0)
     return pid;
@@ -103,6 +104,7 @@ pid_t start(const Mission& m, double budget_s, int core) {
     o.budget_s = budget_s;
     // Exploration, not rescue: the mission goes on after the last victim.
     o.overrides = {"supervisor/end_when_all_confirmed=false"};
+    o.overrides.insert(o.overrides.end(), sets.begin(), sets.end());
     go2_rescue::MissionRunner runner(o);
     const go2_rescue::RunnerResult r = runner.run();
     go2_rescue::writeResultJson(m.result.string(), r.info, r.metrics, r.wall_time_s);
@@ -147,6 +149,7 @@ int main(int argc, char** argv) {
   int jobs = 1;
   bool full = false, custom = false, only_existing = false;
   std::string keep;
+  std::vector<std::string> sets;  // --set overrides, for every mission
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -181,13 +184,23 @@ int main(int argc, char** argv) {
       jobs = std::max(1, std::stoi(value()));
     } else if (a == "--keep") {
       keep = value();
+    } else if (a == "--set") {
+      const std::string v = value();
+      const auto slash = v.find('/'), eq = v.find('=');
+      if (slash == 0 || slash == std::string::npos || eq == std::string::npos || eq < slash + 2) {
+        std::fprintf(stderr, "bench_exploration: --set '%s': must be section/key=value\n",
+                     v.c_str());
+        return 2;
+      }
+      sets.push_back(v);
+      custom = true;
     } else if (a == "--only-existing") {
       only_existing = true;  // aggregate the missions already in --keep DIR, run none
     } else {
       std::fprintf(stderr,
                    "usage: bench_exploration [--full] [--scenarios LIST] [--methods LIST] "
                    "[--spawn-seeds LIST] [--budget-s B] [--jobs N] [--keep DIR] "
-                   "[--only-existing]\n");
+                   "[--set section/key=value ...] [--only-existing]\n");
       return 2;
     }
   }
@@ -248,7 +261,7 @@ int main(int argc, char** argv) {
     while (next < missions.size() && !free_cores.empty()) {
       const int core = *free_cores.begin();
       free_cores.erase(free_cores.begin());
-      running[start(missions[next], budget_s, core)] = {next, core};
+      running[start(missions[next], budget_s, sets, core)] = {next, core};
       ++next;
     }
     int status = 0;
@@ -375,6 +388,7 @@ int main(int argc, char** argv) {
   out["missions"] = int(missions.size()) - failed;
   out["missions_failed_to_run"] = failed;
   out["budget_s"] = budget_s;
+  out["overrides"] = sets;
   out["jobs"] = jobs;
   out["flip_flops"] = flip_flops;
   out["standstill_s"] = numberOrNull(mean(standstill));

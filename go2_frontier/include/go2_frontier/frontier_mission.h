@@ -37,9 +37,10 @@ struct MissionParams {
   int finished_after_cycles = 3;     // cycles without a reachable frontier before "finished"
   bool return_to_start = false;      // when finished, one plan back to the first position
   double goal_replan_shift_m = 0.5;  // kept goal moved this far: a new plan
-  // Blocked spots: when the controller aborts the plan in force while the robot moved
-  // less than stuck_max_move_m in the last stuck_window_s (stuck, not a goal seen inside
-  // an obstacle), the plan's point blocked_spot_ahead_m beyond the robot is not
+  // Blocked spots: when the controller aborts the plan in force (or, with
+  // blocked_spot_on_timeout, the selector's progress timeout blacklists its goal) while
+  // the robot moved less than stuck_max_move_m in the last stuck_window_s (stuck, not a
+  // goal seen inside an obstacle), the plan's point blocked_spot_ahead_m beyond the robot is not
   // traversable within blocked_spot_radius_m for blocked_spot_s (0 = off): the next
   // plans route around where the robot could not pass although the map shows it free.
   double blocked_spot_s = 300.0;
@@ -47,6 +48,9 @@ struct MissionParams {
   double blocked_spot_ahead_m = 0.5;
   double stuck_window_s = 30.0;
   double stuck_max_move_m = 0.75;
+  // Off by default: on the 28-mission bench it found 5 more victims but made 21 more
+  // flip-flops (docs/exploration.md, 2026-12-19).
+  bool blocked_spot_on_timeout = false;
 };
 
 struct BlockedSpot {
@@ -135,7 +139,7 @@ class FrontierMission {
   bool returned_to_start_ = false;
   bool have_start_ = false;
   Eigen::Vector2d start_m_ = Eigen::Vector2d::Zero();
-  void blockAhead();  // stuck on the plan in force: a blocked spot ahead of the robot
+  bool blockAhead();  // stuck on the plan in force: a blocked spot ahead of the robot (true: made)
   std::vector<BlockedSpot> blocked_;
   std::vector<std::pair<double, Eigen::Vector2d>> history_;  // (now_s, robot_m), stuck_window_s
   double now_s_ = 0.0;
