@@ -71,6 +71,8 @@ TEST(ControllerConfig, BadValuesNameTheParameter) {
   EXPECT_NE(errorOf("min_lookahead_m: 2.0\n").find("min_lookahead_m"), std::string::npos);
   EXPECT_NE(errorOf("stop_distance_m: 3.0\n").find("stop_distance_m"), std::string::npos);
   EXPECT_NE(errorOf("allow_reversing: 3\n").find("allow_reversing"), std::string::npos);
+  EXPECT_NE(errorOf("regulate_by_lowest_factor: maybe\n").find("regulate_by_lowest_factor"),
+            std::string::npos);
   EXPECT_NE(errorOf("obstacle_min_height_m: 1.5\n").find("obstacle_min_height_m"),
             std::string::npos);
 }

@@ -227,6 +227,40 @@ TEST(ControllerSpeed, TerrainDifficultyUnderThePathScalesTheSpeed) {
   EXPECT_NEAR(firstUpdate(plan, Pose2D(), {}, grid).diag.terrain_factor, 1.0, 1e-9);
 }
 
+TEST(ControllerSpeed, FactorsCombineAsTheirProductOrTheirLowest) {
+  // Difficult terrain under the path (factor 0.4) and a wall ahead within the
+  // proximity distance: two limits at once.
+  auto plan = straightPlan(0, 0, 6, 0, 1);
+  auto grid = std::make_shared<Grid2D>();
+  grid->origin_x_m = -1;
+  grid->origin_y_m = -2;
+  grid->resolution_m = 0.1;
+  grid->width = 80;
+  grid->height = 40;
+  grid->data.assign(80 * 40, 0);
+  for (int iy = 0; iy < 40; ++iy) {
+    grid->data[iy * 80 + 20] = 100;
+  }
+  const std::vector<Eigen::Vector2d> wall{{0.9, 0.1}, {0.9, 0.0}, {0.9, -0.1}};
+  ControllerConfig c;
+  const ControllerOutput prod = firstUpdate(plan, Pose2D(), wall, grid, c);
+  c.regulate_by_lowest_factor = true;
+  const ControllerOutput low = firstUpdate(plan, Pose2D(), wall, grid, c);
+  for (const ControllerOutput* o : {&prod, &low}) {
+    ASSERT_EQ(o->status.state, ControllerState::Active);
+    ASSERT_NEAR(o->diag.terrain_factor, 0.4, 1e-9);
+    ASSERT_LT(o->diag.proximity_factor, 0.99);
+    ASSERT_GT(o->diag.proximity_factor, 0.41);  // so the terrain is the lowest
+    ASSERT_GE(o->diag.collision_factor, 1.0);
+  }
+  const ControllerDiagnostics& d = prod.diag;
+  EXPECT_NEAR(d.desired.vx_mps,
+              0.5 * d.curvature_factor * d.proximity_factor * d.terrain_factor * d.approach_factor,
+              1e-9);
+  EXPECT_NEAR(low.diag.desired.vx_mps, 0.5 * 0.4, 1e-9);
+  EXPECT_GT(low.diag.desired.vx_mps, prod.diag.desired.vx_mps + 0.01);
+}
+
 TEST(ControllerTracking, RotatesInPlaceWhenThePathTurnsBehind) {
   const ControllerOutput o = firstUpdate(straightPlan(0, 0, -3, 0, 1), Pose2D());
   EXPECT_TRUE(o.diag.rotating_to_heading);

@@ -40,6 +40,13 @@ void mergeInto(YAML::Node dst, const YAML::Node& src) {
   }
 }
 
+std::string joined(const std::vector<std::string>& parts, std::size_t n) {
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i)
+    out += (i ? "/" : "") + parts[i];
+  return out;
+}
+
 }  // namespace
 
 YamlParamSource::YamlParamSource(YAML::Node root, std::string origin)
@@ -58,7 +65,26 @@ YamlParamSource YamlParamSource::fromFile(const std::string& path) {
   }
 }
 
+void YamlParamSource::noteRead(const std::string& name, bool listed) const {
+  const std::string key = joined(split(name), split(name).size());
+  std::lock_guard<std::mutex> lock(reads_->mutex);
+  (listed ? reads_->listed : reads_->looked_up).insert(key);
+}
+
+bool YamlParamSource::wasRead(const std::string& name) const {
+  const std::vector<std::string> parts = split(name);
+  std::lock_guard<std::mutex> lock(reads_->mutex);
+  if (reads_->looked_up.count(joined(parts, parts.size())))
+    return true;
+  for (std::size_t n = 0; n < parts.size(); ++n) {  // under a map or list read as a whole
+    if (reads_->listed.count(joined(parts, n)))
+      return true;
+  }
+  return false;
+}
+
 YAML::Node YamlParamSource::find(const std::string& name) const {
+  noteRead(name, false);
   // reset() rebinds the handle; operator= would overwrite the node it refers to.
   YAML::Node node;
   node.reset(root_);
@@ -91,6 +117,7 @@ bool YamlParamSource::has(const std::string& name) const {
 
 std::vector<std::string> YamlParamSource::keys(const std::string& name) const {
   std::vector<std::string> out;
+  noteRead(name, true);
   const YAML::Node n = name.empty() ? root_ : find(name);
   if (n && n.IsMap()) {
     for (const auto& kv : n)

@@ -285,6 +285,13 @@ MissionRunner::MissionRunner(const RunnerOptions& o) : impl_(std::make_unique<Im
     i.version = codeVersion();
     i.scorer_weights = m.planner->scorerWeights();
     i.overrides = o.overrides;
+    for (const std::string& ov : o.overrides) {  // every component has read its parameters
+      const std::string name = ov.substr(0, ov.find('='));
+      if (!m.params->wasRead(name))
+        throw BadInput("--set '" + ov + "': no component reads '" + name +
+                       "' (not a parameter; the sections' parameters are in their packages' "
+                       "config/*.yaml and READMEs)");
+    }
     if (!o.trace_path.empty()) {  // last: nothing is half-started by a bad path
       m.trace.reset(std::fopen(o.trace_path.c_str(), "w"));
       if (!m.trace)

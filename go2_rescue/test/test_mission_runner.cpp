@@ -161,6 +161,30 @@ TEST(MissionRunner, BadInputNamesTheProblem) {
   EXPECT_NE(badInputMessage(o).find("--budget-s"), std::string::npos) << badInputMessage(o);
 }
 
+TEST(MissionRunner, ASetThatNoComponentReadsIsNamed) {
+  // One real parameter of each section is accepted ...
+  RunnerOptions o = options("sa", 10.0);
+  o.overrides = {"sim/lidar/rings=16",
+                 "mapper/resolution=0.1",
+                 "planner/blocked_spot_on_timeout=true",
+                 "planner/SituationAwareScorer/w_rescue=1.5",
+                 "controller/regulate_by_lowest_factor=true",
+                 "victims/tracker/gating_radius_m=1.0",
+                 "supervisor/end_when_all_confirmed=false",
+                 "runner/lockstep_period_s=0.02"};
+  EXPECT_EQ(badInputMessage(o), "");
+  // ... a misspelt one, in any section, stops the run before it starts, named (a scorer's
+  // weights have the scorer's own check: "parameters not used by ...").
+  for (const char* typo :
+       {"controller/regulate_by_lowest=true", "planner/blocked_spots_on_timeout=1",
+        "supervisor/end_when_all_confirm=false", "sim/lidar/ring=16"}) {
+    o.overrides = {typo};
+    const std::string msg = badInputMessage(o);
+    EXPECT_NE(msg.find(std::string("--set '") + typo + "': no component reads"), std::string::npos)
+        << typo << ": " << msg;
+  }
+}
+
 TEST(MissionRunner, MethodsMapToTheScorerPlugins) {
   EXPECT_EQ(scorerForMethod("sa"), "go2_frontier/SituationAwareScorer");
   EXPECT_EQ(scorerForMethod("ig"), "go2_frontier/InformationGainScorer");

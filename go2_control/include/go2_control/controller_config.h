@@ -24,6 +24,9 @@ struct ControllerConfig {
   double rotate_to_heading_wz_radps = 1.2;
   double heading_gain = 2.0;            // wz = gain * heading error while turning in place
   double regulated_min_radius_m = 0.9;  // below: v *= radius / this (curvature regulation)
+  // How the curvature, proximity, terrain and approach factors combine: true = the lowest
+  // of them (as Nav2's RPP: each is a speed limit of its own), false = their product.
+  bool regulate_by_lowest_factor = false;
   // Proximity: v *= clearance ahead / proximity_slowdown_m (clearance = free distance in
   // the corridor of the footprint widened by proximity_lateral_margin_m).
   double proximity_slowdown_m = 0.6, proximity_lateral_margin_m = 0.1;

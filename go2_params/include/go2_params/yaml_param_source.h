@@ -6,6 +6,9 @@
 #include <go2_params/param_source.h>
 #include <yaml-cpp/yaml.h>
 
+#include <memory>
+#include <mutex>
+#include <set>
 #include <string>
 
 namespace go2_params {
@@ -31,10 +34,22 @@ class YamlParamSource : public ParamSource {
   void merge(const YAML::Node& other);
   const YAML::Node& root() const { return root_; }
 
+  // Whether a reader has asked for `name` ("a/b/c"): looked it up (get*, has), or listed
+  // the keys of a map or list it is in. The in-process runner names a --set that nothing
+  // reads (a typo would otherwise run the defaults under the experiment's name).
+  // Copies share the record.
+  bool wasRead(const std::string& name) const;
+
  private:
   YAML::Node find(const std::string& name) const;  // null node when absent
+  void noteRead(const std::string& name, bool listed) const;
   YAML::Node root_;
   std::string origin_;
+  struct Reads {
+    std::mutex mutex;
+    std::set<std::string> looked_up, listed;  // names normalised as "a/b/c"
+  };
+  std::shared_ptr<Reads> reads_ = std::make_shared<Reads>();
 };
 
 }  // namespace go2_params
