@@ -351,7 +351,8 @@ void FrontierExtractor::splitCluster(const OccupancyGrid& map, const std::vector
 
 int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vector2d& robot_m,
                                    std::vector<FrontierCluster>& clusters,
-                                   std::vector<FrontierCluster>* unreachable) {
+                                   std::vector<FrontierCluster>* unreachable,
+                                   int current_goal_cell) {
   const OccupancyGrid& map = planner.map();
   resizeBuffers(map.size());
   const int w = map.width();
@@ -376,7 +377,8 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
       const int c = queue.front();
       queue.pop_front();
       const Eigen::Vector2d p = map.cellCenter(c);
-      if (std::isfinite(planner.distance_m(c)) && (p - robot_m).squaredNorm() >= min_d2) {
+      if (std::isfinite(planner.distance_m(c)) &&
+          (c == current_goal_cell || (p - robot_m).squaredNorm() >= min_d2)) {
         const double d2 = (p - cluster.centroid_m).squaredNorm();
         if (d2 < best_d2 || (d2 == best_d2 && c < best)) {
           best_d2 = d2;

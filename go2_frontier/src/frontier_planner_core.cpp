@@ -116,7 +116,15 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
       params_.incremental_extraction ? extractor_.extractIncremental(map) : extractor_.extract(map);
   result.clusters_found = static_cast<int>(clusters.size());
   std::vector<FrontierCluster> unreachable;
-  result.unreachable_dropped = extractor_.assignGoals(planner_, in.robot_m, clusters, &unreachable);
+  int current_goal_cell = -1;
+  if (selector_.hasGoal()) {
+    int gx = 0;
+    int gy = 0;
+    if (map.worldToCell(selector_.goal_m(), gx, gy))
+      current_goal_cell = map.index(gx, gy);
+  }
+  result.unreachable_dropped =
+      extractor_.assignGoals(planner_, in.robot_m, clusters, &unreachable, current_goal_cell);
   const double near_blacklist_m =
       params_.extractor.goal_search_radius_m + params_.selector.blacklist_radius_m;
   std::vector<Eigen::Vector2d> lost_m;  // frontiers that exist but are unreachable

@@ -149,6 +149,49 @@ TEST(FrontierExtractor, FrontierAtTheRobotOrUnreachableIsDropped) {
   EXPECT_TRUE(clusters.empty());
 }
 
+TEST(FrontierExtractor, TheGoalBeingFollowedStaysAGoalWhenTheRobotComesNear) {
+  // hard:22 with nf: min_goal_distance_m (0.5) > the controller's goal tolerance (0.25),
+  // so each time the robot came near its goal the goal moved to another cell of the
+  // same frontier, and back when the robot turned to it: 3 flip-flops, never reached.
+  const OccupancyGrid map = halfKnown();
+  GridPlannerParams gp;
+  gp.robot_radius_m = 0.1;
+  GridPlanner planner(gp);
+  planner.setMap(map);
+  FrontierExtractor ex(insideOnly());
+  const Eigen::Vector2d far_robot(0.5, 1.0);
+  ASSERT_TRUE(planner.computeDistancesFrom(far_robot));
+  auto clusters = ex.extract(map);
+  ASSERT_EQ(ex.assignGoals(planner, far_robot, clusters), 0);
+  ASSERT_EQ(clusters.size(), 1u);
+  const int goal = clusters[0].goal_cell;  // closest reachable cell to the centroid
+  const Eigen::Vector2d goal_m = clusters[0].goal_m;
+
+  const Eigen::Vector2d near_robot = goal_m - Eigen::Vector2d(0.3, 0.0);  // inside 0.5 m
+  ASSERT_TRUE(planner.computeDistancesFrom(near_robot));
+  auto moved = ex.extract(map);
+  ASSERT_EQ(ex.assignGoals(planner, near_robot, moved), 0);
+  ASSERT_EQ(moved.size(), 1u);
+  EXPECT_NE(moved[0].goal_cell, goal) << "a new goal is never chosen within min_goal_distance_m";
+  EXPECT_GE((moved[0].goal_m - near_robot).norm(), 0.5);
+
+  auto kept = ex.extract(map);
+  ASSERT_EQ(ex.assignGoals(planner, near_robot, kept, nullptr, goal), 0);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].goal_cell, goal) << "the goal being followed moved away from the robot";
+
+  // The exemption is only from the distance rule: a cell nearer the centroid still wins.
+  const Eigen::Vector2d other_m = goal_m + Eigen::Vector2d(0.0, 0.5);
+  int ox = 0;
+  int oy = 0;
+  ASSERT_TRUE(map.worldToCell(other_m, ox, oy));
+  ASSERT_TRUE(planner.computeDistancesFrom(far_robot));
+  auto drift = ex.extract(map);
+  ASSERT_EQ(ex.assignGoals(planner, far_robot, drift, nullptr, map.index(ox, oy)), 0);
+  ASSERT_EQ(drift.size(), 1u);
+  EXPECT_EQ(drift[0].goal_cell, goal);
+}
+
 TEST(FrontierExtractor, RejectsBadParameters) {
   FrontierExtractorParams p;
   p.min_frontier_size_m = -1.0;

@@ -358,6 +358,7 @@ int main(int argc, char** argv) {
                     {"aborted_goals", m.r["aborted_goals"]},
                     {"recoveries", m.r["recoveries"]},
                     {"falls", m.r["falls"]},
+                    {"collisions", m.r.value("collisions", Json())},
                     {"victims_confirmed", m.r["victims_confirmed"]},
                     {"victims_total", m.r["victims_total"]},
                     {"false_confirmations", m.r["false_confirmations"]},

@@ -497,9 +497,10 @@ void PlannerStage::writeTrace(double t_s, const Eigen::Vector2d& robot_xy,
   std::fputs(", \"candidates\": [", trace_);
   for (std::size_t i = 0; i < c.candidates.size(); ++i) {
     const go2_frontier::FrontierCandidate& f = c.candidates[i];
-    std::fprintf(trace_, "%s[%.2f, %.2f, %.3f, %.1f, %d%s%s%s]", i ? ", " : "",
+    std::fprintf(trace_, "%s[%.2f, %.2f, %.3f, %.1f, %d, %.2f, %.2f, %zu%s%s%s]", i ? ", " : "",
                  f.cluster.goal_m.x(), f.cluster.goal_m.y(), f.score, f.features.travel_cost_m,
-                 f.unreachable_cycles, f.reachable ? "" : ", \"unreachable\"",
+                 f.unreachable_cycles, f.cluster.centroid_m.x(), f.cluster.centroid_m.y(),
+                 f.cluster.cells.size(), f.reachable ? "" : ", \"unreachable\"",
                  f.blacklisted ? ", \"blacklisted\"" : "", f.suppressed ? ", \"suppressed\"" : "");
   }
   std::fputs("], \"blocked\": [", trace_);

@@ -49,10 +49,13 @@ class FrontierExtractor {
   // `planner`, at least min_goal_distance_m from the robot, reached from the
   // cluster through known-free cells within goal_search_radius_m) closest to its
   // centroid; clusters without one are removed (moved to `unreachable` when
-  // given, goal_cell -1). Returns how many were removed.
+  // given, goal_cell -1). Returns how many were removed. `current_goal_cell` (the
+  // goal being followed, -1 = none) is exempt from min_goal_distance_m: a robot
+  // approaching its goal must be able to reach it (goal_tolerance < min distance
+  // moved the goal away every time the robot came near, to another cell and back).
   int assignGoals(const GridPlanner& planner, const Eigen::Vector2d& robot_m,
                   std::vector<FrontierCluster>& clusters,
-                  std::vector<FrontierCluster>* unreachable = nullptr);
+                  std::vector<FrontierCluster>* unreachable = nullptr, int current_goal_cell = -1);
 
   const FrontierExtractorParams& params() const { return params_; }
 
