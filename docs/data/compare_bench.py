@@ -68,7 +68,8 @@ def main():
         if x is None or y is None:
             print(f"  {k}: only in {'experiment' if x is None else 'base'}")
             continue
-        diff = [f for f in fields if x.get(f) != y.get(f)]
+        # a field the base file does not record (older bench) is not a change
+        diff = [f for f in fields if f in x and x.get(f) != y.get(f)]
         if not diff:
             continue
         changed.append(f"{k[0]}_{k[1]}".replace(':', '_'))

@@ -1,28 +1,41 @@
 #!/usr/bin/python3
-# Draws docs/img/exploration_2026-12-19.png from the three bench_exploration result files
-# beside this script (docs/exploration.md, run of 2026-12-19). Usage: /usr/bin/python3 docs/data/plot_experiments.py
-import json, os, matplotlib
+"""Draws a comparison of bench_exploration result files per world (docs/exploration.md).
+
+Without arguments: docs/img/exploration_2026-12-19.png from the three 2026-12-19 files beside
+this script. With arguments: OUT.png NAME=FILE.json [NAME=FILE.json ...].
+Usage: /usr/bin/python3 docs/data/plot_experiments.py [OUT.png NAME=FILE ...]
+"""
+import json, os, sys, matplotlib
 matplotlib.use('Agg')
 import matplotlib.pyplot as plt
 import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
-cfg=[('default',os.path.join(HERE, 'exploration_2026-12-19_default.json')),
-     ('blocked_spot_on_timeout',os.path.join(HERE, 'exploration_2026-12-19_blocked_spot_on_timeout.json')),
-     ('robot_radius_m 0.22',os.path.join(HERE, 'exploration_2026-12-19_robot_radius_0.22.json'))]
+if len(sys.argv) > 2:
+    out = sys.argv[1]
+    cfg = [tuple(a.split('=', 1)) for a in sys.argv[2:]]
+    title = 'bench_exploration, 28 missions per configuration (spawn seed 1)'
+elif len(sys.argv) == 1:
+    out = os.path.join(HERE, '..', 'img', 'exploration_2026-12-19.png')
+    cfg = [('default', os.path.join(HERE, 'exploration_2026-12-19_default.json')),
+           ('blocked_spot_on_timeout', os.path.join(HERE, 'exploration_2026-12-19_blocked_spot_on_timeout.json')),
+           ('robot_radius_m 0.22', os.path.join(HERE, 'exploration_2026-12-19_robot_radius_0.22.json'))]
+    title = 'bench_exploration, 28 missions per configuration (spawn seed 1), 2026-12-19'
+else:
+    sys.exit(__doc__.strip())
 worlds=['s1','s2','medium:11','medium:12','medium:13','hard:21','hard:22']
 metrics=[('victims_confirmed','victims confirmed (4 methods)'),('flip_flops','flip-flops (4 methods)'),('standstill_s','standstill s (mean of 4 methods)'),('explored_fraction_at_1000s','explored fraction at 1000 s (mean)')]
 fig,axs=plt.subplots(2,2,figsize=(12,7))
-x=np.arange(len(worlds)); w=0.27
-for ax,(m,title) in zip(axs.flat,metrics):
+x=np.arange(len(worlds)); w=0.8/len(cfg)
+for ax,(m,title_m) in zip(axs.flat,metrics):
     for i,(name,p) in enumerate(cfg):
         runs=json.load(open(p))['runs']
         vals=[]
         for wd in worlds:
             v=[r[m] for r in runs if r['scenario']==wd]
             vals.append(sum(v) if m in ('victims_confirmed','flip_flops') else sum(v)/len(v))
-        ax.bar(x+(i-1)*w,vals,w,label=name)
-    ax.set_xticks(x); ax.set_xticklabels(worlds,fontsize=8); ax.set_title(title,fontsize=10)
+        ax.bar(x+(i-(len(cfg)-1)/2)*w,vals,w,label=name)
+    ax.set_xticks(x); ax.set_xticklabels(worlds,fontsize=8); ax.set_title(title_m,fontsize=10)
     if m=='flip_flops': ax.set_yscale('symlog')
 axs[0,0].legend(fontsize=8)
-fig.suptitle('bench_exploration, 28 missions per configuration (spawn seed 1), 2026-12-19')
-fig.tight_layout(); fig.savefig(os.path.join(HERE, '..', 'img', 'exploration_2026-12-19.png'),dpi=90)
+fig.suptitle(title)
+fig.tight_layout(); fig.savefig(out,dpi=90)
