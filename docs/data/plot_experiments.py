@@ -24,7 +24,10 @@ else:
     sys.exit(__doc__.strip())
 worlds=['s1','s2','medium:11','medium:12','medium:13','hard:21','hard:22']
 metrics=[('victims_confirmed','victims confirmed (4 methods)'),('flip_flops','flip-flops (4 methods)'),('standstill_s','standstill s (mean of 4 methods)'),('explored_fraction_at_1000s','explored fraction at 1000 s (mean)')]
-fig,axs=plt.subplots(2,2,figsize=(12,7))
+# the simulator's collisions: only when every file records them (bench runs since 2026-12-23)
+if all('collisions' in json.load(open(p))['runs'][0] for _, p in cfg):
+    metrics += [('collisions','simulator collisions (4 methods)'),('sim_time_s','mission sim s (mean; 1000 = budget)')]
+fig,axs=plt.subplots(2,len(metrics)//2,figsize=(6*len(metrics)//2,7))
 x=np.arange(len(worlds)); w=0.8/len(cfg)
 for ax,(m,title_m) in zip(axs.flat,metrics):
     for i,(name,p) in enumerate(cfg):
@@ -32,10 +35,11 @@ for ax,(m,title_m) in zip(axs.flat,metrics):
         vals=[]
         for wd in worlds:
             v=[r[m] for r in runs if r['scenario']==wd]
-            vals.append(sum(v) if m in ('victims_confirmed','flip_flops') else sum(v)/len(v))
+            vals.append(sum(v) if m in ('victims_confirmed','flip_flops','collisions') else sum(v)/len(v))
         ax.bar(x+(i-(len(cfg)-1)/2)*w,vals,w,label=name)
     ax.set_xticks(x); ax.set_xticklabels(worlds,fontsize=8); ax.set_title(title_m,fontsize=10)
-    if m=='flip_flops': ax.set_yscale('symlog')
+    if m=='flip_flops':
+        ax.set_yscale('symlog'); ax.set_ylim(0, max(1.0, ax.get_ylim()[1]))
 axs[0,0].legend(fontsize=8)
 fig.suptitle(title)
 fig.tight_layout(); fig.savefig(out,dpi=90)
