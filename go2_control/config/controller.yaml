@@ -21,6 +21,7 @@ rotate_to_heading_wz_radps: 1.2
 heading_gain: 2.0
 regulated_min_radius_m: 0.9     # curvature regulation: v *= radius / this below it
 regulate_by_lowest_factor: false  # speed = max_speed x the lowest of the curvature, proximity, terrain, approach factors (Nav2 RPP); false = their product
+lowest_factor_keeps_proximity: false  # with regulate_by_lowest_factor: proximity x the lowest of the other three
 # obstacle-aware speed and collision check
 proximity_slowdown_m: 0.6       # v *= clearance ahead / this
 proximity_lateral_margin_m: 0.1

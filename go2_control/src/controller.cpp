@@ -358,8 +358,11 @@ Twist2D Controller::track(const ControllerInput& in, ControllerDiagnostics& diag
   diag.proximity_factor = f_p;
   diag.terrain_factor = f_t;
   diag.approach_factor = f_a;
-  const double f =
-      config_.regulate_by_lowest_factor ? std::min({f_c, f_p, f_t, f_a}) : f_c * f_p * f_t * f_a;
+  double f = f_c * f_p * f_t * f_a;
+  if (config_.regulate_by_lowest_factor) {
+    f = config_.lowest_factor_keeps_proximity ? std::min({f_c, f_t, f_a}) * f_p
+                                              : std::min({f_c, f_p, f_t, f_a});
+  }
   double v = std::max(config_.max_speed_mps * f, config_.min_speed_mps);
   double w = v * kappa;
   if (std::abs(w) > config_.max_wz_radps) {

@@ -138,6 +138,7 @@ ControllerConfig readControllerConfig(const go2_params::ParamSource& source) {
   });
   go2_params::readBool(source, "allow_reversing", c.allow_reversing);
   go2_params::readBool(source, "regulate_by_lowest_factor", c.regulate_by_lowest_factor);
+  go2_params::readBool(source, "lowest_factor_keeps_proximity", c.lowest_factor_keeps_proximity);
   crossChecks(c, [&](const std::string& name, double v, const std::string& reason) {
     go2_params::fail(source, name, name == "map_frame" ? c.map_frame : str(v), reason);
   });
@@ -145,7 +146,8 @@ ControllerConfig readControllerConfig(const go2_params::ParamSource& source) {
 }
 
 std::vector<std::string> controllerParameterNames() {
-  std::vector<std::string> names{"map_frame", "allow_reversing", "regulate_by_lowest_factor"};
+  std::vector<std::string> names{"map_frame", "allow_reversing", "regulate_by_lowest_factor",
+                                 "lowest_factor_keeps_proximity"};
   ControllerConfig c;
   visitRanges(c, [&](const char* name, auto&, auto, auto) { names.emplace_back(name); });
   return names;

@@ -126,6 +126,24 @@ ControllerOutput firstUpdate(const std::shared_ptr<Plan>& plan, const Pose2D& po
   return ctl.update(in);
 }
 
+// A free grid of width x height cells of 0.1 m with its origin at (x0, y0).
+std::shared_ptr<Grid2D> freeGrid(double x0, double y0, int width, int height) {
+  auto grid = std::make_shared<Grid2D>();
+  grid->origin_x_m = x0;
+  grid->origin_y_m = y0;
+  grid->resolution_m = 0.1;
+  grid->width = width;
+  grid->height = height;
+  grid->data.assign(std::size_t(width) * std::size_t(height), 0);
+  return grid;
+}
+
+// Every cell of column `x` of the grid set to `value`.
+void setColumn(Grid2D& grid, int x, int value) {
+  for (int iy = 0; iy < grid.height; ++iy)
+    grid.data[std::size_t(iy * grid.width + x)] = static_cast<std::int8_t>(value);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------- path geometry
@@ -198,32 +216,20 @@ TEST(ControllerSpeed, MonotoneInObstacleDistanceAndCappedByTheMissionSpeed) {
 
 TEST(ControllerSpeed, TerrainDifficultyUnderThePathScalesTheSpeed) {
   auto plan = straightPlan(0, 0, 6, 0, 1);
-  auto grid = std::make_shared<Grid2D>();
-  grid->origin_x_m = -1;
-  grid->origin_y_m = -2;
-  grid->resolution_m = 0.1;
-  grid->width = 80;
-  grid->height = 40;
-  grid->data.assign(80 * 40, 0);
+  auto grid = freeGrid(-1, -2, 80, 40);
   const double v_flat = firstUpdate(plan, Pose2D(), {}, grid).diag.desired.vx_mps;
   EXPECT_NEAR(v_flat, 0.5, 1e-9);
   // Difficulty 100 at x = 1.0 (within terrain_lookahead_m): v *= 1 - 0.6.
-  for (int iy = 0; iy < 40; ++iy) {
-    grid->data[iy * 80 + 20] = 100;
-  }
+  setColumn(*grid, 20, 100);
   const ControllerOutput hard = firstUpdate(plan, Pose2D(), {}, grid);
   EXPECT_NEAR(hard.diag.terrain_factor, 0.4, 1e-9);
   EXPECT_NEAR(hard.diag.desired.vx_mps, 0.2, 1e-9);
   // Difficulty 60: half way between free (20) and 100.
-  for (int iy = 0; iy < 40; ++iy) {
-    grid->data[iy * 80 + 20] = 60;
-  }
+  setColumn(*grid, 20, 60);
   EXPECT_NEAR(firstUpdate(plan, Pose2D(), {}, grid).diag.terrain_factor, 0.7, 1e-9);
   // Beyond the lookahead (x = 3): no effect.
-  for (int iy = 0; iy < 40; ++iy) {
-    grid->data[iy * 80 + 20] = 0;
-    grid->data[iy * 80 + 40] = 100;
-  }
+  setColumn(*grid, 20, 0);
+  setColumn(*grid, 40, 100);
   EXPECT_NEAR(firstUpdate(plan, Pose2D(), {}, grid).diag.terrain_factor, 1.0, 1e-9);
 }
 
@@ -231,16 +237,8 @@ TEST(ControllerSpeed, FactorsCombineAsTheirProductOrTheirLowest) {
   // Difficult terrain under the path (factor 0.4) and a wall ahead within the
   // proximity distance: two limits at once.
   auto plan = straightPlan(0, 0, 6, 0, 1);
-  auto grid = std::make_shared<Grid2D>();
-  grid->origin_x_m = -1;
-  grid->origin_y_m = -2;
-  grid->resolution_m = 0.1;
-  grid->width = 80;
-  grid->height = 40;
-  grid->data.assign(80 * 40, 0);
-  for (int iy = 0; iy < 40; ++iy) {
-    grid->data[iy * 80 + 20] = 100;
-  }
+  auto grid = freeGrid(-1, -2, 80, 40);
+  setColumn(*grid, 20, 100);
   const std::vector<Eigen::Vector2d> wall{{0.9, 0.1}, {0.9, 0.0}, {0.9, -0.1}};
   ControllerConfig c;
   const ControllerOutput prod = firstUpdate(plan, Pose2D(), wall, grid, c);
@@ -259,6 +257,11 @@ TEST(ControllerSpeed, FactorsCombineAsTheirProductOrTheirLowest) {
               1e-9);
   EXPECT_NEAR(low.diag.desired.vx_mps, 0.5 * 0.4, 1e-9);
   EXPECT_GT(low.diag.desired.vx_mps, prod.diag.desired.vx_mps + 0.01);
+  c.lowest_factor_keeps_proximity = true;
+  const ControllerOutput lowp = firstUpdate(plan, Pose2D(), wall, grid, c);
+  ASSERT_EQ(lowp.status.state, ControllerState::Active);
+  EXPECT_NEAR(lowp.diag.desired.vx_mps, 0.5 * 0.4 * lowp.diag.proximity_factor, 1e-9);
+  EXPECT_LT(lowp.diag.desired.vx_mps, low.diag.desired.vx_mps);
 }
 
 TEST(ControllerTracking, RotatesInPlaceWhenThePathTurnsBehind) {
@@ -650,13 +653,7 @@ TEST(ControllerStates, BadPlansAreAbortedAtOnceWithTheReason) {
   }
   {  // goal inside an obstacle of projected_map
     Harness h;
-    auto grid = std::make_shared<Grid2D>();
-    grid->origin_x_m = 0;
-    grid->origin_y_m = -1;
-    grid->resolution_m = 0.1;
-    grid->width = 40;
-    grid->height = 20;
-    grid->data.assign(800, 0);
+    auto grid = freeGrid(0, -1, 40, 20);
     grid->data[10 * 40 + 20] = 100;  // cell containing (2.05, 0.05)
     h.occupancy = grid;
     h.plan = straightPlan(0, 0, 2.05, 0.05, 1);
@@ -671,12 +668,7 @@ TEST(ControllerStates, GoalInsideAnObstacleOfANewProjectedMapAborts) {
   Harness h;
   h.plan = straightPlan(0, 0, 3, 0, 1);
   h.runUntil([](const ControllerOutput&) { return false; }, 0.5);
-  auto grid = std::make_shared<Grid2D>();
-  grid->resolution_m = 0.1;
-  grid->origin_y_m = -1.0;
-  grid->width = 40;
-  grid->height = 20;
-  grid->data.assign(800, 0);
+  auto grid = freeGrid(0, -1, 40, 20);
   h.occupancy = grid;
   h.step();
   EXPECT_EQ(h.last.status.state, ControllerState::Active);  // free goal cell

@@ -27,6 +27,9 @@ struct ControllerConfig {
   // How the curvature, proximity, terrain and approach factors combine: true = the lowest
   // of them (as Nav2's RPP: each is a speed limit of its own), false = their product.
   bool regulate_by_lowest_factor = false;
+  // With regulate_by_lowest_factor: the proximity factor still multiplies the lowest of the
+  // curvature, terrain and approach factors (a turn near an obstacle stays slow).
+  bool lowest_factor_keeps_proximity = false;
   // Proximity: v *= clearance ahead / proximity_slowdown_m (clearance = free distance in
   // the corridor of the footprint widened by proximity_lateral_margin_m).
   double proximity_slowdown_m = 0.6, proximity_lateral_margin_m = 0.1;
