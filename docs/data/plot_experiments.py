@@ -24,14 +24,15 @@ else:
     sys.exit(__doc__.strip())
 worlds=['s1','s2','medium:11','medium:12','medium:13','hard:21','hard:22']
 metrics=[('victims_confirmed','victims confirmed (4 methods)'),('flip_flops','flip-flops (4 methods)'),('standstill_s','standstill s (mean of 4 methods)'),('explored_fraction_at_1000s','explored fraction at 1000 s (mean)')]
+runs_of = {p: json.load(open(p))['runs'] for _, p in cfg}
 # the simulator's collisions: only when every file records them (bench runs since 2026-12-23)
-if all('collisions' in json.load(open(p))['runs'][0] for _, p in cfg):
+if all('collisions' in runs_of[p][0] for _, p in cfg):
     metrics += [('collisions','simulator collisions (4 methods)'),('sim_time_s','mission sim s (mean; 1000 = budget)')]
 fig,axs=plt.subplots(2,len(metrics)//2,figsize=(6*len(metrics)//2,7))
 x=np.arange(len(worlds)); w=0.8/len(cfg)
 for ax,(m,title_m) in zip(axs.flat,metrics):
     for i,(name,p) in enumerate(cfg):
-        runs=json.load(open(p))['runs']
+        runs=runs_of[p]
         vals=[]
         for wd in worlds:
             v=[r[m] for r in runs if r['scenario']==wd]

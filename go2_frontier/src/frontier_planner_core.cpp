@@ -116,13 +116,7 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
       params_.incremental_extraction ? extractor_.extractIncremental(map) : extractor_.extract(map);
   result.clusters_found = static_cast<int>(clusters.size());
   std::vector<FrontierCluster> unreachable;
-  int current_goal_cell = -1;
-  if (selector_.hasGoal()) {
-    int gx = 0;
-    int gy = 0;
-    if (map.worldToCell(selector_.goal_m(), gx, gy))
-      current_goal_cell = map.index(gx, gy);
-  }
+  const int current_goal_cell = selector_.hasGoal() ? map.cellIndex(selector_.goal_m()) : -1;
   result.unreachable_dropped =
       extractor_.assignGoals(planner_, in.robot_m, clusters, &unreachable, current_goal_cell);
   const double near_blacklist_m =
@@ -191,15 +185,12 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
       // Cells back into this map's indices (its geometry may have changed).
       r.cluster.cells.clear();
       for (const Eigen::Vector2d& p : r.cells_m) {
-        int x = 0;
-        int y = 0;
-        if (map.worldToCell(p, x, y)) {
-          r.cluster.cells.push_back(map.index(x, y));
+        const int cell = map.cellIndex(p);
+        if (cell >= 0) {
+          r.cluster.cells.push_back(cell);
         }
       }
-      int gx = 0;
-      int gy = 0;
-      r.cluster.goal_cell = map.worldToCell(r.cluster.goal_m, gx, gy) ? map.index(gx, gy) : -1;
+      r.cluster.goal_cell = map.cellIndex(r.cluster.goal_m);
       held.push_back(std::move(r));
     }
   }
@@ -281,13 +272,11 @@ bool FrontierPlannerCore::planTo(const Eigen::Vector2d& robot_m, const Eigen::Ve
   if (!planner_.hasMap() || !planner_.computeDistancesFrom(robot_m)) {
     return false;
   }
-  int gx = 0;
-  int gy = 0;
-  if (!planner_.map().worldToCell(goal_m, gx, gy)) {
+  const int goal_cell = planner_.map().cellIndex(goal_m);
+  if (goal_cell < 0) {
     return false;
   }
-  const std::vector<int> cells =
-      planner_.planAStar(planner_.startCell(), planner_.map().index(gx, gy), &length_m);
+  const std::vector<int> cells = planner_.planAStar(planner_.startCell(), goal_cell, &length_m);
   for (int c : cells) {
     plan_m.push_back(planner_.map().cellCenter(c));
   }

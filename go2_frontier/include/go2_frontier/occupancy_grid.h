@@ -41,6 +41,12 @@ class OccupancyGrid {
 
   // Cell containing the world point; false when it lies outside the grid.
   bool worldToCell(const Eigen::Vector2d& p_m, int& x, int& y) const;
+  // Index of the cell containing the world point; -1 when it lies outside the grid.
+  int cellIndex(const Eigen::Vector2d& p_m) const {
+    int x = 0;
+    int y = 0;
+    return worldToCell(p_m, x, y) ? index(x, y) : -1;
+  }
   Eigen::Vector2d cellCenter(int x, int y) const {
     return origin_m_ + resolution_m_ * Eigen::Vector2d(x + 0.5, y + 0.5);
   }
