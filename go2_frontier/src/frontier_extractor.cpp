@@ -373,6 +373,7 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
     }
     int best = -1;
     double best_d2 = std::numeric_limits<double>::infinity();
+    double current_d2 = -1.0;  // >= 0: the followed goal's cell is a reachable choice here
     while (!queue.empty()) {
       const int c = queue.front();
       queue.pop_front();
@@ -380,6 +381,9 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
       if (std::isfinite(planner.distance_m(c)) &&
           (c == current_goal_cell || (p - robot_m).squaredNorm() >= min_d2)) {
         const double d2 = (p - cluster.centroid_m).squaredNorm();
+        if (c == current_goal_cell) {
+          current_d2 = d2;
+        }
         if (d2 < best_d2 || (d2 == best_d2 && c < best)) {
           best_d2 = d2;
           best = c;
@@ -395,6 +399,13 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
           queue.push_back(ni);
         }
       });
+    }
+    // The followed goal's cell is kept while it is no more than a cell farther from
+    // the centroid than the nearest one: two cells equally near (or a centroid that
+    // drifts a little as the map grows) do not move the goal back and forth.
+    if (current_d2 >= 0.0 && best != current_goal_cell &&
+        std::sqrt(current_d2) <= std::sqrt(best_d2) + map.resolution_m()) {
+      best = current_goal_cell;
     }
     if (best < 0) {
       ++removed;

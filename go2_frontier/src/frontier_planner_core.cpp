@@ -221,6 +221,7 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
       cand.unreachable_cycles = held[i - reachable_count].unreachable_cycles;
     }
     goals[i].goal_m = cand.cluster.goal_m;
+    goals[i].frontier_m = cand.cluster.centroid_m;
     goals[i].score = cand.score;
     goals[i].reachable = cand.reachable;
   }

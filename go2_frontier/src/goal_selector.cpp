@@ -66,11 +66,12 @@ void GoalSelector::abandon(const Eigen::Vector2d& goal_m) {
   }
 }
 
-void GoalSelector::setGoal(const Eigen::Vector2d& goal_m, const Eigen::Vector2d& robot_m,
-                           double now_s, bool reset_timer) {
+void GoalSelector::setGoal(const GoalCandidate& goal, const Eigen::Vector2d& robot_m, double now_s,
+                           bool reset_timer) {
   has_goal_ = true;
-  goal_m_ = goal_m;
-  best_distance_m_ = (robot_m - goal_m).norm();
+  goal_m_ = goal.goal_m;
+  frontier_m_ = goal.frontier_m;
+  best_distance_m_ = (robot_m - goal_m_).norm();
   if (reset_timer || !timer_running_) {
     last_progress_s_ = now_s;
     timer_running_ = true;
@@ -112,9 +113,11 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
   }
   int current = -1;
   if (has_goal_) {
+    // The nearest candidate by goal cell or by frontier centroid (NaN never matches).
     double best_d2 = params_.same_goal_radius_m * params_.same_goal_radius_m;
     for (size_t i = 0; i < candidates.size(); ++i) {
-      const double d2 = (candidates[i].goal_m - goal_m_).squaredNorm();
+      const double d2 = std::min((candidates[i].goal_m - goal_m_).squaredNorm(),
+                                 (candidates[i].frontier_m - frontier_m_).squaredNorm());
       if (!candidates[i].blacklisted && d2 <= best_d2) {
         best_d2 = d2;
         current = static_cast<int>(i);
@@ -146,6 +149,7 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
       // Keep following the same frontier (its goal may drift as the map grows).
       if (cur.reachable) {
         goal_m_ = cur.goal_m;
+        frontier_m_ = cur.frontier_m;
       }
       sel.index = current;
       return sel;
@@ -176,7 +180,7 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
   sel.index = best;
   sel.changed = true;
   sel.reason = reason;
-  setGoal(candidates[static_cast<size_t>(best)].goal_m, robot_m, now_s,
+  setGoal(candidates[static_cast<size_t>(best)], robot_m, now_s,
           reason == GoalSwitchReason::kFirstGoal || reason == GoalSwitchReason::kReached ||
               reason == GoalSwitchReason::kBlacklisted);
   return sel;

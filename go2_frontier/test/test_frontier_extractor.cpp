@@ -192,6 +192,37 @@ TEST(FrontierExtractor, TheGoalBeingFollowedStaysAGoalWhenTheRobotComesNear) {
   EXPECT_EQ(drift[0].goal_cell, goal);
 }
 
+TEST(FrontierExtractor, TheGoalBeingFollowedKeepsItsCellAgainstAnEquallyNearOne) {
+  // hard:22 with blocked_spot_on_timeout: a rubble-pocket frontier had two goal cells
+  // equally near its centroid; one flickered in reachability and the goal went A-B-A.
+  // halfKnown's centroid (1.95, 1.0) lies on the edge between rows 9 and 10.
+  const OccupancyGrid map = halfKnown();
+  GridPlannerParams gp;
+  gp.robot_radius_m = 0.1;
+  GridPlanner planner(gp);
+  planner.setMap(map);
+  FrontierExtractor ex(insideOnly());
+  const Eigen::Vector2d robot(0.5, 1.0);
+  ASSERT_TRUE(planner.computeDistancesFrom(robot));
+  auto fresh = ex.extract(map);
+  ASSERT_EQ(ex.assignGoals(planner, robot, fresh), 0);
+  ASSERT_EQ(fresh.size(), 1u);
+  const int a = fresh[0].goal_cell;  // row 9 or 10 (the centroid's rounding decides)
+  ASSERT_EQ(map.cellX(a), 19);
+  const int row_a = map.cellY(a);
+  ASSERT_TRUE(row_a == 9 || row_a == 10);
+  const int dir = row_a == 9 ? 1 : -1;  // toward the other, equally near row
+  const int b = map.index(19, row_a + dir);
+
+  auto kept = ex.extract(map);
+  ASSERT_EQ(ex.assignGoals(planner, robot, kept, nullptr, b), 0);
+  EXPECT_EQ(kept[0].goal_cell, b) << "the followed, equally near cell is kept";
+
+  auto far = ex.extract(map);  // 0.25 m from the centroid vs 0.05: the goal moves
+  ASSERT_EQ(ex.assignGoals(planner, robot, far, nullptr, map.index(19, row_a + 3 * dir)), 0);
+  EXPECT_EQ(far[0].goal_cell, a);
+}
+
 TEST(FrontierExtractor, RejectsBadParameters) {
   FrontierExtractorParams p;
   p.min_frontier_size_m = -1.0;

@@ -64,6 +64,34 @@ TEST(GoalSelector, FollowsADriftingGoalAndSwitchesWhenItsFrontierIsGone) {
   EXPECT_NEAR(s.goal_m().x(), 5.0, 1e-12);
 }
 
+TEST(GoalSelector, AGoalWhoseCellJumpsIsMatchedByItsFrontier) {
+  // hard:22: a frontier's goal cell jumped 1.28 m (> same_goal_radius_m) between two
+  // cells equally near its centroid; matched by goal cell alone each jump was goal_gone.
+  GoalSelector s;
+  auto c = two(1.0, 0.5);
+  c[0].frontier_m = {0.0, 5.6};
+  c[1].frontier_m = {5.6, 0.0};
+  ASSERT_EQ(s.select(c, kRobot, 0.0).index, 0);
+  c[0].goal_m = {1.28, 5.0};  // same centroid, the other cell
+  auto sel = s.select(c, kRobot, 1.0);
+  EXPECT_EQ(sel.index, 0);
+  EXPECT_FALSE(sel.changed);
+  EXPECT_NEAR(s.goal_m().x(), 1.28, 1e-12);
+  c[0].goal_m = {0.0, 5.0};  // and back: still no switch, nothing abandoned
+  sel = s.select(c, kRobot, 2.0);
+  EXPECT_FALSE(sel.changed);
+  EXPECT_TRUE(s.abandoned().empty());
+
+  // Without centroids the same jump is a switch (goal_gone): the match is by goal alone.
+  GoalSelector t;
+  auto d = two(1.0, 0.5);
+  ASSERT_EQ(t.select(d, kRobot, 0.0).index, 0);
+  d[0].goal_m = {1.28, 5.0};
+  sel = t.select(d, kRobot, 1.0);
+  EXPECT_TRUE(sel.changed);
+  EXPECT_STREQ(go2_frontier::toString(sel.reason), "goal_gone");
+}
+
 TEST(GoalSelector, AbortedGoalsAreBlacklistedPreemptedAreNot) {
   GoalSelector s;
   auto c = two(2.0, 1.0);

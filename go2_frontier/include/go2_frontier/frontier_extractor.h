@@ -52,7 +52,9 @@ class FrontierExtractor {
   // given, goal_cell -1). Returns how many were removed. `current_goal_cell` (the
   // goal being followed, -1 = none) is exempt from min_goal_distance_m: a robot
   // approaching its goal must be able to reach it (goal_tolerance < min distance
-  // moved the goal away every time the robot came near, to another cell and back).
+  // moved the goal away every time the robot came near, to another cell and back),
+  // and is kept while no more than one cell farther from the centroid than the
+  // closest (two cells equally near, one flickering in reachability, moved it A-B-A).
   int assignGoals(const GridPlanner& planner, const Eigen::Vector2d& robot_m,
                   std::vector<FrontierCluster>& clusters,
                   std::vector<FrontierCluster>* unreachable = nullptr, int current_goal_cell = -1);

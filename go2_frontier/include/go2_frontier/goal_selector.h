@@ -7,6 +7,10 @@
 //   (GoalCandidate::reachable false) may stay the current goal, never becomes a new one;
 // - the last abandoned_memory abandoned goals are not chosen again while another
 //   candidate exists (no A-B-A-B);
+// - the goal in force is matched by its goal cell or by its frontier's centroid
+//   (GoalCandidate::frontier_m), both within same_goal_radius_m: a frontier whose
+//   goal cell jumps farther (two cells equally near its centroid, one flickering in
+//   reachability) is still the same goal, not a goal_gone switch;
 // - a blacklist: aborted goals, goals reached twice, goals without progress for
 //   progress_timeout_s, where the timer counts time without progress toward *any*
 //   goal (switching goals does not reset it; reaching one, an abort or a timeout does);
@@ -15,6 +19,7 @@
 
 #include <Eigen/Core>
 #include <deque>
+#include <limits>
 #include <vector>
 
 namespace go2_frontier {
@@ -44,6 +49,8 @@ const char* toString(GoalSwitchReason reason);
 
 struct GoalCandidate {
   Eigen::Vector2d goal_m = Eigen::Vector2d::Zero();
+  // The frontier's centroid; NaN (default) = unknown, the goal is matched by goal_m alone.
+  Eigen::Vector2d frontier_m = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   double score = 0.0;
   bool reachable = true;     // input: false = held by the core after becoming unreachable
   bool blacklisted = false;  // output of select()
@@ -84,7 +91,7 @@ class GoalSelector {
   const GoalSelectorParams& params() const { return params_; }
 
  private:
-  void setGoal(const Eigen::Vector2d& goal_m, const Eigen::Vector2d& robot_m, double now_s,
+  void setGoal(const GoalCandidate& goal, const Eigen::Vector2d& robot_m, double now_s,
                bool reset_timer);
   void abandon(const Eigen::Vector2d& goal_m);
 
@@ -94,6 +101,7 @@ class GoalSelector {
   std::deque<Eigen::Vector2d> abandoned_;  // newest last, at most abandoned_memory
   bool has_goal_ = false;
   Eigen::Vector2d goal_m_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d frontier_m_ = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   double best_distance_m_ = 0.0;
   bool timer_running_ = false;
   double last_progress_s_ = 0.0;
