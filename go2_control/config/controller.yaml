@@ -18,6 +18,7 @@ min_lookahead_m: 0.4
 max_lookahead_m: 1.0
 rotate_to_heading_angle_rad: 0.785
 rotate_to_heading_wz_radps: 1.2
+turn_walk_speed_mps: 0.0       # while turning toward the lookahead, walk toward it too (when as free as the turn); 0 = turn in place
 heading_gain: 2.0
 regulated_min_radius_m: 0.9     # curvature regulation: v *= radius / this below it
 regulate_by_lowest_factor: false  # speed = max_speed x the lowest of the curvature, proximity, terrain, approach factors (Nav2 RPP); false = their product

@@ -299,7 +299,24 @@ Twist2D Controller::track(const ControllerInput& in, ControllerDiagnostics& diag
     diag.rotating_to_heading = true;
     t.wz_radps = std::clamp(config_.heading_gain * angle, -config_.rotate_to_heading_wz_radps,
                             config_.rotate_to_heading_wz_radps);
-    const Twist2D turn = collisionScaled(t, diag, config_.footprint_padding_m);
+    Twist2D turn = collisionScaled(t, diag, config_.footprint_padding_m);
+    if (config_.turn_walk_speed_mps > 0.0 && diag.collision_factor >= 1.0 && l.norm() > 1e-6) {
+      // Walk toward the lookahead while turning to it (in the base frame, so the direction
+      // follows the turn); only when that is as free as the turn alone, else turn in place.
+      const Eigen::Vector2d u = l.normalized();
+      double k = config_.turn_walk_speed_mps;
+      if (std::abs(u.y()) * k > config_.max_vy_mps) {
+        k = config_.max_vy_mps / std::abs(u.y());
+      }
+      ControllerDiagnostics walk_diag = diag;
+      const Twist2D walk = collisionScaled(Twist2D{k * u.x(), k * u.y(), t.wz_radps}, walk_diag,
+                                           config_.footprint_padding_m);
+      if (walk_diag.collision_factor >= 1.0) {
+        walk_diag.turn_walking = true;
+        diag = walk_diag;
+        turn = walk;
+      }
+    }
     if (!config_.allow_reversing || l.x() >= 0.0) {
       return turn;
     }

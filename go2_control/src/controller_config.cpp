@@ -25,6 +25,7 @@ void visitRanges(Config& c, F&& f) {
   f("max_lookahead_m", c.max_lookahead_m, 0.05, 10.0);
   f("rotate_to_heading_angle_rad", c.rotate_to_heading_angle_rad, 0.05, M_PI);
   f("rotate_to_heading_wz_radps", c.rotate_to_heading_wz_radps, 1e-3, 1.5);
+  f("turn_walk_speed_mps", c.turn_walk_speed_mps, 0.0, 0.4);
   f("heading_gain", c.heading_gain, 1e-3, 100.0);
   f("regulated_min_radius_m", c.regulated_min_radius_m, 0.0, 100.0);
   f("proximity_slowdown_m", c.proximity_slowdown_m, 0.0, 10.0);
@@ -100,6 +101,9 @@ void crossChecks(const ControllerConfig& c,
   }
   if (c.rotate_to_heading_wz_radps > c.max_wz_radps) {
     bad("rotate_to_heading_wz_radps", c.rotate_to_heading_wz_radps, "must be <= max_wz_radps");
+  }
+  if (c.turn_walk_speed_mps > c.max_vx_mps) {
+    bad("turn_walk_speed_mps", c.turn_walk_speed_mps, "must be <= max_vx_mps");
   }
   if (c.obstacle_min_height_m >= c.obstacle_max_height_m) {
     bad("obstacle_min_height_m", c.obstacle_min_height_m, "must be < obstacle_max_height_m");

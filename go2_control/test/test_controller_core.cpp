@@ -271,6 +271,37 @@ TEST(ControllerTracking, RotatesInPlaceWhenThePathTurnsBehind) {
   EXPECT_NEAR(std::abs(o.diag.desired.wz_radps), 1.2, 1e-9);
 }
 
+TEST(ControllerTracking, WalksTowardThePathWhileTurningWhenThatIsFree) {
+  // Path to the left (lookahead 90 deg off): turn and walk sideways toward it at once.
+  ControllerConfig c;
+  c.turn_walk_speed_mps = 0.2;
+  const auto left = straightPlan(0, 0, 0, 3, 1);
+  const ControllerOutput o = firstUpdate(left, Pose2D(), {}, nullptr, c);
+  EXPECT_TRUE(o.diag.rotating_to_heading);
+  EXPECT_TRUE(o.diag.turn_walking);
+  EXPECT_NEAR(o.diag.desired.vy_mps, 0.2, 1e-6);  // toward (0, 1) in the base frame
+  EXPECT_NEAR(o.diag.desired.vx_mps, 0.0, 1e-6);
+  EXPECT_GT(o.diag.desired.wz_radps, 0.5);
+  // Behind the robot: backwards while turning.
+  const ControllerOutput b = firstUpdate(straightPlan(0, 0, -3, 0, 1), Pose2D(), {}, nullptr, c);
+  EXPECT_TRUE(b.diag.turn_walking);
+  EXPECT_LT(b.diag.desired.vx_mps, -0.19);
+  // A wall on that side, clear of the turn but not of the walk: it turns in place.
+  std::vector<Eigen::Vector2d> wall;
+  for (double x = -0.6; x <= 0.6; x += 0.02)
+    wall.emplace_back(x, 0.5);  // clear of the turn (half-diagonal 0.39 + padding)
+  const ControllerOutput w = firstUpdate(left, Pose2D(), wall, nullptr, c);
+  EXPECT_TRUE(w.diag.rotating_to_heading);
+  EXPECT_FALSE(w.diag.turn_walking);
+  EXPECT_DOUBLE_EQ(w.diag.desired.vy_mps, 0.0);
+  EXPECT_DOUBLE_EQ(w.diag.collision_factor, 1.0);  // the turn itself is free
+  EXPECT_NEAR(w.diag.desired.wz_radps, 1.2, 1e-9);
+  // Off (the default): the turn in place of RotatesInPlaceWhenThePathTurnsBehind.
+  const ControllerOutput off = firstUpdate(left, Pose2D());
+  EXPECT_FALSE(off.diag.turn_walking);
+  EXPECT_DOUBLE_EQ(off.diag.desired.vy_mps, 0.0);
+}
+
 TEST(ControllerTracking, LateralCorrectionTowardsThePath) {
   // Robot 0.1 m left of the path: vy < 0 (towards it), within lateral_max_speed_mps.
   const ControllerOutput o = firstUpdate(straightPlan(0, 0, 5, 0, 1), Pose2D{0.5, 0.1, 0.0});

@@ -22,6 +22,9 @@ struct ControllerConfig {
   double lookahead_time_s = 1.5, min_lookahead_m = 0.4, max_lookahead_m = 1.0;
   double rotate_to_heading_angle_rad = 0.785;  // lookahead further off than this: turn in place
   double rotate_to_heading_wz_radps = 1.2;
+  // While turning toward the lookahead, walk toward it at this speed too (the Go2 walks
+  // sideways and backwards), when that twist is as free as the turn; 0 = turn in place.
+  double turn_walk_speed_mps = 0.0;
   double heading_gain = 2.0;            // wz = gain * heading error while turning in place
   double regulated_min_radius_m = 0.9;  // below: v *= radius / this (curvature regulation)
   // How the curvature, proximity, terrain and approach factors combine: true = the lowest

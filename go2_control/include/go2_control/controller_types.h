@@ -98,6 +98,7 @@ struct ControllerInput {
 struct ControllerDiagnostics {
   Twist2D desired;  // the command before the acceleration limits
   bool rotating_to_heading = false;
+  bool turn_walking = false;    // walking toward the lookahead while turning (turn_walk_speed_mps)
   bool reversing = false;       // backing up along the path (turning in place blocked)
   bool narrow_passage = false;  // creeping with the smaller side padding (narrow_speed_mps)
   double lookahead_m = 0.0;
