@@ -121,6 +121,19 @@ void traceController(std::FILE* f, double t, const ControllerOutputSnapshot& c,
                b.base_pose.y_m, b.base_pose.yaw_rad);
 }
 
+// One JSON line per simulator contact event not traced yet (when, which part, what, where).
+void traceCollisions(std::FILE* f, const std::vector<go2_sim_bullet::CollisionEvent>& events,
+                     std::size_t& traced) {
+  for (; traced < events.size(); ++traced) {
+    const go2_sim_bullet::CollisionEvent& e = events[traced];
+    std::fprintf(f,
+                 "{\"t\": %.2f, \"collision\": {\"part\": \"%s\", \"object\": \"%s\", "
+                 "\"at\": [%.2f, %.2f, %.2f]}}\n",
+                 e.t_s, e.robot_part.c_str(), e.object.c_str(), e.point_world.x(),
+                 e.point_world.y(), e.point_world.z());
+  }
+}
+
 }  // namespace
 
 std::string scorerForMethod(const std::string& method) {
@@ -332,6 +345,7 @@ RunnerResult MissionRunner::run() {
     std::uint64_t fed_maps_version = 0;
   } prev;
 
+  std::size_t traced_collisions = 0;
   for (std::uint64_t k = 0;; ++k) {
     const double t = asStampS(double(k) * m.period_s);  // as ros::Time carries it
     SimBoundary& b = m.sim->boundary();  // data delivered in [t_{k-1}, t_k), pose at t_k
@@ -415,6 +429,8 @@ RunnerResult MissionRunner::run() {
     plan_prev = std::move(plan_cur);
     ctrl_prev = std::move(ctrl_cur);
     m.sim->runPeriod(ctrl_prev.cmd, m.physics_per_period, cpu.physics_s, cpu.sensors_s);
+    if (m.trace)
+      traceCollisions(m.trace.get(), m.sim->collisionEvents(), traced_collisions);
   }
 
   out.info = m.info;

@@ -86,6 +86,9 @@ class SimStage {
   // Applies `cmd` and runs `steps` physics steps (SensorSuite::step after each).
   void runPeriod(const Twist& cmd, int steps, double& physics_cpu_s, double& sensors_cpu_s);
   SimReport status() const;
+  const std::vector<go2_sim_bullet::CollisionEvent>& collisionEvents() const {
+    return sim_->collisionEvents();
+  }
   SimMode mode() const { return mode_; }
   std::int64_t spawnSeed() const { return spawn_seed_; }
   const go2_sim_bullet::Pose2D& spawn() const { return spawn_; }

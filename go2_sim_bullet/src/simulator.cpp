@@ -169,7 +169,8 @@ void Simulator::buildWorld() {
   // so a field of a thousand blocks as separate objects costs more than the robot's
   // contacts; a compound's AABB tree finds the blocks under a foot.
   std::map<std::pair<int, int>, btCompoundShape*> rubble_tiles;
-  for (const WorldObject& o : world_.objects) {
+  for (std::size_t oi = 0; oi < world_.objects.size(); ++oi) {
+    const WorldObject& o = world_.objects[oi];
     std::unique_ptr<btCollisionShape> shape;
     if (o.shape == Shape::Box) {
       shape = std::make_unique<btBoxShape>(
@@ -199,6 +200,7 @@ void Simulator::buildWorld() {
       // Static and asleep: Bullet then skips its AABB update and island bookkeeping.
       obj->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
       obj->setActivationState(ISLAND_SLEEPING);
+      obj->setUserIndex(static_cast<int>(oi));  // its name for collision events
       obj->setFriction(o.kind == ObjectKind::Rubble ? config_.ground_friction
                                                     : config_.object_friction);
       w.addCollisionObject(obj.get(), kStaticGroup, kStaticMask);
@@ -214,6 +216,7 @@ void Simulator::buildWorld() {
       info.m_startWorldTransform = objectTransform(o);
       info.m_friction = config_.object_friction;
       auto body = std::make_unique<btRigidBody>(info);
+      body->setUserIndex(static_cast<int>(oi));
       w.addRigidBody(body.get());
       dynamics_.push_back(std::move(body));
     }
@@ -334,6 +337,7 @@ void Simulator::countCollisions() {
     const int joint = robot_ ? robot_->jointOfCollider(robot) : -1;
     const int foot = joint >= 0 ? foot_link_of_joint_[joint] : -1;
     bool touching = false;
+    btVector3 where(0, 0, 0);
     for (int c = 0; c < m->getNumContacts() && !touching; ++c) {
       const btManifoldPoint& p = m->getContactPoint(c);
       if (p.getDistance() >= 0.002) {
@@ -352,6 +356,7 @@ void Simulator::countCollisions() {
         }
       }
       touching = true;
+      where = r0 ? p.getPositionWorldOnA() : p.getPositionWorldOnB();
     }
     if (!touching) {
       continue;
@@ -362,6 +367,18 @@ void Simulator::countCollisions() {
     if (it == touching_.end()) {
       ++collision_count_;
       touching_.push_back({robot, other, now});
+      if (collision_events_.size() < kMaxCollisionEvents) {
+        CollisionEvent e;
+        e.t_s = now;
+        e.robot_part = joint >= 0 ? model_.joints()[static_cast<std::size_t>(joint)].name
+                                  : std::string("trunk");
+        const int obj = other->getUserIndex();
+        e.object = obj >= 0 && obj < static_cast<int>(world_.objects.size())
+                       ? world_.objects[static_cast<std::size_t>(obj)].name
+                       : std::string("?");
+        e.point_world = Eigen::Vector3d(where.x(), where.y(), where.z());
+        collision_events_.push_back(std::move(e));
+      }
     } else {
       it->last_touch_s = now;
     }

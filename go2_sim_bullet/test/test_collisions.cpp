@@ -30,6 +30,7 @@ World wallAhead(double face_x) {
   w.max_x_m = 5;
   w.max_y_m = 5;
   w.objects.push_back(box(ObjectKind::Wall, face_x + 0.1, 0.0, 1.0, 0.2, 4.0, 2.0));
+  w.objects.back().name = "wall_ahead";
   return w;
 }
 
@@ -51,6 +52,13 @@ TEST(Collisions, WalkingIntoAWallCounts) {
   sim.setCmdVel(0.5, 0.0, 0.0);
   sim.stepFor(4.0);
   EXPECT_GE(sim.collisionCount(), 1u);
+  // Each counted event says when, what and where: the wall's face, ahead of the start.
+  const auto& events = sim.collisionEvents();
+  ASSERT_EQ(events.size(), sim.collisionCount());
+  EXPECT_EQ(events[0].object, "wall_ahead");
+  EXPECT_FALSE(events[0].robot_part.empty());
+  EXPECT_GT(events[0].t_s, 0.5);
+  EXPECT_NEAR(events[0].point_world.x(), 1.0, 0.05);
 }
 
 TEST(Collisions, StandingNextToAWallWithoutTouchingDoesNotCount) {

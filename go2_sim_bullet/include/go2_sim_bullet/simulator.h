@@ -47,6 +47,15 @@ struct SimulatorConfig {
 };
 
 enum class LocomotionState { Standing, Walking, Sitting, Fallen, Recovering };
+
+// One counted contact event (Simulator::collisionCount): when, which robot collider
+// ("trunk" or the joint whose link it is), which world object, and where (world frame).
+struct CollisionEvent {
+  double t_s = 0.0;
+  std::string robot_part;
+  std::string object;
+  Eigen::Vector3d point_world = Eigen::Vector3d::Zero();
+};
 const char* toString(LocomotionState s);
 
 class Simulator {
@@ -95,6 +104,9 @@ class Simulator {
   // sphere + 3 cm of its centre is the foot's and is not counted. Checked every control
   // update.
   std::uint32_t collisionCount() const { return collision_count_; }
+  // The events behind collisionCount(), oldest first (the first kMaxCollisionEvents).
+  static constexpr std::size_t kMaxCollisionEvents = 10000;
+  const std::vector<CollisionEvent>& collisionEvents() const { return collision_events_; }
   const TrotController& controller() const { return controller_; }
 
  private:
@@ -134,6 +146,7 @@ class Simulator {
     double last_touch_s;
   };
   std::vector<TouchingPair> touching_;
+  std::vector<CollisionEvent> collision_events_;
   std::vector<int> foot_link_of_joint_;  // per actuated joint: the *_foot link below it, or -1
   std::vector<double> foot_radius_of_joint_;
   double fallen_since_s_ = 0.0;
