@@ -42,6 +42,7 @@ obstacle_max_height_m: 1.0
 obstacle_max_range_m: 3.0
 obstacle_cell_m: 0.04           # one point per 2-D cell
 obstacle_memory_scans: 3
+obstacle_near_memory_m: 0.0     # older points kept while this near the base (low obstacles below the lidar's lowest ray); 0 = off
 # terrain
 terrain_lookahead_m: 1.5
 terrain_speed_reduction: 0.6    # at difficulty 100: v *= 0.4

@@ -45,6 +45,7 @@ void visitRanges(Config& c, F&& f) {
   f("obstacle_max_range_m", c.obstacle_max_range_m, 0.5, 50.0);
   f("obstacle_cell_m", c.obstacle_cell_m, 0.0, 0.5);
   f("obstacle_memory_scans", c.obstacle_memory_scans, 1, 50);
+  f("obstacle_near_memory_m", c.obstacle_near_memory_m, 0.0, 3.0);
   f("terrain_lookahead_m", c.terrain_lookahead_m, 0.0, 20.0);
   f("terrain_speed_reduction", c.terrain_speed_reduction, 0.0, 1.0);
   f("terrain_free_difficulty", c.terrain_free_difficulty, 0, 99);

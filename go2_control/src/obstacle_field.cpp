@@ -21,6 +21,7 @@ ObstacleField::ObstacleField(const ControllerConfig& config) : config_(config) {
 
 void ObstacleField::clear() {
   scans_.clear();
+  near_.clear();
   local_.clear();
 }
 
@@ -29,7 +30,7 @@ std::size_t ObstacleField::mapPointCount() const {
   for (const auto& s : scans_) {
     n += s.size();
   }
-  return n;
+  return n + near_.size();
 }
 
 void ObstacleField::addScan(const ObstacleScan& scan, ControllerStats* stats) {
@@ -82,7 +83,21 @@ void ObstacleField::addScan(const ObstacleScan& scan, ControllerStats* stats) {
   }
   marked_.clear();
   scans_.push_back(std::move(pts));
+  const double near = config_.obstacle_near_memory_m, near2 = near * near;
+  const double key_cell = cell > 0.0 ? cell : 0.04;
   while (static_cast<int>(scans_.size()) > config_.obstacle_memory_scans) {
+    if (near > 0.0) {
+      for (const Eigen::Vector2d& p : scans_.front()) {
+        const double dx = p.x() - scan.base_pose.x_m, dy = p.y() - scan.base_pose.y_m;
+        if (dx * dx + dy * dy <= near2) {
+          const auto ix = static_cast<std::int32_t>(std::floor(p.x() / key_cell));
+          const auto iy = static_cast<std::int32_t>(std::floor(p.y() / key_cell));
+          const std::uint64_t key =
+              (std::uint64_t(std::uint32_t(ix)) << 32) | std::uint64_t(std::uint32_t(iy));
+          near_[static_cast<std::int64_t>(key)] = p;
+        }
+      }
+    }
     scans_.pop_front();
   }
 }
@@ -91,6 +106,16 @@ void ObstacleField::setRobotPose(const Pose2D& pose) {
   local_.clear();
   const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
   const double r2 = config_.obstacle_max_range_m * config_.obstacle_max_range_m;
+  const double near2 = config_.obstacle_near_memory_m * config_.obstacle_near_memory_m;
+  for (auto it = near_.begin(); it != near_.end();) {
+    const double dx = it->second.x() - pose.x_m, dy = it->second.y() - pose.y_m;
+    if (dx * dx + dy * dy > near2) {
+      it = near_.erase(it);  // back in the lidar's view: the scans say whether it is there
+      continue;
+    }
+    local_.emplace_back(c * dx + s * dy, -s * dx + c * dy);
+    ++it;
+  }
   for (const auto& scan : scans_) {
     for (const Eigen::Vector2d& p : scan) {
       const double dx = p.x() - pose.x_m, dy = p.y() - pose.y_m;

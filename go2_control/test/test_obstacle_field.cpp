@@ -61,6 +61,43 @@ TEST(ObstacleField, MemoryKeepsTheLastScans) {
   EXPECT_EQ(f.countNear(2.5, 0.0, 0.1), 1);
 }
 
+TEST(ObstacleField, NearMemoryKeepsALowObstacleThatLeftTheLidarsView) {
+  // medium:12: a lying victim (0.25 m high) beside the robot is below the lidar's lowest
+  // ray; after obstacle_memory_scans scans without it the robot walked into it (102
+  // contact events in one mission). With the near memory it stays until the robot is away.
+  ControllerConfig c;
+  c.obstacle_memory_scans = 2;
+  c.obstacle_near_memory_m = 1.0;
+  ObstacleField f(c);
+  f.addScan(scanOf({{0.5f, 0.3f, 0.0f}, {2.0f, 0.0f, 0.0f}}), nullptr);
+  for (int i = 0; i < 3; ++i) {
+    f.addScan(scanOf({}), nullptr);  // out of view
+  }
+  f.setRobotPose(Pose2D());
+  ASSERT_EQ(f.localPoints().size(), 1u) << "the near point stays, the far one (2 m) is gone";
+  EXPECT_NEAR(f.localPoints()[0].x(), 0.5, 1e-6);
+  EXPECT_NEAR(f.localPoints()[0].y(), 0.3, 1e-6);
+  f.addScan(scanOf({{0.5f, 0.3f, 0.0f}}), nullptr);  // seen again: one point per cell
+  for (int i = 0; i < 3; ++i) {
+    f.addScan(scanOf({}), nullptr);
+  }
+  f.setRobotPose(Pose2D());
+  EXPECT_EQ(f.localPoints().size(), 1u);
+  f.setRobotPose(Pose2D{2.0, 0.0, 0.0});  // walked away: back in view, forgotten
+  EXPECT_TRUE(f.localPoints().empty());
+  f.setRobotPose(Pose2D());
+  EXPECT_TRUE(f.localPoints().empty());
+
+  c.obstacle_near_memory_m = 0.0;  // off: only the last scans
+  ObstacleField g(c);
+  g.addScan(scanOf({{0.5f, 0.3f, 0.0f}}), nullptr);
+  for (int i = 0; i < 2; ++i) {
+    g.addScan(scanOf({}), nullptr);
+  }
+  g.setRobotPose(Pose2D());
+  EXPECT_TRUE(g.localPoints().empty());
+}
+
 TEST(ObstacleField, SweptFootprintFindsTheFirstContact) {
   ControllerConfig c;  // footprint 0.70 x 0.36, front face at x = 0.35
   ObstacleField f(c);

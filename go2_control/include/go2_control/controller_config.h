@@ -59,6 +59,10 @@ struct ControllerConfig {
   double base_height_m = 0.322, obstacle_min_height_m = 0.08, obstacle_max_height_m = 1.0;
   double obstacle_max_range_m = 3.0, obstacle_cell_m = 0.04;
   int obstacle_memory_scans = 3;
+  // Points of scans older than that are still kept while within this distance of the base
+  // (one per cell): a low obstacle near the robot is below the lidar's lowest ray (a lying
+  // victim, 0.25 m high, within ~0.7 m of it), out of view, not gone. 0 = off.
+  double obstacle_near_memory_m = 0.0;
   // Terrain: v *= 1 - terrain_speed_reduction * max(0, d - free) / (100 - free), d = max
   // difficulty under the next terrain_lookahead_m of path.
   double terrain_lookahead_m = 1.5, terrain_speed_reduction = 0.6;

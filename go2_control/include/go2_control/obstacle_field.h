@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <unordered_map>
 #include <vector>
 
 namespace go2_control {
@@ -30,7 +31,8 @@ class ObstacleField {
   explicit ObstacleField(const ControllerConfig& config);
 
   // Adds a scan (misses and non-finite points dropped and counted in `stats`), drops the
-  // oldest beyond obstacle_memory_scans.
+  // oldest beyond obstacle_memory_scans (its points within obstacle_near_memory_m of the
+  // base stay, one per cell, until the base is farther from them).
   void addScan(const ObstacleScan& scan, ControllerStats* stats);
   void clear();
   // Re-expresses the remembered points in the frame of `pose` (call once per step).
@@ -66,7 +68,8 @@ class ObstacleField {
  private:
   ControllerConfig config_;
   Footprint footprint_;
-  std::deque<std::vector<Eigen::Vector2d>> scans_;  // map frame, newest last
+  std::deque<std::vector<Eigen::Vector2d>> scans_;          // map frame, newest last
+  std::unordered_map<std::int64_t, Eigen::Vector2d> near_;  // aged-out points near the base
   std::vector<Eigen::Vector2d> local_;
   std::vector<std::uint8_t> cell_mark_;  // de-duplication bitmap (cells within range)
   std::vector<int> marked_;
