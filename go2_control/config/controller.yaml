@@ -18,7 +18,7 @@ min_lookahead_m: 0.4
 max_lookahead_m: 1.0
 rotate_to_heading_angle_rad: 0.785
 rotate_to_heading_wz_radps: 1.2
-turn_walk_speed_mps: 0.0       # while turning toward the lookahead, walk toward it too (when as free as the turn); 0 = turn in place
+turn_walk_speed_mps: 0.2       # while turning toward the lookahead, walk toward it too (when as free as the turn); 0 = turn in place
 heading_gain: 2.0
 regulated_min_radius_m: 0.9     # curvature regulation: v *= radius / this below it
 regulate_by_lowest_factor: false  # speed = max_speed x the lowest of the curvature, proximity, terrain, approach factors (Nav2 RPP); false = their product
@@ -42,7 +42,7 @@ obstacle_max_height_m: 1.0
 obstacle_max_range_m: 3.0
 obstacle_cell_m: 0.04           # one point per 2-D cell
 obstacle_memory_scans: 3
-obstacle_near_memory_m: 0.0     # older points kept while this near the base (low obstacles below the lidar's lowest ray); 0 = off
+obstacle_near_memory_m: 1.0     # older points kept while this near the base (low obstacles below the lidar's lowest ray); 0 = off
 # terrain
 terrain_lookahead_m: 1.5
 terrain_speed_reduction: 0.6    # at difficulty 100: v *= 0.4

@@ -265,7 +265,9 @@ TEST(ControllerSpeed, FactorsCombineAsTheirProductOrTheirLowest) {
 }
 
 TEST(ControllerTracking, RotatesInPlaceWhenThePathTurnsBehind) {
-  const ControllerOutput o = firstUpdate(straightPlan(0, 0, -3, 0, 1), Pose2D());
+  ControllerConfig c;
+  c.turn_walk_speed_mps = 0.0;  // turning in place (the default walks too: the test below)
+  const ControllerOutput o = firstUpdate(straightPlan(0, 0, -3, 0, 1), Pose2D(), {}, nullptr, c);
   EXPECT_TRUE(o.diag.rotating_to_heading);
   EXPECT_DOUBLE_EQ(o.diag.desired.vx_mps, 0.0);
   EXPECT_NEAR(std::abs(o.diag.desired.wz_radps), 1.2, 1e-9);
@@ -296,8 +298,9 @@ TEST(ControllerTracking, WalksTowardThePathWhileTurningWhenThatIsFree) {
   EXPECT_DOUBLE_EQ(w.diag.desired.vy_mps, 0.0);
   EXPECT_DOUBLE_EQ(w.diag.collision_factor, 1.0);  // the turn itself is free
   EXPECT_NEAR(w.diag.desired.wz_radps, 1.2, 1e-9);
-  // Off (the default): the turn in place of RotatesInPlaceWhenThePathTurnsBehind.
-  const ControllerOutput off = firstUpdate(left, Pose2D());
+  // Off: the turn in place of RotatesInPlaceWhenThePathTurnsBehind.
+  c.turn_walk_speed_mps = 0.0;
+  const ControllerOutput off = firstUpdate(left, Pose2D(), {}, nullptr, c);
   EXPECT_FALSE(off.diag.turn_walking);
   EXPECT_DOUBLE_EQ(off.diag.desired.vy_mps, 0.0);
 }
@@ -307,8 +310,12 @@ TEST(ControllerTracking, LateralCorrectionTowardsThePath) {
   const ControllerOutput o = firstUpdate(straightPlan(0, 0, 5, 0, 1), Pose2D{0.5, 0.1, 0.0});
   EXPECT_LT(o.diag.desired.vy_mps, 0.0);
   EXPECT_GE(o.diag.desired.vy_mps, -0.15);
-  // Large error: no lateral command (pure pursuit only).
-  const ControllerOutput far = firstUpdate(straightPlan(0, 0, 5, 0, 1), Pose2D{0.5, 0.6, 0.0});
+  // Large error: no lateral command (pure pursuit only; here the lookahead is 53 deg off,
+  // a turn toward it, so walking while turning is off to see the lateral term alone).
+  ControllerConfig c;
+  c.turn_walk_speed_mps = 0.0;
+  const ControllerOutput far =
+      firstUpdate(straightPlan(0, 0, 5, 0, 1), Pose2D{0.5, 0.6, 0.0}, {}, nullptr, c);
   EXPECT_DOUBLE_EQ(far.diag.desired.vy_mps, 0.0);
 }
 
@@ -442,6 +449,9 @@ TEST(ControllerRecovery, StuckIsDetectedOnSimTimeAfterTheProgressTimeout) {
 
 TEST(ControllerRecovery, LadderBacksOffTurnsReapproachesInOrderWithinBoundsThenAborts) {
   ControllerConfig c;
+  // Turning in place: walking while turning lets the first re-approach gain the 0.2 m of
+  // progress that ends a ladder (4 ladders then; WalledOffGoalAbortsWhenWalkingWhileTurning).
+  c.turn_walk_speed_mps = 0.0;
   Harness h(c);
   h.plan = straightPlan(0, 0, 4, 0, 1);
   h.addWall(1.5, -1.5, 1.5, 1.5);  // a wall across the path: the goal is walled off
@@ -473,6 +483,24 @@ TEST(ControllerRecovery, LadderBacksOffTurnsReapproachesInOrderWithinBoundsThenA
   EXPECT_EQ(h.last.status.failed_recoveries, 3);
   // It never drove into the wall.
   EXPECT_LT(h.pose.x_m + 0.35, 1.5);
+}
+
+TEST(ControllerRecovery, WalledOffGoalAbortsWhenWalkingWhileTurning) {
+  ControllerConfig c;  // the default: turn_walk_speed_mps > 0
+  ASSERT_GT(c.turn_walk_speed_mps, 0.0);
+  Harness h(c);
+  h.plan = straightPlan(0, 0, 4, 0, 1);
+  h.addWall(1.5, -1.5, 1.5, 1.5);
+  double max_front = -1e9;
+  ASSERT_TRUE(h.runUntil(
+      [&](const ControllerOutput& o) {
+        max_front = std::max(max_front, h.pose.x_m + 0.35);
+        return stateIs(o, ControllerState::Aborted);
+      },
+      120.0));
+  EXPECT_NE(h.last.status.message.find("stuck"), std::string::npos) << h.last.status.message;
+  EXPECT_EQ(h.last.status.failed_recoveries, 3);
+  EXPECT_LT(max_front, 1.5);  // never into the wall
 }
 
 TEST(ControllerRecovery, BackOffIsSkippedWhenNotFreeBehind) {

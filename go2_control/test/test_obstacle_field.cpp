@@ -52,6 +52,7 @@ TEST(ObstacleField, PointsStayFixedInMapWhileTheRobotMoves) {
 TEST(ObstacleField, MemoryKeepsTheLastScans) {
   ControllerConfig c;
   c.obstacle_memory_scans = 2;
+  c.obstacle_near_memory_m = 0.0;  // the scans alone (NearMemoryKeeps... below)
   ObstacleField f(c);
   for (int i = 0; i < 4; ++i) {
     f.addScan(scanOf({{1.0f + 0.5f * i, 0.0f, 0.0f}}), nullptr);

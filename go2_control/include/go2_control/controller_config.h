@@ -24,7 +24,7 @@ struct ControllerConfig {
   double rotate_to_heading_wz_radps = 1.2;
   // While turning toward the lookahead, walk toward it at this speed too (the Go2 walks
   // sideways and backwards), when that twist is as free as the turn; 0 = turn in place.
-  double turn_walk_speed_mps = 0.0;
+  double turn_walk_speed_mps = 0.2;
   double heading_gain = 2.0;            // wz = gain * heading error while turning in place
   double regulated_min_radius_m = 0.9;  // below: v *= radius / this (curvature regulation)
   // How the curvature, proximity, terrain and approach factors combine: true = the lowest
@@ -62,7 +62,7 @@ struct ControllerConfig {
   // Points of scans older than that are still kept while within this distance of the base
   // (one per cell): a low obstacle near the robot is below the lidar's lowest ray (a lying
   // victim, 0.25 m high, within ~0.7 m of it), out of view, not gone. 0 = off.
-  double obstacle_near_memory_m = 0.0;
+  double obstacle_near_memory_m = 1.0;
   // Terrain: v *= 1 - terrain_speed_reduction * max(0, d - free) / (100 - free), d = max
   // difficulty under the next terrain_lookahead_m of path.
   double terrain_lookahead_m = 1.5, terrain_speed_reduction = 0.6;
