@@ -69,6 +69,7 @@ switch_confirm_cycles: 2      # a challenger must beat the goal by the margin th
 abandoned_memory: 5           # the last 5 abandoned goals are not chosen again while others exist
 unreachable_hold_cycles: 3    # a reachable frontier stays a candidate this many unreachable cycles
 same_goal_radius_m: 1.0
+same_frontier_radius_m: 0.3   # no goal cell that near: the candidate whose frontier centroid is this near the goal's
 blacklist_radius_m: 0.5
 progress_timeout: 30.0        # s without progress toward any goal: blacklist the goal (0 = off)
 progress_min_m: 0.2

@@ -88,6 +88,7 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readNonNegative(s, "hysteresis_abs", sp.hysteresis_abs);
   readNonNegative(s, "hysteresis_rel", sp.hysteresis_rel);
   readNonNegative(s, "same_goal_radius_m", sp.same_goal_radius_m);
+  readNonNegative(s, "same_frontier_radius_m", sp.same_frontier_radius_m);
   readNonNegative(s, "blacklist_radius_m", sp.blacklist_radius_m);
   readNonNegative(s, "progress_min_m", sp.progress_min_m);
   readInRange(s, "switch_confirm_cycles", sp.switch_confirm_cycles, 1, 1000);

@@ -33,6 +33,7 @@ GoalSelector::GoalSelector(const GoalSelectorParams& params) : params_(params) {
   requireNonNegative("hysteresis_abs", params.hysteresis_abs);
   requireNonNegative("hysteresis_rel", params.hysteresis_rel);
   requireNonNegative("same_goal_radius_m", params.same_goal_radius_m);
+  requireNonNegative("same_frontier_radius_m", params.same_frontier_radius_m);
   requireNonNegative("blacklist_radius_m", params.blacklist_radius_m);
   requireNonNegative("progress_timeout", params.progress_timeout_s);
   requireNonNegative("progress_min_m", params.progress_min_m);
@@ -113,11 +114,20 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
   }
   int current = -1;
   if (has_goal_) {
-    // The nearest candidate by goal cell or by frontier centroid (NaN never matches).
+    // The nearest candidate by goal cell; else the nearest by frontier centroid (NaN
+    // never matches).
     double best_d2 = params_.same_goal_radius_m * params_.same_goal_radius_m;
     for (size_t i = 0; i < candidates.size(); ++i) {
-      const double d2 = std::min((candidates[i].goal_m - goal_m_).squaredNorm(),
-                                 (candidates[i].frontier_m - frontier_m_).squaredNorm());
+      const double d2 = (candidates[i].goal_m - goal_m_).squaredNorm();
+      if (!candidates[i].blacklisted && d2 <= best_d2) {
+        best_d2 = d2;
+        current = static_cast<int>(i);
+      }
+    }
+    best_d2 = params_.same_frontier_radius_m * params_.same_frontier_radius_m;
+    const bool by_goal = current >= 0;
+    for (size_t i = 0; !by_goal && i < candidates.size(); ++i) {
+      const double d2 = (candidates[i].frontier_m - frontier_m_).squaredNorm();
       if (!candidates[i].blacklisted && d2 <= best_d2) {
         best_d2 = d2;
         current = static_cast<int>(i);

@@ -110,6 +110,7 @@ TEST(FrontierPlannerConfig, ThePackageYamlHoldsTheCodeDefaults) {
   EXPECT_EQ(s.hysteresis_abs, sd.hysteresis_abs);
   EXPECT_EQ(s.hysteresis_rel, sd.hysteresis_rel);
   EXPECT_EQ(s.same_goal_radius_m, sd.same_goal_radius_m);
+  EXPECT_EQ(s.same_frontier_radius_m, sd.same_frontier_radius_m);
   EXPECT_EQ(s.blacklist_radius_m, sd.blacklist_radius_m);
   EXPECT_EQ(s.progress_timeout_s, sd.progress_timeout_s);
   EXPECT_EQ(s.progress_min_m, sd.progress_min_m);

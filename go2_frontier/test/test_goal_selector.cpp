@@ -82,6 +82,23 @@ TEST(GoalSelector, AGoalWhoseCellJumpsIsMatchedByItsFrontier) {
   EXPECT_FALSE(sel.changed);
   EXPECT_TRUE(s.abandoned().empty());
 
+  // A neighbour frontier whose centroid is 0.76 m from the goal's (hard:21 nf) is not the
+  // same goal when the goal's own candidate is missing for a cycle: a counted switch.
+  GoalSelector n;
+  std::vector<GoalCandidate> ab(2);
+  ab[0].goal_m = {23.25, 2.95};
+  ab[0].frontier_m = {23.30, 1.85};
+  ab[0].score = -0.9;
+  ab[1].goal_m = {22.65, 1.55};
+  ab[1].frontier_m = {22.62, 1.50};
+  ab[1].score = -3.0;
+  ASSERT_EQ(n.select(ab, kRobot, 0.0).index, 0);
+  std::vector<GoalCandidate> only_neighbour(1, ab[1]);
+  sel = n.select(only_neighbour, kRobot, 1.0);
+  EXPECT_TRUE(sel.changed);
+  EXPECT_STREQ(go2_frontier::toString(sel.reason), "goal_gone");
+  EXPECT_EQ(n.abandoned().size(), 1u);
+
   // Without centroids the same jump is a switch (goal_gone): the match is by goal alone.
   GoalSelector t;
   auto d = two(1.0, 0.5);

@@ -7,10 +7,12 @@
 //   (GoalCandidate::reachable false) may stay the current goal, never becomes a new one;
 // - the last abandoned_memory abandoned goals are not chosen again while another
 //   candidate exists (no A-B-A-B);
-// - the goal in force is matched by its goal cell or by its frontier's centroid
-//   (GoalCandidate::frontier_m), both within same_goal_radius_m: a frontier whose
-//   goal cell jumps farther (two cells equally near its centroid, one flickering in
-//   reachability) is still the same goal, not a goal_gone switch;
+// - the goal in force is matched by its goal cell (within same_goal_radius_m) or, when
+//   no goal cell is that near, by its frontier's centroid (GoalCandidate::frontier_m,
+//   within same_frontier_radius_m): a frontier whose goal cell jumps farther (two cells
+//   equally near its centroid, one flickering in reachability) is still the same goal,
+//   not a goal_gone switch; another frontier nearby is not (a 1 m centroid radius let
+//   a neighbour frontier 0.76 m away take over silently, A-B-A-B unseen: hard:21 nf);
 // - a blacklist: aborted goals, goals reached twice, goals without progress for
 //   progress_timeout_s, where the timer counts time without progress toward *any*
 //   goal (switching goals does not reset it; reaching one, an abort or a timeout does);
@@ -25,9 +27,11 @@
 namespace go2_frontier {
 
 struct GoalSelectorParams {
-  double hysteresis_abs = 0.05;      // score units
-  double hysteresis_rel = 0.1;       // fraction of |current score|
-  double same_goal_radius_m = 1.0;   // a candidate this close to the current goal is "the same"
+  double hysteresis_abs = 0.05;     // score units
+  double hysteresis_rel = 0.1;      // fraction of |current score|
+  double same_goal_radius_m = 1.0;  // a candidate this close to the current goal is "the same"
+  double same_frontier_radius_m =
+      0.3;                           // ... or with its frontier centroid this close to the goal's
   double blacklist_radius_m = 0.5;   // candidates whose goal is this close to an aborted goal
   double progress_timeout_s = 30.0;  // no progress for this long: blacklist the goal (0 = off)
   double progress_min_m = 0.2;       // distance to goal must drop by this to count as progress
