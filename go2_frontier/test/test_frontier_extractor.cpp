@@ -23,6 +23,14 @@ OccupancyGrid halfKnown() {  // free for x < 2 m, unknown beyond; 4 x 2 m, no ou
   map.fillBox({0.0, 0.0}, {2.0, 2.0}, 0);
   return map;
 }
+// A planner with a 0.1 m robot radius on `map` (the goal tests' setting).
+GridPlanner plannerOn(const OccupancyGrid& map) {
+  GridPlannerParams gp;
+  gp.robot_radius_m = 0.1;
+  GridPlanner planner(gp);
+  planner.setMap(map);
+  return planner;
+}
 FrontierExtractorParams insideOnly() {
   FrontierExtractorParams p;
   p.outside_is_unknown = false;
@@ -154,10 +162,7 @@ TEST(FrontierExtractor, TheGoalBeingFollowedStaysAGoalWhenTheRobotComesNear) {
   // so each time the robot came near its goal the goal moved to another cell of the
   // same frontier, and back when the robot turned to it: 3 flip-flops, never reached.
   const OccupancyGrid map = halfKnown();
-  GridPlannerParams gp;
-  gp.robot_radius_m = 0.1;
-  GridPlanner planner(gp);
-  planner.setMap(map);
+  GridPlanner planner = plannerOn(map);
   FrontierExtractor ex(insideOnly());
   const Eigen::Vector2d far_robot(0.5, 1.0);
   ASSERT_TRUE(planner.computeDistancesFrom(far_robot));
@@ -197,10 +202,7 @@ TEST(FrontierExtractor, TheGoalBeingFollowedKeepsItsCellAgainstAnEquallyNearOne)
   // equally near its centroid; one flickered in reachability and the goal went A-B-A.
   // halfKnown's centroid (1.95, 1.0) lies on the edge between rows 9 and 10.
   const OccupancyGrid map = halfKnown();
-  GridPlannerParams gp;
-  gp.robot_radius_m = 0.1;
-  GridPlanner planner(gp);
-  planner.setMap(map);
+  GridPlanner planner = plannerOn(map);
   FrontierExtractor ex(insideOnly());
   const Eigen::Vector2d robot(0.5, 1.0);
   ASSERT_TRUE(planner.computeDistancesFrom(robot));
