@@ -97,7 +97,8 @@ class TestMission(unittest.TestCase):
     def test_same_seed_twice_gives_identical_results(self):
         # Both at once: they compete for the cores, so each graph meets other delivery
         # orders and start-up timings (a race in the protocol shows up as a difference).
-        runs = [Mission(method="sa", seed=3, budget_s=40) for _ in range(2)]
+        # 30 s: S1 sa seed 3 completes at 38.6 s (since walking while turning, 2d1e45c).
+        runs = [Mission(method="sa", seed=3, budget_s=30) for _ in range(2)]
         results = []
         for m in runs:
             self.addCleanup(m.close)
@@ -115,11 +116,11 @@ class TestMission(unittest.TestCase):
         # The in-process runner (the study's fast path) and the ROS graph in lockstep run the
         # same mission bit for bit: the same result file but for the runner's name and the
         # wall time (both at once, so the graph meets a loaded machine).
-        m = Mission(method="sa", seed=3, budget_s=40)
+        m = Mission(method="sa", seed=3, budget_s=30)
         self.addCleanup(m.close)
         out = os.path.join(m.dir, "inprocess.json")
         runner = subprocess.run(["rosrun", "go2_rescue", "mission_runner", "--scenario", S1,
-                                 "--method", "sa", "--seed", "3", "--budget-s", "40",
+                                 "--method", "sa", "--seed", "3", "--budget-s", "30",
                                  "--out", out], capture_output=True, text=True, timeout=600)
         self.assertEqual(runner.returncode, 0, runner.stderr[-2000:])
         m.wait(600)
