@@ -114,24 +114,24 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
   }
   int current = -1;
   if (has_goal_) {
-    // The nearest candidate by goal cell; else the nearest by frontier centroid (NaN
-    // never matches).
-    double best_d2 = params_.same_goal_radius_m * params_.same_goal_radius_m;
-    for (size_t i = 0; i < candidates.size(); ++i) {
-      const double d2 = (candidates[i].goal_m - goal_m_).squaredNorm();
-      if (!candidates[i].blacklisted && d2 <= best_d2) {
-        best_d2 = d2;
-        current = static_cast<int>(i);
+    // The nearest non-blacklisted candidate whose `point` is within `radius` of `mine`.
+    auto nearest = [&](Eigen::Vector2d GoalCandidate::*point, const Eigen::Vector2d& mine,
+                       double radius) {
+      int found = -1;
+      double best_d2 = radius * radius;
+      for (size_t i = 0; i < candidates.size(); ++i) {
+        const double d2 = (candidates[i].*point - mine).squaredNorm();
+        if (!candidates[i].blacklisted && d2 <= best_d2) {
+          best_d2 = d2;
+          found = static_cast<int>(i);
+        }
       }
-    }
-    best_d2 = params_.same_frontier_radius_m * params_.same_frontier_radius_m;
-    const bool by_goal = current >= 0;
-    for (size_t i = 0; !by_goal && i < candidates.size(); ++i) {
-      const double d2 = (candidates[i].frontier_m - frontier_m_).squaredNorm();
-      if (!candidates[i].blacklisted && d2 <= best_d2) {
-        best_d2 = d2;
-        current = static_cast<int>(i);
-      }
+      return found;
+    };
+    // By goal cell; else by frontier centroid (NaN never matches).
+    current = nearest(&GoalCandidate::goal_m, goal_m_, params_.same_goal_radius_m);
+    if (current < 0) {
+      current = nearest(&GoalCandidate::frontier_m, frontier_m_, params_.same_frontier_radius_m);
     }
   }
   GoalSwitchReason reason = GoalSwitchReason::kFirstGoal;

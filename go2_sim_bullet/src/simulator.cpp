@@ -343,11 +343,11 @@ void Simulator::countCollisions() {
       if (p.getDistance() >= 0.002) {
         continue;
       }
+      const btVector3 w = r0 ? p.getPositionWorldOnA() : p.getPositionWorldOnB();
       if (foot >= 0) {
         if (q.size() == 0) {
           q = robot_->jointPositions();
         }
-        const btVector3 w = r0 ? p.getPositionWorldOnA() : p.getPositionWorldOnB();
         const Eigen::Vector3d foot_centre =
             robot_->basePose() * model_.linkPoseInRoot(foot, q).translation();
         if ((Eigen::Vector3d(w.x(), w.y(), w.z()) - foot_centre).norm() <
@@ -356,7 +356,7 @@ void Simulator::countCollisions() {
         }
       }
       touching = true;
-      where = r0 ? p.getPositionWorldOnA() : p.getPositionWorldOnB();
+      where = w;
     }
     if (!touching) {
       continue;

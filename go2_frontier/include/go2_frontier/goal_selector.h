@@ -30,8 +30,8 @@ struct GoalSelectorParams {
   double hysteresis_abs = 0.05;     // score units
   double hysteresis_rel = 0.1;      // fraction of |current score|
   double same_goal_radius_m = 1.0;  // a candidate this close to the current goal is "the same"
-  double same_frontier_radius_m =
-      0.3;                           // ... or with its frontier centroid this close to the goal's
+  // ... or, no goal that close, with its frontier centroid this close to the goal's.
+  double same_frontier_radius_m = 0.3;
   double blacklist_radius_m = 0.5;   // candidates whose goal is this close to an aborted goal
   double progress_timeout_s = 30.0;  // no progress for this long: blacklist the goal (0 = off)
   double progress_min_m = 0.2;       // distance to goal must drop by this to count as progress
