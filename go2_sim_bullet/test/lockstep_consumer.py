@@ -66,6 +66,11 @@ class ScriptedConsumer:
     def on_odom(self, msg):
         if self.done.is_set():
             return
+        # rospy can deliver a latched odom again over a doubled connection, even after a
+        # newer one (the victims lockstep test stopped a step early on it in CI): one entry
+        # and one answer per stamp, in order.
+        if self.odoms and msg.header.stamp.to_nsec() <= self.odoms[-1][0]:
+            return
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
         v, w = msg.twist.twist.linear, msg.twist.twist.angular
         self.odoms.append((msg.header.stamp.to_nsec(), p.x, p.y, p.z, q.x, q.y, q.z, q.w,

@@ -15,6 +15,7 @@ from sensor_msgs.msg import CameraInfo
 from go2_msgs.msg import LockstepAck
 
 STEPS = 200  # 4 s of sim time at 0.02 s per step
+STEP_NS = 20000000
 WALL_TIMEOUT_S = 90.0
 
 
@@ -62,22 +63,23 @@ class Run:
 
     def on_odom(self, msg):
         with self.lock:
-            # rospy can deliver a latched message twice over a doubled connection (seen in CI
-            # for the t = 0 odom): counting it twice stopped this run one step early, so
-            # one frame fewer than the other run. One answer per odom stamp, as the controller.
+            # rospy can deliver a latched message again over a doubled connection (seen in CI,
+            # also out of order: an older stamp after a newer one). Counting deliveries
+            # stopped one run a step early, so one frame fewer than the other run (39 vs 38,
+            # twice). The step is the stamp's, and each stamp is answered once, in order.
             stamp = msg.header.stamp.to_nsec()
-            if stamp == self.last_odom_stamp:
+            if self.last_odom_stamp is not None and stamp <= self.last_odom_stamp:
                 return
             self.last_odom_stamp = stamp
+            step = int(round(stamp / float(STEP_NS)))
             self.odoms += 1
-            n = self.odoms
-        if n >= STEPS:
+        if step >= STEPS - 1:
             self.done.set()
             return
         cmd = TwistStamped()
         cmd.header.stamp = msg.header.stamp
         cmd.header.frame_id = "controller"
-        cmd.twist.linear.x = 0.3 if n > 10 else 0.0  # stand, then walk towards the victim
+        cmd.twist.linear.x = 0.3 if step >= 10 else 0.0  # stand, then walk towards the victim
         self.cmd_pub.publish(cmd)
 
 
