@@ -106,7 +106,9 @@ void ObstacleField::setRobotPose(const Pose2D& pose) {
   local_.clear();
   const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
   const double r2 = config_.obstacle_max_range_m * config_.obstacle_max_range_m;
-  const double near2 = config_.obstacle_near_memory_m * config_.obstacle_near_memory_m;
+  // Remembered points obey the range filter too (near memory beyond obstacle_max_range_m).
+  const double near = std::min(config_.obstacle_near_memory_m, config_.obstacle_max_range_m);
+  const double near2 = near * near;
   for (auto it = near_.begin(); it != near_.end();) {
     const double dx = it->second.x() - pose.x_m, dy = it->second.y() - pose.y_m;
     if (dx * dx + dy * dy > near2) {

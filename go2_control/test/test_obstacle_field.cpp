@@ -99,6 +99,22 @@ TEST(ObstacleField, NearMemoryKeepsALowObstacleThatLeftTheLidarsView) {
   EXPECT_TRUE(g.localPoints().empty());
 }
 
+TEST(ObstacleField, NearMemoryBeyondTheRangeObeysTheRange) {
+  // obstacle_near_memory_m may exceed obstacle_max_range_m: a remembered point is a local
+  // point only while within the range, as a scan point is.
+  ControllerConfig c;
+  c.obstacle_memory_scans = 1;
+  c.obstacle_max_range_m = 1.0;
+  c.obstacle_near_memory_m = 2.0;
+  ObstacleField f(c);
+  f.addScan(scanOf({{0.8f, 0.0f, 0.0f}}), nullptr);
+  f.addScan(scanOf({}), nullptr);  // out of view: remembered
+  f.setRobotPose(Pose2D());
+  ASSERT_EQ(f.localPoints().size(), 1u);
+  f.setRobotPose(Pose2D{-0.5, 0.0, 0.0});  // 1.3 m away: beyond the range
+  EXPECT_TRUE(f.localPoints().empty());
+}
+
 TEST(ObstacleField, SweptFootprintFindsTheFirstContact) {
   ControllerConfig c;  // footprint 0.70 x 0.36, front face at x = 0.35
   ObstacleField f(c);
