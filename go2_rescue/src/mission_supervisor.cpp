@@ -104,7 +104,13 @@ void MissionSupervisor::onPlannerCycle(double t_s, const PlannerReport& r) {
     return;
   ++decisions_;
   ++m_.frontier_decisions;
-  if (has_goal_ && r.goal_changed) {
+  // A switch is what the planner reports, or a goal that moved farther than
+  // same_goal_radius_m without a report: the metric must not depend on the planner's
+  // own account of what counts as the same goal (a neighbour frontier taking the goal
+  // silently was an A-B-A-B the planner's flag did not show).
+  const bool moved = has_goal_ && std::hypot(r.goal_x_m - goal_x_m_, r.goal_y_m - goal_y_m_) >
+                                      config_.same_goal_radius_m;
+  if (has_goal_ && (r.goal_changed || moved)) {
     ++m_.goal_switches;
     // A return to a goal given up within the last `flip_flop_window` decisions.
     while (!abandoned_.empty() &&

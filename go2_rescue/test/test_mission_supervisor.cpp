@@ -376,6 +376,27 @@ TEST(MissionSupervisor, GoalSwitchesAndFlipFlops) {
   EXPECT_EQ(m.flip_flops, 2);
 }
 
+TEST(MissionSupervisor, AGoalThatMovesFarWithoutAReportedSwitchIsASwitch) {
+  // hard:21 nf (2026-12-23): a neighbour frontier 0.76 m away took the goal without the
+  // planner reporting a switch, and lost it 2 s later: an A-B-A-B by position.
+  MissionSupervisor s(SupervisorConfig(), {});
+  auto cycle = [&](double t, double gx, bool changed) {
+    PlannerReport p;
+    p.has_goal = true;
+    p.goal_changed = changed;
+    p.goal_x_m = gx;
+    s.onPlannerCycle(t, p);
+  };
+  cycle(0, 1.0, true);
+  cycle(1, 1.3, false);   // within same_goal_radius_m (0.5): the same goal
+  cycle(2, 2.06, false);  // 0.76 m: a switch, unreported
+  cycle(3, 1.3, false);   // back: a flip-flop
+  cycle(4, 2.06, false);  // and again
+  const MissionMetrics m = s.metrics();
+  EXPECT_EQ(m.goal_switches, 3);
+  EXPECT_EQ(m.flip_flops, 2);
+}
+
 TEST(MissionSupervisor, BadConfigNamesTheField) {
   SupervisorConfig c;
   c.silence_timeout_s = -1.0;
