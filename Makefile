@@ -43,7 +43,8 @@ run: build
 bench: build
 	@bash scripts/run_bench.sh $(BUILD) $(DEVEL)
 
-# The study (go2_rescue/README.md, "Evaluation"); resumable: a rerun skips finished trials.
+# The study (go2_rescue/README.md, "Evaluation"); resumable: a rerun skips the trials this code
+# version finished (results of another version are rerun).
 #   make evaluate        the paper's study: S1, S2 x sa ig nf ra x 20 runs -> build/study, docs/results.md
 #   make evaluate-extra  10 generated hard worlds x 4 methods x 3 runs, and sa's ablation on S2 x 10 runs
 EVALUATE = set +u; source $(DEVEL)/setup.bash; set -u; rosrun go2_rescue evaluate

@@ -19,7 +19,8 @@ const char* kUsage =
     "usage: mission_runner --scenario FILE --out RESULT.json [--method sa|ig|nf|ra|pkg/Class]\n"
     "       [--seed N] [--spawn-seed M] [--budget-s B] [--set section/key=value ...]\n"
     "       [--config-dir DIR] [--progress] [--cpu] [--trace TRACE.jsonl]\n"
-    "       mission_runner --check --scenario FILE [--method M]: validate and exit\n";
+    "       mission_runner --check --scenario FILE [--method M]: validate and exit\n"
+    "       mission_runner --version: the code version its results record, and exit\n";
 
 std::int64_t toInt(const std::string& flag, const std::string& v) {
   try {
@@ -82,7 +83,10 @@ int main(int argc, char** argv) {
         check_only = true;
       else if (a == "--cpu")
         print_cpu = true;
-      else if (a == "-h" || a == "--help") {
+      else if (a == "--version") {
+        std::puts(go2_rescue::codeVersion().c_str());
+        return 0;
+      } else if (a == "-h" || a == "--help") {
         std::fputs(kUsage, stdout);
         return 0;
       } else

@@ -200,6 +200,37 @@ class Cli(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr[-2000:])
         self.assertEqual(len(logged(self.log)), 26)
 
+    def test_results_of_another_code_version_are_stale(self):
+        # make evaluate after a code change reused every old result (2026-12-23): a result
+        # records the code version that wrote it, and only the runner's own version is resumed.
+        env_a = dict(self.env, FAKE_RUNNER_VERSION="aaa1111")
+        r = self.run_cli(runs=1, env=env_a)
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        self.assertEqual(len(logged(self.log)), 8)
+        r = self.run_cli(runs=1, env=env_a)
+        self.assertIn("8 with a valid result (skipped), 0 to run", r.stderr)
+        self.assertNotIn("stale", r.stderr)
+        env_b = dict(self.env, FAKE_RUNNER_VERSION="bbb2222")
+        r = self.run_cli("--reuse-any-version", runs=1, env=env_b)
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        self.assertIn("8 with a valid result (skipped), 0 to run", r.stderr)
+        self.assertEqual(len(logged(self.log)), 8)
+        r = self.run_cli(runs=1, env=env_b)
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        self.assertIn("8 result(s) written by other code versions (aaa1111: 8) are stale", r.stderr)
+        self.assertIn("0 with a valid result (skipped), 8 to run", r.stderr)
+        self.assertEqual(len(logged(self.log)), 16)
+        versions = {json.load(open(os.path.join(self.out, "trials", d, "result.json")))["version"]
+                    for d in os.listdir(os.path.join(self.out, "trials"))}
+        self.assertEqual(versions, {"bbb2222"})
+        # a single trial follows the same rule
+        env_c = dict(self.env, FAKE_RUNNER_VERSION="ccc3333")
+        r = subprocess.run(self.argv("--trial", "s1.sa.r00", runs=1), env=env_c, capture_output=True,
+                           text=True, timeout=240)
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        self.assertNotIn("skipped", r.stdout)
+        self.assertEqual(len(logged(self.log)), 17)
+
     def test_ctrl_c_leaves_a_resumable_state(self):
         env = dict(self.env, FAKE_RUNNER_SLEEP_S="1.5")
         proc = subprocess.Popen(self.argv(runs=3), env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

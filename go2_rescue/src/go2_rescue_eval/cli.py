@@ -42,6 +42,9 @@ def build_parser():
     ap.add_argument("--slurm-partition", default=None, help="sbatch --partition (default: the cluster's default)")
     ap.add_argument("--list-trials", action="store_true", help="print the trial ids, one a line, and exit")
     ap.add_argument("--trial", nargs="+", metavar="ID", help="run only these trials (no analysis)")
+    ap.add_argument("--reuse-any-version", action="store_true",
+                    help="resume with results of any code version (default: a result that another code "
+                    "version wrote is stale and its trial runs again)")
     ap.add_argument("--collect", action="store_true", help="run nothing; analyse the results in --out")
     ap.add_argument("--no-figures", action="store_true", help="skip the figures")
     ap.add_argument("--name", default=None, help="study name in the docs (default: the --out folder's name)")
@@ -70,6 +73,8 @@ def study_argv(ns, scenarios):
         a += ["--budget-s", repr(ns.budget_s)]
     if ns.runner_exe:
         a += ["--runner-exe", os.path.abspath(ns.runner_exe)]
+    if ns.reuse_any_version:
+        a.append("--reuse-any-version")
     return a
 
 
@@ -152,13 +157,35 @@ def _raise_interrupt(signum, frame):
     raise _Interrupted(signal.Signals(signum).name)
 
 
-def run_local(trials, executor, out, jobs):
-    """Runs the trials without a complete valid result; Ctrl-C/SIGTERM kill the running ones
-    (their results stay absent) and leave a state the same command resumes."""
-    done, todo = [], []
+def split_done(trials, out, version):
+    """(done [(trial, doc)], todo [trial]) and a count of stale results by code version:
+    a valid result of another version than `version` (None: any) is not reused."""
+    done, todo, stale = [], [], {}
     for t in trials:
-        doc, _ = execution.existing_result(out, t)
-        (done.append((t, doc)) if doc is not None else todo.append(t))
+        doc, why = execution.existing_result(out, t, version)
+        if doc is not None:
+            done.append((t, doc))
+            continue
+        todo.append(t)
+        if why and why.startswith("stale"):
+            old = execution.result_version(execution.existing_result(out, t)[0])
+            stale[old] = stale.get(old, 0) + 1
+    if stale:
+        print("evaluate: %d result(s) written by other code versions (%s) are stale and run again; this runner "
+              "is %s (--reuse-any-version keeps them)"
+              % (sum(stale.values()), ", ".join("%s: %d" % kv for kv in sorted(stale.items())), version),
+              file=sys.stderr)
+    if version is not None and version.endswith("-dirty") and done:
+        print("evaluate: warning: the code version is %s (uncommitted changes): the %d reused results may come "
+              "from other uncommitted changes; commit before a study" % (version, len(done)), file=sys.stderr)
+    return done, todo
+
+
+def run_local(trials, executor, out, jobs, version=None):
+    """Runs the trials without a complete valid result of this code version; Ctrl-C/SIGTERM
+    kill the running ones (their results stay absent) and leave a state the same command
+    resumes."""
+    done, todo = split_done(trials, out, version)
     print("evaluate: %d trials, %d with a valid result (skipped), %d to run with %d jobs"
           % (len(trials), len(done), len(todo), jobs), file=sys.stderr)
     outcomes = {}
@@ -288,6 +315,12 @@ def _main(ns):
     runner_exe = execution.resolve_runner(ns.runner, ns.runner_exe) if needs_runner else ns.runner_exe
     executor = execution.TrialExecutor(runner=ns.runner, runner_exe=runner_exe, timeout_s=ns.trial_timeout_s,
                                        retries=ns.retries, budget_s=ns.budget_s)
+    version = None
+    if needs_runner and not ns.reuse_any_version:
+        version = execution.runner_version(ns.runner, runner_exe)
+        if version is None:
+            print("evaluate: warning: cannot tell the runner's code version (%s --version): results of any "
+                  "version are reused" % (runner_exe or "roslaunch"), file=sys.stderr)
     if ns.trial:
         index = trials_mod.trial_index(trials)
         unknown = [i for i in ns.trial if i not in index]
@@ -299,7 +332,7 @@ def _main(ns):
         try:
             for tid in ns.trial:
                 t = index[tid]
-                doc, _ = execution.existing_result(out, t)
+                doc, _ = execution.existing_result(out, t, version)
                 if doc is not None:
                     print("%s: skipped (valid result exists): %s" % (tid, doc["outcome"]))
                     continue
@@ -326,14 +359,14 @@ def _main(ns):
         t0, started = time.monotonic(), time.strftime("%Y-%m-%dT%H:%M:%S%z")
         if ns.backend == "slurm":
             from . import slurm
-            todo = [t for t in trials if execution.existing_result(out, t)[0] is None]
+            todo = split_done(trials, out, version)[1]
             try:
                 slurm.run_array(todo, out, study_argv(ns, scenarios), jobs=ns.jobs, partition=ns.slurm_partition)
             except KeyboardInterrupt:
                 interrupted = True  # the array was cancelled; finished trials stay
             n_run = len(todo)
         else:
-            outcomes, interrupted = run_local(trials, executor, out, ns.jobs)
+            outcomes, interrupted = run_local(trials, executor, out, ns.jobs, version)
             n_run = len(outcomes)
         if n_run:
             meta["sessions"].append({"started": started, "elapsed_s": round(time.monotonic() - t0, 1),

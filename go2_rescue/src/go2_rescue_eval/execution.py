@@ -63,12 +63,36 @@ def result_path(out_dir, trial):
     return os.path.join(trial_dir(out_dir, trial), results.RESULT_NAME)
 
 
-def existing_result(out_dir, trial):
-    """(doc, None) for a complete valid result of this trial, else (None, reason)."""
+def existing_result(out_dir, trial, version=None):
+    """(doc, None) for a complete valid result of this trial, else (None, reason). With a
+    `version`, a result another code version wrote is stale: (None, "stale: ...")."""
     try:
-        return results.load_for_trial(result_path(out_dir, trial), trial), None
+        doc = results.load_for_trial(result_path(out_dir, trial), trial)
     except results.InvalidResult as e:
         return None, str(e)
+    if version is not None and result_version(doc) != version:
+        return None, "stale: written by code version %s, the runner is %s" % (result_version(doc), version)
+    return doc, None
+
+
+def result_version(doc):
+    return str(doc.get("code_version", doc.get("version", "unknown")))
+
+
+def runner_version(runner, runner_exe):
+    """The code version the runner's results will record (mission_runner --version; for
+    roslaunch, git describe of the source tree, as the supervisor node records), or None when
+    it cannot be told (then results of any version are reused)."""
+    if runner == "ros":
+        from .replay import current_code_version
+        v = current_code_version()
+        return v if v != "unknown" else None
+    try:
+        out = subprocess.run([runner_exe, "--version"], capture_output=True, text=True, timeout=60)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    v = out.stdout.strip()
+    return v if out.returncode == 0 and v and "\n" not in v else None
 
 
 def read_attempts(out_dir, trial):
