@@ -16,6 +16,15 @@ using namespace go2_rescue;
 
 namespace {
 
+// One planning cycle that ends with a goal at (gx, 0).
+void plannerCycle(MissionSupervisor& s, double t, double gx, bool changed) {
+  PlannerReport p;
+  p.has_goal = true;
+  p.goal_changed = changed;
+  p.goal_x_m = gx;
+  s.onPlannerCycle(t, p);
+}
+
 constexpr double kDt = 0.02;
 
 std::vector<GroundTruthVictim> twoVictims() {
@@ -355,13 +364,7 @@ TEST(MissionSupervisor, CreepingAndTurningInPlaceAreStandstillButNotStalled) {
 
 TEST(MissionSupervisor, GoalSwitchesAndFlipFlops) {
   MissionSupervisor s(SupervisorConfig(), {});
-  auto cycle = [&](double t, double gx, bool changed) {
-    PlannerReport p;
-    p.has_goal = true;
-    p.goal_changed = changed;
-    p.goal_x_m = gx;
-    s.onPlannerCycle(t, p);
-  };
+  auto cycle = [&](double t, double gx, bool changed) { plannerCycle(s, t, gx, changed); };
   cycle(0, 1.0, true);   // first goal: a decision, not a switch
   cycle(1, 1.0, false);  // kept
   cycle(2, 5.0, true);   // switch A -> B
@@ -380,13 +383,7 @@ TEST(MissionSupervisor, AGoalThatMovesFarWithoutAReportedSwitchIsASwitch) {
   // hard:21 nf (2026-12-23): a neighbour frontier 0.76 m away took the goal without the
   // planner reporting a switch, and lost it 2 s later: an A-B-A-B by position.
   MissionSupervisor s(SupervisorConfig(), {});
-  auto cycle = [&](double t, double gx, bool changed) {
-    PlannerReport p;
-    p.has_goal = true;
-    p.goal_changed = changed;
-    p.goal_x_m = gx;
-    s.onPlannerCycle(t, p);
-  };
+  auto cycle = [&](double t, double gx, bool changed) { plannerCycle(s, t, gx, changed); };
   cycle(0, 1.0, true);
   cycle(1, 1.3, false);   // within same_goal_radius_m (0.5): the same goal
   cycle(2, 2.06, false);  // 0.76 m: a switch, unreported
