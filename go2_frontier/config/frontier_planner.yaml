@@ -45,6 +45,7 @@ min_frontier_size: 0.5
 max_frontier_length_m: 3.0
 incremental_extraction: true
 goal_search_radius_m: 1.0
+goal_search_min_clearance_m: 0.15  # the goal search passes only cells farther than this from obstacles (no leaking through wall holes)
 min_goal_distance_m: 0.5
 
 # features

@@ -32,6 +32,7 @@ void forEachNeighbour8(const Grid& map, int w, int c, F&& f) {
 FrontierExtractor::FrontierExtractor(const FrontierExtractorParams& params) : params_(params) {
   requireNonNegative("min_frontier_size", params.min_frontier_size_m);
   requireNonNegative("goal_search_radius_m", params.goal_search_radius_m);
+  requireNonNegative("goal_search_min_clearance_m", params.goal_search_min_clearance_m);
   requireNonNegative("min_goal_distance_m", params.min_goal_distance_m);
   requirePositive("max_frontier_length_m", params.max_frontier_length_m);
   requireIntInRange("occupied_threshold", params.occupied_threshold, 1, 100);
@@ -359,6 +360,12 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
   const int max_steps =
       static_cast<int>(std::floor(params_.goal_search_radius_m / map.resolution_m()));
   const double min_d2 = params_.min_goal_distance_m * params_.min_goal_distance_m;
+  // A free cell next to an obstacle is a wall's edge, not a way: a ray grazing a wall
+  // leaves one-cell holes in it, and the search went through them to a goal on the
+  // wall's other side, which came and went with the hole (medium:12 nf: 35 s between
+  // two goal cells of one frontier, on either side of a wall).
+  const DistanceField& clearance = planner.distanceField();
+  const float min_clearance = static_cast<float>(params_.goal_search_min_clearance_m);
   int removed = 0;
   std::vector<FrontierCluster> kept;
   kept.reserve(clusters.size());
@@ -393,7 +400,8 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
         continue;
       }
       forEachNeighbour8(map, w, c, [&](int ni) {
-        if (search_[ni] != visited && isFree(map, ni)) {
+        if (search_[ni] != visited && isFree(map, ni) &&
+            !(clearance.distance_m(ni) <= min_clearance)) {
           search_[ni] = visited;
           geo_[ni] = geo_[c] + 1;
           queue.push_back(ni);

@@ -64,6 +64,7 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readNonNegative(s, "min_frontier_size", ep.min_frontier_size_m);
   readPositive(s, "max_frontier_length_m", ep.max_frontier_length_m);
   readNonNegative(s, "goal_search_radius_m", ep.goal_search_radius_m);
+  readInRange(s, "goal_search_min_clearance_m", ep.goal_search_min_clearance_m, 0.0, 1.0);
   readNonNegative(s, "min_goal_distance_m", ep.min_goal_distance_m);
 
   FeatureComputerParams& fp = p.features;

@@ -90,6 +90,7 @@ TEST(FrontierPlannerConfig, ThePackageYamlHoldsTheCodeDefaults) {
   EXPECT_EQ(e.min_frontier_size_m, ed.min_frontier_size_m);
   EXPECT_EQ(e.max_frontier_length_m, ed.max_frontier_length_m);
   EXPECT_EQ(e.goal_search_radius_m, ed.goal_search_radius_m);
+  EXPECT_EQ(e.goal_search_min_clearance_m, ed.goal_search_min_clearance_m);
   EXPECT_EQ(e.min_goal_distance_m, ed.min_goal_distance_m);
   const FeatureComputerParams &f = c.core.features, &fd = d.core.features;
   EXPECT_EQ(f.sensor_range_m, fd.sensor_range_m);

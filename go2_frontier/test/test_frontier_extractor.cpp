@@ -225,6 +225,48 @@ TEST(FrontierExtractor, TheGoalBeingFollowedKeepsItsCellAgainstAnEquallyNearOne)
   EXPECT_EQ(far[0].goal_cell, a);
 }
 
+TEST(FrontierExtractor, TheGoalSearchDoesNotLeakThroughAHoleInAWall) {
+  // medium:12 nf: a ray grazing a wall left a one-cell hole in it; the goal search went
+  // from a frontier behind the wall through the hole to a goal cell on the robot's side,
+  // which came and went with the hole (35 s between two goal cells of one frontier).
+  // South room (the robot), a two-row wall with a one-cell hole at x = 1.05, and behind
+  // it a free band 0.2 m deep under unknown space that no way for the robot reaches.
+  OccupancyGrid map(40, 30, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
+  map.fillBox({0.0, 0.0}, {4.0, 1.5}, 0);
+  map.fillBox({0.0, 1.5}, {4.0, 1.7}, 100);
+  map.fillBox({1.0, 1.5}, {1.1, 1.7}, 0);  // the hole
+  map.fillBox({0.5, 1.7}, {1.6, 1.9}, 0);
+  GridPlanner planner = plannerOn(map);
+  const Eigen::Vector2d robot(2.0, 0.5);
+  ASSERT_TRUE(planner.computeDistancesFrom(robot));
+  FrontierExtractorParams leaky = insideOnly();
+  leaky.goal_search_min_clearance_m = 0.0;  // any free cell: the former search
+  FrontierExtractor old_ex(leaky);
+  auto clusters = old_ex.extract(map);
+  ASSERT_EQ(clusters.size(), 1u);
+  EXPECT_GT(clusters[0].centroid_m.y(), 1.7);
+  ASSERT_EQ(old_ex.assignGoals(planner, robot, clusters), 0);
+  EXPECT_LT(clusters[0].goal_m.y(), 1.5) << "the leak: a goal on the robot's side of the wall";
+
+  FrontierExtractor ex(insideOnly());  // goal_search_min_clearance_m 0.15
+  auto fixed = ex.extract(map);
+  ASSERT_EQ(fixed.size(), 1u);
+  EXPECT_EQ(ex.assignGoals(planner, robot, fixed), 1) << "behind the wall, no way there";
+  EXPECT_TRUE(fixed.empty());
+
+  map.fillBox({1.6, 1.7}, {4.0, 1.9}, 0);  // the band reaches a door at x = 3.2-3.8
+  map.fillBox({3.2, 1.5}, {3.8, 1.7}, 0);
+  map.fillBox({1.6, 1.9}, {4.0, 2.5}, 0);
+  GridPlanner with_door = plannerOn(map);
+  ASSERT_TRUE(with_door.computeDistancesFrom(robot));
+  auto through_door = ex.extract(map);
+  ASSERT_FALSE(through_door.empty());
+  ASSERT_EQ(ex.assignGoals(with_door, robot, through_door), 0);
+  for (const FrontierCluster& c : through_door) {
+    EXPECT_GT(c.goal_m.y(), 1.7) << "goals behind the wall, reached through the door";
+  }
+}
+
 TEST(FrontierExtractor, RejectsBadParameters) {
   FrontierExtractorParams p;
   p.min_frontier_size_m = -1.0;
@@ -236,6 +278,9 @@ TEST(FrontierExtractor, RejectsBadParameters) {
   }
   p = FrontierExtractorParams{};
   p.max_frontier_length_m = 0.0;
+  EXPECT_THROW(FrontierExtractor{p}, std::invalid_argument);
+  p = FrontierExtractorParams{};
+  p.goal_search_min_clearance_m = -0.1;
   EXPECT_THROW(FrontierExtractor{p}, std::invalid_argument);
 }
 

@@ -20,6 +20,9 @@ struct FrontierExtractorParams {
   double min_frontier_size_m = 0.5;    // cluster size = cells * resolution (explore_lite)
   double max_frontier_length_m = 3.0;  // longer clusters are split
   double goal_search_radius_m = 1.0;   // goal cells searched this far from the cluster
+  // The search enters a free cell only when it is farther than this from every
+  // occupied cell: it does not leak through a wall's one-cell holes (0 = any free cell).
+  double goal_search_min_clearance_m = 0.15;
   double min_goal_distance_m = 0.5;    // no goal this close to the robot
   int occupied_threshold = 50;
   bool outside_is_unknown = true;  // the grid's outside counts as unknown
@@ -47,7 +50,8 @@ class FrontierExtractor {
   bool changedNear(int x, int y, int radius_cells) const;
   // Gives each cluster the reachable goal cell (finite Dijkstra distance in
   // `planner`, at least min_goal_distance_m from the robot, reached from the
-  // cluster through known-free cells within goal_search_radius_m) closest to its
+  // cluster through known-free cells within goal_search_radius_m, each farther than
+  // goal_search_min_clearance_m from an obstacle, the cluster's own excepted) closest to its
   // centroid; clusters without one are removed (moved to `unreachable` when
   // given, goal_cell -1). Returns how many were removed. `current_goal_cell` (the
   // goal being followed, -1 = none) is exempt from min_goal_distance_m: a robot
