@@ -23,7 +23,7 @@ struct FrontierExtractorParams {
   // The search enters a free cell only when it is farther than this from every
   // occupied cell: it does not leak through a wall's one-cell holes (0 = any free cell).
   double goal_search_min_clearance_m = 0.15;
-  double min_goal_distance_m = 0.5;    // no goal this close to the robot
+  double min_goal_distance_m = 0.5;  // no goal this close to the robot
   int occupied_threshold = 50;
   bool outside_is_unknown = true;  // the grid's outside counts as unknown
 };
