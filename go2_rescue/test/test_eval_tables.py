@@ -116,6 +116,25 @@ class Report(unittest.TestCase):
         self.assertNotIn("paper's shifts", "\n".join(report.comparison(summary, df, paper=False)))
         self.assertNotIn("The paper proposes", "\n".join(report.comparison(summary, df, paper=False)))
 
+    def test_wall_time_leaves_out_sessions_of_other_code_versions(self):
+        # make evaluate after a code change reruns every trial; the superseded session's
+        # time is not this study's.
+        from go2_rescue_eval import report
+        df = frame({"sa": [(True, 300, 50, 300)] * 4, "nf": [(True, 500, 70, 500)] * 4})
+        self.assertEqual(set(df["version"]), {"abc"})
+        ses = [{"elapsed_s": 3600.0, "trials_run": 8, "jobs": 2, "backend": "local", "version": "old1"},
+               {"elapsed_s": 60.0, "trials_run": 8, "jobs": 2, "backend": "local", "version": "abc"}]
+        text = "\n".join(report.timing({"sessions": ses}, df))
+        self.assertIn("- Wall time: 1 min 00 s for 8 trial runs in 1 evaluator session(s)", text)
+        self.assertIn("not counted: 1 session(s) of other code versions, `old1`", text)
+        legacy = [dict(s) for s in ses]
+        for s in legacy:
+            del s["version"]
+        text = "\n".join(report.timing({"sessions": legacy}, df))
+        self.assertIn("for 16 trial runs in 2 evaluator session(s)", text)
+        self.assertIn("16 trial runs for 8 results", text)
+        self.assertIn("the last session: 1 min 00 s for 8 trial runs", text)
+
     def test_pooled_rows_pair_within_scenarios(self):
         s2 = T.Scenario("s2", "/x/s2.yaml", "s2")
         rows = []

@@ -371,7 +371,8 @@ def _main(ns):
         if n_run:
             meta["sessions"].append({"started": started, "elapsed_s": round(time.monotonic() - t0, 1),
                                      "trials_run": n_run, "jobs": ns.jobs, "backend": ns.backend,
-                                     "interrupted": interrupted, "command": " ".join(map(shlex.quote, sys.argv)),
+                                     "interrupted": interrupted, "version": version,
+                                     "command": " ".join(map(shlex.quote, sys.argv)),
                                      "machine": machine_info()})
         save_study_json(out, meta)
         if interrupted:

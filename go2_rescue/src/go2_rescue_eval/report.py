@@ -62,13 +62,28 @@ def accounting(meta, df):
 def timing(meta, df):
     ses = meta.get("sessions", [])
     lines = []
+    done = df[df["status"] == "done"]
+    vers = set(str(v) for v in done.get("version", pd.Series(dtype=str)).dropna())
+    # Sessions record the code version they ran; those of another version than the results'
+    # ran trials that were rerun since (stale results) and do not count here.
+    other = [s for s in ses if s.get("version") is not None and s["version"] not in vers]
+    ses = [s for s in ses if s not in other]
     if ses:
         total = sum(s["elapsed_s"] for s in ses)
         n = sum(s["trials_run"] for s in ses)
         m = ses[-1].get("machine", {})
+        kinds = list(dict.fromkeys("%d jobs, %s backend" % (s["jobs"], s["backend"]) for s in ses))
         lines.append("- Wall time: %s for %d trial runs in %d evaluator session(s) (%s); %.1f trials per hour."
-                     % (_hms(total), n, len(ses), ", ".join("%d jobs, %s backend" % (s["jobs"], s["backend"]) for s in ses),
-                        3600.0 * n / total if total > 0 else float("nan")))
+                     % (_hms(total), n, len(ses), ", ".join(kinds), 3600.0 * n / total if total > 0 else float("nan")))
+        if len(ses) > 1:
+            lines.append("  (the last session: %s for %d trial runs)" % (_hms(ses[-1]["elapsed_s"]), ses[-1]["trials_run"]))
+        if n > len(done) and any(s.get("version") is None for s in ses):
+            lines.append("  (%d trial runs for %d results: the sessions include runs whose results were replaced "
+                         "later, by reruns of failed trials or of results another code version wrote; a session "
+                         "without a recorded code version cannot be told apart)" % (n, len(done)))
+        if other:
+            lines.append("  (not counted: %d session(s) of other code versions, %s, whose results were rerun)"
+                         % (len(other), ", ".join(sorted(set("`%s`" % s["version"] for s in other)))))
         lines.append("- Machine: %s CPUs (`nproc`), %s, %s GB RAM, %s."
                      % (m.get("nproc"), m.get("cpu_model"), m.get("memory_gb"), m.get("system")))
     done = df[df["status"] == "done"]
