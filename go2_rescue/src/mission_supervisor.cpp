@@ -108,9 +108,8 @@ void MissionSupervisor::onPlannerCycle(double t_s, const PlannerReport& r) {
   // same_goal_radius_m without a report: the metric must not depend on the planner's
   // own account of what counts as the same goal (a neighbour frontier taking the goal
   // silently was an A-B-A-B the planner's flag did not show).
-  const bool moved = has_goal_ && std::hypot(r.goal_x_m - goal_x_m_, r.goal_y_m - goal_y_m_) >
-                                      config_.same_goal_radius_m;
-  if (has_goal_ && (r.goal_changed || moved)) {
+  if (has_goal_ && (r.goal_changed || std::hypot(r.goal_x_m - goal_x_m_, r.goal_y_m - goal_y_m_) >
+                                          config_.same_goal_radius_m)) {
     ++m_.goal_switches;
     // A return to a goal given up within the last `flip_flop_window` decisions.
     while (!abandoned_.empty() &&

@@ -9,7 +9,7 @@ import signal
 import sys
 import time
 
-from . import analysis, execution, trials as trials_mod
+from . import analysis, execution, results, trials as trials_mod
 
 DEFAULT_METHODS = ["sa", "ig", "nf", "ra"]
 
@@ -162,13 +162,13 @@ def split_done(trials, out, version):
     a valid result of another version than `version` (None: any) is not reused."""
     done, todo, stale = [], [], {}
     for t in trials:
-        doc, why = execution.existing_result(out, t, version)
-        if doc is not None:
+        doc, _ = execution.existing_result(out, t)  # read once; the version is checked here
+        if doc is not None and not execution.is_stale(doc, version):
             done.append((t, doc))
             continue
         todo.append(t)
-        if why and why.startswith("stale"):
-            old = execution.result_version(execution.existing_result(out, t)[0])
+        if doc is not None:
+            old = results.code_version(doc)
             stale[old] = stale.get(old, 0) + 1
     if stale:
         print("evaluate: %d result(s) written by other code versions (%s) are stale and run again; this runner "

@@ -70,13 +70,14 @@ def existing_result(out_dir, trial, version=None):
         doc = results.load_for_trial(result_path(out_dir, trial), trial)
     except results.InvalidResult as e:
         return None, str(e)
-    if version is not None and result_version(doc) != version:
-        return None, "stale: written by code version %s, the runner is %s" % (result_version(doc), version)
+    if is_stale(doc, version):
+        return None, "stale: written by code version %s, the runner is %s" % (results.code_version(doc), version)
     return doc, None
 
 
-def result_version(doc):
-    return str(doc.get("code_version", doc.get("version", "unknown")))
+def is_stale(doc, version):
+    """Whether a valid result was written by another code version than `version` (None: any)."""
+    return version is not None and results.code_version(doc) != version
 
 
 def runner_version(runner, runner_exe):

@@ -53,10 +53,6 @@ def load_result(path):
     return doc
 
 
-def code_version_of(doc):
-    return doc.get("code_version", doc.get("version", "unknown"))
-
-
 def current_code_version():
     """`git describe --always --dirty` of the source tree, as the C++ codeVersion()."""
     try:
@@ -190,7 +186,7 @@ def main(argv=None):
             print("replay: warning: %s was written by code version %s, this is code version %s; "
                   "a difference may come from the code" % (path, recorded, now), file=sys.stderr, flush=True)
 
-    recorded_version = code_version_of(old)
+    recorded_version = results.code_version(old)
     version_warning(recorded_version, current_code_version())
     try:
         with open(old["scenario_file"], "rb") as f:
@@ -216,7 +212,7 @@ def main(argv=None):
     except results.InvalidResult as e:
         print("replay: the replay gave no usable result (%s: %s)" % (new_path, e), file=sys.stderr)
         return EXIT_NO_RESULT
-    version_warning(recorded_version, code_version_of(new))
+    version_warning(recorded_version, results.code_version(new))
     old_host, new_host = old.get("host"), new.get("host")
     if old_host is not None and new_host is not None and old_host != new_host:
         print("replay: warning: %s was made on %s (%s), this machine is %s (%s); lockstep missions "

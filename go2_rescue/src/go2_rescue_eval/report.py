@@ -37,6 +37,11 @@ def _isnum(v):
     return v is not None and not (isinstance(v, float) and math.isnan(v))
 
 
+def _result_versions(done):
+    """The code versions recorded in the done trials' result files, sorted."""
+    return sorted(set(str(v) for v in done.get("version", pd.Series(dtype=str)).dropna()))
+
+
 def accounting(meta, df):
     """Lines: planned trials, results, infrastructure failures apart from mission outcomes."""
     st = df["status"].value_counts().to_dict()
@@ -51,7 +56,7 @@ def accounting(meta, df):
     if len(done):
         oc = done["outcome"].value_counts().to_dict()
         lines.append("- Mission outcomes: " + ", ".join("%s %d" % kv for kv in sorted(oc.items())) + ".")
-        vers = sorted(set(str(v) for v in done.get("version", pd.Series(dtype=str)).dropna()))
+        vers = _result_versions(done)
         if vers:
             lines.append("- Code version(s) in the result files: " + ", ".join("`%s`" % v for v in vers) + ".")
     for _, r in df[df["status"].isin(["infra", "bad_input"])].iterrows():
@@ -63,7 +68,7 @@ def timing(meta, df):
     ses = meta.get("sessions", [])
     lines = []
     done = df[df["status"] == "done"]
-    vers = set(str(v) for v in done.get("version", pd.Series(dtype=str)).dropna())
+    vers = set(_result_versions(done))
     # Sessions record the code version they ran; those of another version than the results'
     # ran trials that were rerun since (stale results) and do not count here.
     other = [s for s in ses if s.get("version") is not None and s["version"] not in vers]
@@ -86,7 +91,6 @@ def timing(meta, df):
                          % (len(other), ", ".join(sorted(set("`%s`" % s["version"] for s in other)))))
         lines.append("- Machine: %s CPUs (`nproc`), %s, %s GB RAM, %s."
                      % (m.get("nproc"), m.get("cpu_model"), m.get("memory_gb"), m.get("system")))
-    done = df[df["status"] == "done"]
     if len(done) and "wall_time_s" in done and done["wall_time_s"].notna().any():
         w = done["wall_time_s"].dropna().astype(float)
         st = done["sim_time_s"].dropna().astype(float) if "sim_time_s" in done else pd.Series(dtype=float)

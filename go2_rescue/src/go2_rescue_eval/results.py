@@ -99,6 +99,11 @@ def load(path):
     return doc
 
 
+def code_version(doc):
+    """The code version a result records (`code_version`, its old name `version`)."""
+    return str(doc.get("code_version", doc.get("version", "unknown")))
+
+
 def check_trial(doc, trial):
     """Raises InvalidResult when a valid result is not the given trial's (stale or misplaced)."""
     if doc.get("study_valid") is False:
