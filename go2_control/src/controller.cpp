@@ -360,11 +360,23 @@ Twist2D Controller::track(const ControllerInput& in, ControllerDiagnostics& diag
   if (std::abs(kappa) > 1e-9 && 1.0 / std::abs(kappa) < config_.regulated_min_radius_m) {
     f_c = (1.0 / std::abs(kappa)) / config_.regulated_min_radius_m;
   }
-  const double clearance = obstacles_.clearanceAhead(config_.proximity_lateral_margin_m);
+  // Proximity: what lies ahead of the footprint's front face, within its width, slows it
+  // over proximity_slowdown_m; what it passes (in the strips proximity_lateral_margin_m wide
+  // beside it, up to that distance ahead and nearer than anything within its width: a wall
+  // across the way is ahead, not passed), by the side gap over that margin: a box edge
+  // 0.05 m off the flank halves the speed. Until 2026-12-24 the strips counted as ahead (a
+  // point beside the body as 0 m ahead) and it crept past boxes at the speed floor.
+  const double clearance = obstacles_.clearanceAhead(0.0);
+  const double side_gap = obstacles_.sideGap(
+      config_.proximity_lateral_margin_m, std::min(config_.proximity_slowdown_m, clearance) - 1e-3);
   diag.clearance_ahead_m = clearance;
-  const double f_p = config_.proximity_slowdown_m > 0.0
-                         ? std::clamp(clearance / config_.proximity_slowdown_m, 0.0, 1.0)
-                         : 1.0;
+  diag.side_gap_m = side_gap;
+  double f_p = 1.0;
+  if (config_.proximity_slowdown_m > 0.0) {
+    f_p = std::clamp(clearance / config_.proximity_slowdown_m, 0.0, 1.0);
+    if (config_.proximity_lateral_margin_m > 0.0)
+      f_p = std::min(f_p, std::clamp(side_gap / config_.proximity_lateral_margin_m, 0.0, 1.0));
+  }
   const double f_t = terrainFactor(in.terrain.get(), proj_.arc_m);
   double f_a = 1.0;
   if (config_.approach_distance_m > 0.0 && remaining_m_ < config_.approach_distance_m) {
@@ -648,16 +660,27 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
 }
 
 Twist2D Controller::rateLimited(const Twist2D& d, double dt) const {
-  auto lim = [dt](double prev, double want, double a) {
-    return prev + std::clamp(want - prev, -a * dt, a * dt);
+  // One factor for all three components: the step toward the desired twist is scaled as a
+  // whole until each component's change is within its limit, so a blend between two
+  // commands keeps their direction (from rest, a fraction of the desired twist: the same
+  // arc, which the collision check passed). Limiting each component on its own would bend
+  // the arc (e.g. a reverse turn starting -0.03 m/s with +0.08 rad/s, a tighter arc than
+  // the -0.2 / +0.2 asked for); the final check then stopped a robot beside a wall for good.
+  const double dvx = d.vx_mps - last_cmd_.vx_mps, dvy = d.vy_mps - last_cmd_.vy_mps,
+               dwz = d.wz_radps - last_cmd_.wz_radps;
+  double k = 1.0;
+  auto limit = [&k, dt](double delta, double a) {
+    if (std::abs(delta) > a * dt)
+      k = std::min(k, a * dt / std::abs(delta));
   };
+  limit(dvx, config_.accel_x_mps2);
+  limit(dvy, config_.accel_y_mps2);
+  limit(dwz, config_.accel_wz_radps2);
   Twist2D t;
-  t.vx_mps = std::clamp(lim(last_cmd_.vx_mps, d.vx_mps, config_.accel_x_mps2), -config_.max_vx_mps,
-                        config_.max_vx_mps);
-  t.vy_mps = std::clamp(lim(last_cmd_.vy_mps, d.vy_mps, config_.accel_y_mps2), -config_.max_vy_mps,
-                        config_.max_vy_mps);
-  t.wz_radps = std::clamp(lim(last_cmd_.wz_radps, d.wz_radps, config_.accel_wz_radps2),
-                          -config_.max_wz_radps, config_.max_wz_radps);
+  t.vx_mps = std::clamp(last_cmd_.vx_mps + k * dvx, -config_.max_vx_mps, config_.max_vx_mps);
+  t.vy_mps = std::clamp(last_cmd_.vy_mps + k * dvy, -config_.max_vy_mps, config_.max_vy_mps);
+  t.wz_radps =
+      std::clamp(last_cmd_.wz_radps + k * dwz, -config_.max_wz_radps, config_.max_wz_radps);
   return t;
 }
 

@@ -214,6 +214,28 @@ TEST(ControllerSpeed, MonotoneInObstacleDistanceAndCappedByTheMissionSpeed) {
   EXPECT_NEAR(near.diag.desired.vx_mps, 0.0, 1e-9);  // inside the stop margin
 }
 
+TEST(ControllerSpeed, APointBesideTheFrontHalfSlowsByItsSideGap) {
+  // A box edge 0.05 m off the flank, being passed: half speed (gap / the corridor margin
+  // 0.1 m), not the speed floor of a point 0 m ahead (hard world 21 crept past its boxes at
+  // 0.05 m/s for 100 s of one mission).
+  auto plan = straightPlan(0, 0, 6, 0, 1);
+  const ControllerOutput o = firstUpdate(plan, Pose2D(), {{0.2, 0.23}, {0.1, 0.23}});
+  EXPECT_NEAR(o.diag.side_gap_m, 0.05, 1e-6);
+  EXPECT_NEAR(o.diag.proximity_factor, 0.5, 1e-6);
+  EXPECT_NEAR(o.diag.desired.vx_mps, 0.25, 1e-6);
+  // Closer beside it, slower; touching the side, the floor.
+  EXPECT_LT(firstUpdate(plan, Pose2D(), {{0.2, 0.2}}).diag.desired.vx_mps, 0.25);
+  EXPECT_NEAR(firstUpdate(plan, Pose2D(), {{0.2, 0.18}}).diag.desired.vx_mps, 0.05, 1e-6);
+  // A wall across the way is ahead, not passed: its points beside the body's width do not
+  // count as side gaps.
+  std::vector<Eigen::Vector2d> wall;
+  for (double y = -0.6; y <= 0.6; y += 0.03)
+    wall.emplace_back(0.8, y);
+  const ControllerOutput w = firstUpdate(plan, Pose2D(), wall);
+  EXPECT_NEAR(w.diag.clearance_ahead_m, 0.45, 1e-6);
+  EXPECT_NEAR(w.diag.proximity_factor, 0.45 / 0.6, 1e-6);
+}
+
 TEST(ControllerSpeed, TerrainDifficultyUnderThePathScalesTheSpeed) {
   auto plan = straightPlan(0, 0, 6, 0, 1);
   auto grid = freeGrid(-1, -2, 80, 40);
@@ -374,6 +396,33 @@ TEST(ControllerTracking, AccelerationLimits) {
     const ControllerOutput s = h.step();
     EXPECT_LE(s.cmd.vx_mps - prev, 1.5 * kDt + 1e-12);
     prev = s.cmd.vx_mps;
+  }
+}
+
+TEST(ControllerTracking, AccelerationLimitsKeepTheCommandsDirection) {
+  // From rest onto a path curving left: every step's change is within each limit, and the
+  // command is a fraction of the desired twist (the arc the collision check passed), not a
+  // per-component blend that turns tighter (hard world 21: a reverse arc checked free,
+  // blended into a tighter one the final check refused; the robot never moved again).
+  Harness h;
+  h.plan = straightPlan(0, 0, 3, 1.2, 1);
+  Twist2D prev;
+  for (int i = 0; i < 20; ++i) {
+    const ControllerOutput o = h.step();
+    const Twist2D& c = o.cmd;
+    const Twist2D& d = o.diag.desired;
+    EXPECT_LE(std::abs(c.vx_mps - prev.vx_mps), 1.5 * kDt + 1e-12);
+    EXPECT_LE(std::abs(c.vy_mps - prev.vy_mps), 1.5 * kDt + 1e-12);
+    EXPECT_LE(std::abs(c.wz_radps - prev.wz_radps), 4.0 * kDt + 1e-12);
+    if (i == 0) {
+      ASSERT_GT(std::abs(d.wz_radps), 0.1);  // a real turn, limited by the accelerations
+      ASSERT_GT(d.vx_mps, 0.1);
+      const double k = c.vx_mps / d.vx_mps;
+      EXPECT_LT(k, 1.0);
+      EXPECT_NEAR(c.vy_mps, k * d.vy_mps, 1e-9);
+      EXPECT_NEAR(c.wz_radps, k * d.wz_radps, 1e-9);
+    }
+    prev = c;
   }
 }
 
