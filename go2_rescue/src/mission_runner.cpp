@@ -121,6 +121,33 @@ void traceController(std::FILE* f, double t, const ControllerOutputSnapshot& c,
                b.base_pose.y_m, b.base_pose.yaw_rad);
 }
 
+// One JSON line each second the controller drives: how its command came about (the
+// regulation factors, the clearance ahead, the mode), the measured base speed and the pose.
+void traceDrive(std::FILE* f, double t, const ControllerOutputSnapshot& c, const SimBoundary& b) {
+  const go2_control::ControllerDiagnostics& d = c.diag;
+  std::string mode = d.reversing             ? "reversing"
+                     : d.turn_walking        ? "turn_walking"
+                     : d.rotating_to_heading ? "rotating"
+                     : d.narrow_passage      ? "narrow"
+                                             : "tracking";
+  if (!d.recovery_step.empty())
+    mode = d.recovery_step;
+  std::fprintf(f,
+               "{\"t\": %.2f, \"drive\": \"%s\", \"cmd\": [%.3f, %.3f, %.3f], "
+               "\"desired\": [%.3f, %.3f, %.3f], \"speed\": %.3f, \"factors\": {\"curvature\": "
+               "%.2f, \"proximity\": %.2f, "
+               "\"terrain\": %.2f, \"approach\": %.2f, \"collision\": %.2f}, "
+               "\"clearance_ahead\": %.2f, \"side_gap\": %.2f, \"cross_track\": %.2f, \"pose\": "
+               "[%.2f, %.2f, %.3f]}\n",
+               t, mode.c_str(), c.cmd.vx_mps, c.cmd.vy_mps, c.cmd.wz_radps, d.desired.vx_mps,
+               d.desired.vy_mps, d.desired.wz_radps,
+               std::hypot(b.base_twist.vx_mps, b.base_twist.vy_mps), d.curvature_factor,
+               d.proximity_factor, d.terrain_factor, d.approach_factor, d.collision_factor,
+               std::isfinite(d.clearance_ahead_m) ? std::min(d.clearance_ahead_m, 99.0) : 99.0,
+               std::isfinite(d.side_gap_m) ? std::min(d.side_gap_m, 99.0) : 99.0, d.cross_track_m,
+               b.base_pose.x_m, b.base_pose.y_m, b.base_pose.yaw_rad);
+}
+
 // One JSON line per simulator contact event not traced yet (when, which part, what, where).
 void traceCollisions(std::FILE* f, const std::vector<go2_sim_bullet::CollisionEvent>& events,
                      std::size_t& traced) {
@@ -387,6 +414,10 @@ RunnerResult MissionRunner::run() {
     if (m.trace && (k == 0 || ctrl_cur.report.state != ctrl_prev.report.state ||
                     ctrl_cur.message != ctrl_prev.message))
       traceController(m.trace.get(), t, ctrl_cur, b);
+    if (m.trace && k % std::uint64_t(m.planner_period_steps) == 0 &&
+        (ctrl_cur.report.state == ControllerState::Active ||
+         ctrl_cur.report.state == ControllerState::Recovering))
+      traceDrive(m.trace.get(), t, ctrl_cur, b);
     // Supervisor, as the node: the components' outputs of k-1 (what the watermark of k
     // announces), each with its message's stamp, then the simulator's status and the base
     // pose at t_k.

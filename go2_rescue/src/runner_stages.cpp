@@ -616,6 +616,7 @@ ControllerOutputSnapshot ControllerStage::update(double t_s, const SimBoundary& 
   out.report.state = ControllerState(int(o.status.state));
   out.report.plan_id = std::uint64_t(o.status.plan_stamp_ns);
   out.message = o.status.message;
+  out.diag = o.diag;
   return out;
 }
 

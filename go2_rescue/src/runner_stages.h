@@ -7,6 +7,7 @@
 #include <go2_rescue/mission_result.h>
 #include <go2_rescue/mission_supervisor.h>
 
+#include <go2_control/controller_types.h>
 #include <go2_frontier/frontier_mission.h>
 #include <go2_frontier/frontier_planner_core.h>
 #include <go2_frontier/occupancy_grid.h>
@@ -177,6 +178,7 @@ struct ControllerOutputSnapshot {
   ControllerReport report;  // plan_id = the plan's stamp_ns
   std::int64_t plan_stamp_ns = 0;
   std::string message;  // the status message (what the controller is doing, why it aborted)
+  go2_control::ControllerDiagnostics diag;  // how the command came about (--trace)
 };
 
 class PlannerStage {
