@@ -19,6 +19,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_eval_trials.py)
   catkin_add_nosetests(test/test_eval_results.py)
   catkin_add_nosetests(test/test_eval_tables.py)
+  catkin_add_nosetests(test/test_trace_report.py)
   catkin_add_nosetests(test/test_eval_process.py TIMEOUT 400)
   # --backend slurm on a real one-node cluster (scripts/slurm_local_cluster.sh); fails when it cannot start.
   catkin_add_nosetests(test/test_eval_slurm.py TIMEOUT 400)
@@ -101,7 +102,7 @@ target_link_libraries(scenario_tool ${catkin_LIBRARIES} nlohmann_json::nlohmann_
 install(TARGETS scenario_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS scripts/check_scenario scripts/mission_summary
   scripts/run_mission scripts/mission_progress scripts/check_mission bench/bench_mission
-  scripts/mission_evidence scripts/replay
+  scripts/mission_evidence scripts/replay scripts/trace_report
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
