@@ -360,23 +360,11 @@ Twist2D Controller::track(const ControllerInput& in, ControllerDiagnostics& diag
   if (std::abs(kappa) > 1e-9 && 1.0 / std::abs(kappa) < config_.regulated_min_radius_m) {
     f_c = (1.0 / std::abs(kappa)) / config_.regulated_min_radius_m;
   }
-  // Proximity: what lies ahead of the footprint's front face, within its width, slows it
-  // over proximity_slowdown_m; what it passes (in the strips proximity_lateral_margin_m wide
-  // beside it, up to that distance ahead and nearer than anything within its width: a wall
-  // across the way is ahead, not passed), by the side gap over that margin: a box edge
-  // 0.05 m off the flank halves the speed. Until 2026-12-24 the strips counted as ahead (a
-  // point beside the body as 0 m ahead) and it crept past boxes at the speed floor.
-  const double clearance = obstacles_.clearanceAhead(0.0);
-  const double side_gap = obstacles_.sideGap(
-      config_.proximity_lateral_margin_m, std::min(config_.proximity_slowdown_m, clearance) - 1e-3);
+  const double clearance = obstacles_.clearanceAhead(config_.proximity_lateral_margin_m);
   diag.clearance_ahead_m = clearance;
-  diag.side_gap_m = side_gap;
-  double f_p = 1.0;
-  if (config_.proximity_slowdown_m > 0.0) {
-    f_p = std::clamp(clearance / config_.proximity_slowdown_m, 0.0, 1.0);
-    if (config_.proximity_lateral_margin_m > 0.0)
-      f_p = std::min(f_p, std::clamp(side_gap / config_.proximity_lateral_margin_m, 0.0, 1.0));
-  }
+  const double f_p = config_.proximity_slowdown_m > 0.0
+                         ? std::clamp(clearance / config_.proximity_slowdown_m, 0.0, 1.0)
+                         : 1.0;
   const double f_t = terrainFactor(in.terrain.get(), proj_.arc_m);
   double f_a = 1.0;
   if (config_.approach_distance_m > 0.0 && remaining_m_ < config_.approach_distance_m) {

@@ -206,19 +206,6 @@ double ObstacleField::clearanceAhead(double lateral_margin_m, bool backwards) co
   return best;
 }
 
-double ObstacleField::sideGap(double lateral_margin_m, double ahead_m) const {
-  const double front = footprint_.offset_x_m + footprint_.half_length_m;
-  double best = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector2d& p : local_) {
-    const double gap = std::abs(p.y()) - footprint_.half_width_m;
-    const double d = p.x() - front;
-    if (gap > 0.0 && gap <= lateral_margin_m && d >= -footprint_.half_length_m && d <= ahead_m) {
-      best = std::min(best, gap);
-    }
-  }
-  return best;
-}
-
 std::vector<double> ObstacleField::freeRanges(int sectors, double range_m, double padding_m) const {
   std::vector<double> free(sectors, range_m);
   const double half_w = footprint_.half_width_m + padding_m;

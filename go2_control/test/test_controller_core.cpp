@@ -214,28 +214,6 @@ TEST(ControllerSpeed, MonotoneInObstacleDistanceAndCappedByTheMissionSpeed) {
   EXPECT_NEAR(near.diag.desired.vx_mps, 0.0, 1e-9);  // inside the stop margin
 }
 
-TEST(ControllerSpeed, APointBesideTheFrontHalfSlowsByItsSideGap) {
-  // A box edge 0.05 m off the flank, being passed: half speed (gap / the corridor margin
-  // 0.1 m), not the speed floor of a point 0 m ahead (hard world 21 crept past its boxes at
-  // 0.05 m/s for 100 s of one mission).
-  auto plan = straightPlan(0, 0, 6, 0, 1);
-  const ControllerOutput o = firstUpdate(plan, Pose2D(), {{0.2, 0.23}, {0.1, 0.23}});
-  EXPECT_NEAR(o.diag.side_gap_m, 0.05, 1e-6);
-  EXPECT_NEAR(o.diag.proximity_factor, 0.5, 1e-6);
-  EXPECT_NEAR(o.diag.desired.vx_mps, 0.25, 1e-6);
-  // Closer beside it, slower; touching the side, the floor.
-  EXPECT_LT(firstUpdate(plan, Pose2D(), {{0.2, 0.2}}).diag.desired.vx_mps, 0.25);
-  EXPECT_NEAR(firstUpdate(plan, Pose2D(), {{0.2, 0.18}}).diag.desired.vx_mps, 0.05, 1e-6);
-  // A wall across the way is ahead, not passed: its points beside the body's width do not
-  // count as side gaps.
-  std::vector<Eigen::Vector2d> wall;
-  for (double y = -0.6; y <= 0.6; y += 0.03)
-    wall.emplace_back(0.8, y);
-  const ControllerOutput w = firstUpdate(plan, Pose2D(), wall);
-  EXPECT_NEAR(w.diag.clearance_ahead_m, 0.45, 1e-6);
-  EXPECT_NEAR(w.diag.proximity_factor, 0.45 / 0.6, 1e-6);
-}
-
 TEST(ControllerSpeed, TerrainDifficultyUnderThePathScalesTheSpeed) {
   auto plan = straightPlan(0, 0, 6, 0, 1);
   auto grid = freeGrid(-1, -2, 80, 40);

@@ -144,29 +144,6 @@ TEST(ObstacleField, APointAlreadyInsideOnlyBlocksMotionDeeperIntoIt) {
   EXPECT_TRUE(std::isinf(f.firstContactDistance({-0.3, 0, 0}, 1.0, 0.03, 0.05)));
 }
 
-TEST(ObstacleField, SideGapIsWhatTheFrontHalfPassesNotClearanceAhead) {
-  ControllerConfig c;  // footprint 0.70 x 0.36: front face at 0.35, sides at +-0.18
-  auto field = [&c](std::vector<Eigen::Vector3f> pts) {
-    ObstacleField f(c);
-    f.addScan(scanOf(pts), nullptr);
-    f.setRobotPose(Pose2D());
-    return f;
-  };
-  const ObstacleField beside = field({{0.2f, 0.23f, 0.0f}});  // 0.05 m off the left flank
-  EXPECT_NEAR(beside.sideGap(0.1, 0.6), 0.05, 1e-6);
-  EXPECT_TRUE(std::isinf(beside.clearanceAhead(0.0)));  // passed, not driven into
-  const ObstacleField inside = field({{0.2f, 0.1f, 0.0f}});
-  EXPECT_NEAR(inside.clearanceAhead(0.0), 0.0, 1e-9);
-  EXPECT_TRUE(std::isinf(inside.sideGap(0.1, 0.6)));
-  const ObstacleField ahead = field({{0.5f, -0.25f, 0.0f}});  // 0.15 m ahead, 0.07 m outside
-  EXPECT_NEAR(ahead.clearanceAhead(0.1), 0.15, 1e-6);         // in the widened corridor
-  EXPECT_TRUE(std::isinf(ahead.clearanceAhead(0.0)));         // not in the body's
-  EXPECT_NEAR(ahead.sideGap(0.1, 0.6), 0.07, 1e-6);
-  EXPECT_TRUE(std::isinf(ahead.sideGap(0.1, 0.1)));                          // beyond ahead_m
-  EXPECT_TRUE(std::isinf(field({{-0.2f, 0.23f, 0.0f}}).sideGap(0.1, 0.6)));  // beside the rear half
-  EXPECT_TRUE(std::isinf(field({{0.2f, 0.3f, 0.0f}}).sideGap(0.1, 0.6)));    // beyond the margin
-}
-
 TEST(ObstacleField, ClearanceAheadAndFreeRanges) {
   ControllerConfig c;
   ObstacleField f(c);

@@ -137,7 +137,7 @@ void traceDrive(std::FILE* f, double t, const ControllerOutputSnapshot& c, const
                "\"desired\": [%.3f, %.3f, %.3f], \"speed\": %.3f, \"factors\": {\"curvature\": "
                "%.2f, \"proximity\": %.2f, "
                "\"terrain\": %.2f, \"approach\": %.2f, \"collision\": %.2f}, "
-               "\"clearance_ahead\": %.2f, \"side_gap\": %.2f, \"cross_track\": %.2f, \"pose\": "
+               "\"clearance_ahead\": %.2f, \"cross_track\": %.2f, \"pose\": "
                "[%.2f, %.2f, %.3f]}\n",
                t, mode.c_str(), c.cmd.vx_mps, c.cmd.vy_mps, c.cmd.wz_radps, d.desired.vx_mps,
                d.desired.vy_mps, d.desired.wz_radps,

@@ -107,7 +107,6 @@ struct ControllerDiagnostics {
   double cross_track_m = 0.0;  // signed: + = robot left of the path
   double progress_m = 0.0;     // arc length of the robot's projection on the path
   double clearance_ahead_m = 0.0;
-  double side_gap_m = 0.0;  // beside the footprint's front half (proximity_lateral_margin_m)
   double curvature_factor = 1.0, proximity_factor = 1.0, terrain_factor = 1.0;
   double approach_factor = 1.0, collision_factor = 1.0;
   std::string recovery_step;  // "" outside a ladder, else back_off / turn / reapproach

@@ -52,13 +52,8 @@ class ObstacleField {
   double firstContactDistance(const Twist2D& t, double max_distance_m, double step_m,
                               double padding_m, double side_padding_m = -1.0) const;
   // Free distance ahead of the footprint's front face within its corridor widened by
-  // `lateral_margin_m` (+inf if none within range); 0 for a point beside or inside the
-  // footprint's front half. `backwards`: behind the back face.
+  // `lateral_margin_m` (+inf if none within range). Negative velocity: behind.
   double clearanceAhead(double lateral_margin_m, bool backwards = false) const;
-  // The smallest side gap to a point in the strips `lateral_margin_m` wide beside the
-  // footprint, from its centre to `ahead_m` ahead of its front face (+inf if none): what
-  // it passes if it goes straight on, not what it drives into.
-  double sideGap(double lateral_margin_m, double ahead_m) const;
   // For `sectors` directions (base frame, angle from -pi), the free distance of a
   // corridor of the footprint's width + 2 padding along it, capped at `range_m`.
   std::vector<double> freeRanges(int sectors, double range_m, double padding_m) const;
