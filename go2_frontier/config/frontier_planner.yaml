@@ -47,6 +47,7 @@ incremental_extraction: true
 goal_search_radius_m: 1.0
 goal_search_min_clearance_m: 0.15  # the goal search passes only cells farther than this from obstacles (no leaking through wall holes)
 min_goal_distance_m: 0.5
+goal_keep_radius_m: 0.9       # the followed goal stays while its frontier reaches it and its own goal is this near (< same_goal_radius_m)
 
 # features
 sensor_range_m: 4.0

@@ -34,6 +34,7 @@ FrontierExtractor::FrontierExtractor(const FrontierExtractorParams& params) : pa
   requireNonNegative("goal_search_radius_m", params.goal_search_radius_m);
   requireNonNegative("goal_search_min_clearance_m", params.goal_search_min_clearance_m);
   requireNonNegative("min_goal_distance_m", params.min_goal_distance_m);
+  requireNonNegative("goal_keep_radius_m", params.goal_keep_radius_m);
   requirePositive("max_frontier_length_m", params.max_frontier_length_m);
   requireIntInRange("occupied_threshold", params.occupied_threshold, 1, 100);
 }
@@ -370,6 +371,9 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
   std::vector<FrontierCluster> kept;
   kept.reserve(clusters.size());
   std::deque<int> queue;
+  int keeper = -1;  // index in `kept` of the frontier that keeps the followed goal's cell
+  double keeper_d2 = 0.0;
+  const double keep_r2 = params_.goal_keep_radius_m * params_.goal_keep_radius_m;
   for (FrontierCluster& cluster : clusters) {
     const int visited = ++stamp_;
     queue.clear();
@@ -408,13 +412,6 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
         }
       });
     }
-    // The followed goal's cell is kept while it is no more than a cell farther from
-    // the centroid than the nearest one: two cells equally near (or a centroid that
-    // drifts a little as the map grows) do not move the goal back and forth.
-    if (current_d2 >= 0.0 && best != current_goal_cell &&
-        std::sqrt(current_d2) <= std::sqrt(best_d2) + map.resolution_m()) {
-      best = current_goal_cell;
-    }
     if (best < 0) {
       ++removed;
       if (unreachable) {
@@ -424,7 +421,28 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
     }
     cluster.goal_cell = best;
     cluster.goal_m = map.cellCenter(best);
+    if (current_d2 >= 0.0) {
+      // The search from this frontier reached the followed goal's cell: it still serves
+      // this frontier. Among such frontiers, the one whose own goal is nearest to it.
+      const double d2 = (map.cellCenter(current_goal_cell) - cluster.goal_m).squaredNorm();
+      if (d2 <= keep_r2 + 1e-9 && (keeper < 0 || d2 < keeper_d2)) {
+        keeper = static_cast<int>(kept.size());
+        keeper_d2 = d2;
+      }
+    }
     kept.push_back(std::move(cluster));
+  }
+  // The followed goal's cell stays that frontier's goal while the frontier's search still
+  // reaches it (within goal_search_radius_m of its cells) and it is within
+  // goal_keep_radius_m of the frontier's own goal cell: a frontier's centroid moves as the
+  // map grows, and jumps when two frontiers merge and split again (a frontier near
+  // max_frontier_length_m: 16 + 15 cells, then 29, then 13 + 15), and its nearest cell
+  // went with it 0.6-0.9 m back and forth (hard:21 nf, 5 flip-flops in 10 s). Until
+  // 2026-12-24 it was kept only while at most a cell farther from the centroid.
+  if (keeper >= 0) {
+    FrontierCluster& k = kept[static_cast<size_t>(keeper)];
+    k.goal_cell = current_goal_cell;
+    k.goal_m = map.cellCenter(current_goal_cell);
   }
   clusters = std::move(kept);
   return removed;

@@ -66,6 +66,7 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readNonNegative(s, "goal_search_radius_m", ep.goal_search_radius_m);
   readInRange(s, "goal_search_min_clearance_m", ep.goal_search_min_clearance_m, 0.0, 1.0);
   readNonNegative(s, "min_goal_distance_m", ep.min_goal_distance_m);
+  readNonNegative(s, "goal_keep_radius_m", ep.goal_keep_radius_m);
 
   FeatureComputerParams& fp = p.features;
   readPositive(s, "sensor_range_m", fp.sensor_range_m);
@@ -94,6 +95,12 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readNonNegative(s, "progress_min_m", sp.progress_min_m);
   readInRange(s, "switch_confirm_cycles", sp.switch_confirm_cycles, 1, 1000);
   readInRange(s, "abandoned_memory", sp.abandoned_memory, 0, 1000);
+  if (ep.goal_keep_radius_m >= sp.same_goal_radius_m && ep.goal_keep_radius_m > 0.0) {
+    // The kept goal lets go by jumping up to this far: the selector must still call that
+    // the same goal (else it re-selects, and hysteresis is lost at every release).
+    go2_params::fail(s, "goal_keep_radius_m", str(ep.goal_keep_radius_m),
+                     "must be < same_goal_radius_m (" + str(sp.same_goal_radius_m) + ")");
+  }
 
   readNonNegative(s, "footprint_free_radius_m", p.footprint_free_radius_m);
   readBool(s, "incremental_extraction", p.incremental_extraction);

@@ -92,6 +92,7 @@ TEST(FrontierPlannerConfig, ThePackageYamlHoldsTheCodeDefaults) {
   EXPECT_EQ(e.goal_search_radius_m, ed.goal_search_radius_m);
   EXPECT_EQ(e.goal_search_min_clearance_m, ed.goal_search_min_clearance_m);
   EXPECT_EQ(e.min_goal_distance_m, ed.min_goal_distance_m);
+  EXPECT_EQ(e.goal_keep_radius_m, ed.goal_keep_radius_m);
   const FeatureComputerParams &f = c.core.features, &fd = d.core.features;
   EXPECT_EQ(f.sensor_range_m, fd.sensor_range_m);
   EXPECT_EQ(f.ray_count, fd.ray_count);
@@ -168,6 +169,13 @@ TEST(FrontierPlannerConfig, BadValuesNameTheParameter) {
   EXPECT_NE(errorOf("scorer: ''\n").find("scorer"), std::string::npos);
   EXPECT_NE(errorOf("unknown_terrain_difficulty: 2\n").find("unknown_terrain_difficulty"),
             std::string::npos);
+  // The kept goal lets go by a jump of up to goal_keep_radius_m: the selector must still
+  // call it the same goal.
+  const std::string keep = errorOf("goal_keep_radius_m: 1.2\n");
+  EXPECT_NE(keep.find("goal_keep_radius_m"), std::string::npos) << keep;
+  EXPECT_NE(keep.find("same_goal_radius_m"), std::string::npos) << keep;
+  EXPECT_EQ(errorOf("goal_keep_radius_m: 1.2\nsame_goal_radius_m: 1.5\n"), "");
+  EXPECT_NE(errorOf("goal_keep_radius_m: -0.1\n").find("goal_keep_radius_m"), std::string::npos);
   EXPECT_EQ(errorOf("robot_radius_m: 0.1\n"), "");
 }
 

@@ -185,16 +185,49 @@ TEST(FrontierExtractor, TheGoalBeingFollowedStaysAGoalWhenTheRobotComesNear) {
   ASSERT_EQ(kept.size(), 1u);
   EXPECT_EQ(kept[0].goal_cell, goal) << "the goal being followed moved away from the robot";
 
-  // The exemption is only from the distance rule: a cell nearer the centroid still wins.
-  const Eigen::Vector2d other_m = goal_m + Eigen::Vector2d(0.0, 0.5);
-  int ox = 0;
-  int oy = 0;
-  ASSERT_TRUE(map.worldToCell(other_m, ox, oy));
+  // A followed cell the frontier's search still reaches stays its goal, though 0.5 m
+  // farther from the centroid; one beyond goal_search_radius_m (1.0) of the frontier's
+  // cells does not: the nearest cell to the centroid again.
   ASSERT_TRUE(planner.computeDistancesFrom(far_robot));
+  const int other = map.index(map.cellX(goal), map.cellY(goal) + 5);
   auto drift = ex.extract(map);
-  ASSERT_EQ(ex.assignGoals(planner, far_robot, drift, nullptr, map.index(ox, oy)), 0);
+  ASSERT_EQ(ex.assignGoals(planner, far_robot, drift, nullptr, other), 0);
   ASSERT_EQ(drift.size(), 1u);
-  EXPECT_EQ(drift[0].goal_cell, goal);
+  EXPECT_EQ(drift[0].goal_cell, other);
+  const int beyond = map.index(map.cellX(goal) - 12, map.cellY(goal));  // 1.2 m from column 19
+  auto left = ex.extract(map);
+  ASSERT_EQ(ex.assignGoals(planner, far_robot, left, nullptr, beyond), 0);
+  EXPECT_EQ(left[0].goal_cell, goal);
+}
+
+TEST(FrontierExtractor, OnlyOneFrontierKeepsTheFollowedGoalsCell) {
+  // Two frontiers (the free strip's north and south ends) both reach the followed cell;
+  // the one whose own goal is nearer keeps it, the other keeps its own goal.
+  OccupancyGrid map(10, 30, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
+  map.fillBox({0.0, 0.5}, {1.0, 2.5}, 0);  // rows 5..24 free
+  GridPlanner planner = plannerOn(map);
+  FrontierExtractorParams p = insideOnly();
+  p.goal_search_radius_m = 2.0;
+  FrontierExtractor ex(p);
+  const Eigen::Vector2d robot(0.5, 1.5);
+  ASSERT_TRUE(planner.computeDistancesFrom(robot));
+  auto fresh = ex.extract(map);
+  ASSERT_EQ(ex.assignGoals(planner, robot, fresh), 0);
+  ASSERT_EQ(fresh.size(), 2u);
+  const int followed = map.index(5, 11);  // 0.6 m from the south end, 1.3 m from the north
+  auto kept = ex.extract(map);
+  ASSERT_EQ(ex.assignGoals(planner, robot, kept, nullptr, followed), 0);
+  ASSERT_EQ(kept.size(), 2u);
+  int keeping = 0;
+  for (size_t i = 0; i < kept.size(); ++i) {
+    if (kept[i].goal_cell == followed) {
+      ++keeping;
+      EXPECT_LT(kept[i].centroid_m.y(), 1.5) << "the south frontier (its goal nearer)";
+    } else {
+      EXPECT_EQ(kept[i].goal_cell, fresh[i].goal_cell);
+    }
+  }
+  EXPECT_EQ(keeping, 1);
 }
 
 TEST(FrontierExtractor, TheGoalBeingFollowedKeepsItsCellAgainstAnEquallyNearOne) {
@@ -220,9 +253,10 @@ TEST(FrontierExtractor, TheGoalBeingFollowedKeepsItsCellAgainstAnEquallyNearOne)
   ASSERT_EQ(ex.assignGoals(planner, robot, kept, nullptr, b), 0);
   EXPECT_EQ(kept[0].goal_cell, b) << "the followed, equally near cell is kept";
 
-  auto far = ex.extract(map);  // 0.25 m from the centroid vs 0.05: the goal moves
-  ASSERT_EQ(ex.assignGoals(planner, robot, far, nullptr, map.index(19, row_a + 3 * dir)), 0);
-  EXPECT_EQ(far[0].goal_cell, a);
+  auto far = ex.extract(map);  // 0.25 m from the centroid vs 0.05: still its frontier's
+  const int c = map.index(19, row_a + 3 * dir);
+  ASSERT_EQ(ex.assignGoals(planner, robot, far, nullptr, c), 0);
+  EXPECT_EQ(far[0].goal_cell, c);
 }
 
 TEST(FrontierExtractor, TheGoalSearchDoesNotLeakThroughAHoleInAWall) {

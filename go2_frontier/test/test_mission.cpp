@@ -83,11 +83,19 @@ TEST(FrontierMission, NewPlanOnlyWhenTheGoalChangesOrDrifts) {
   const MissionStep same = m.step(at(map, 2.0));
   EXPECT_FALSE(same.new_plan);
   EXPECT_EQ(same.plan.stamp_ns, first.plan.stamp_ns);
-  // The west end is explored 0.8 m further: the same frontier, its goal moved.
+  // The west end is explored 0.8 m further: the frontier's goal cell is within
+  // goal_keep_radius_m (0.9) of the followed one, which stays; 1.0 m further, it is not: the
+  // same frontier (within the selector's same_goal_radius_m), its goal moved.
   map.fillBox({4.2, 3.0}, {5.0, 5.0}, 0);
   map.fillBox({4.2, 2.8}, {5.0, 3.0}, 100);
   map.fillBox({4.2, 5.0}, {5.0, 5.2}, 100);
-  const MissionStep moved = m.step(at(map, 3.0));
+  const MissionStep kept = m.step(at(map, 3.0));
+  EXPECT_FALSE(kept.new_plan);
+  EXPECT_EQ(kept.plan.goal_m, first.plan.goal_m);
+  map.fillBox({4.0, 3.0}, {4.2, 5.0}, 0);
+  map.fillBox({4.0, 2.8}, {4.2, 3.0}, 100);
+  map.fillBox({4.0, 5.0}, {4.2, 5.2}, 100);
+  const MissionStep moved = m.step(at(map, 4.0));
   EXPECT_TRUE(moved.new_plan);
   EXPECT_EQ(moved.switch_reason, GoalSwitchReason::kNone);  // not a switch: a drift
   EXPECT_GT((moved.plan.goal_m - first.plan.goal_m).norm(), 0.5);

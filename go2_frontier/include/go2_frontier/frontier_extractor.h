@@ -24,6 +24,10 @@ struct FrontierExtractorParams {
   // occupied cell: it does not leak through a wall's one-cell holes (0 = any free cell).
   double goal_search_min_clearance_m = 0.15;
   double min_goal_distance_m = 0.5;  // no goal this close to the robot
+  // The followed goal's cell stays its frontier's goal while the frontier's search reaches
+  // it and it is within this of the frontier's own goal cell (0 = only that cell); below
+  // the selector's same_goal_radius_m, so the goal's move when it lets go is still "the same goal".
+  double goal_keep_radius_m = 0.9;
   int occupied_threshold = 50;
   bool outside_is_unknown = true;  // the grid's outside counts as unknown
 };
@@ -57,8 +61,10 @@ class FrontierExtractor {
   // goal being followed, -1 = none) is exempt from min_goal_distance_m: a robot
   // approaching its goal must be able to reach it (goal_tolerance < min distance
   // moved the goal away every time the robot came near, to another cell and back),
-  // and is kept while no more than one cell farther from the centroid than the
-  // closest (two cells equally near, one flickering in reachability, moved it A-B-A).
+  // and stays the goal of the one frontier whose search still reaches it and whose own
+  // goal cell is within goal_keep_radius_m of it (of several, the one whose goal is
+  // nearest): centroids move as the map grows and jump when frontiers merge and split,
+  // and the nearest cell moved with them A-B-A.
   int assignGoals(const GridPlanner& planner, const Eigen::Vector2d& robot_m,
                   std::vector<FrontierCluster>& clusters,
                   std::vector<FrontierCluster>* unreachable = nullptr, int current_goal_cell = -1);
