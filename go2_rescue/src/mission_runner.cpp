@@ -144,8 +144,7 @@ void traceDrive(std::FILE* f, double t, const ControllerOutputSnapshot& c, const
                std::hypot(b.base_twist.vx_mps, b.base_twist.vy_mps), d.curvature_factor,
                d.proximity_factor, d.terrain_factor, d.approach_factor, d.collision_factor,
                std::isfinite(d.clearance_ahead_m) ? std::min(d.clearance_ahead_m, 99.0) : 99.0,
-               std::isfinite(d.side_gap_m) ? std::min(d.side_gap_m, 99.0) : 99.0, d.cross_track_m,
-               b.base_pose.x_m, b.base_pose.y_m, b.base_pose.yaw_rad);
+               d.cross_track_m, b.base_pose.x_m, b.base_pose.y_m, b.base_pose.yaw_rad);
 }
 
 // One JSON line per simulator contact event not traced yet (when, which part, what, where).
