@@ -86,15 +86,16 @@ TEST(FrontierMission, NewPlanOnlyWhenTheGoalChangesOrDrifts) {
   // The west end is explored 0.8 m further: the frontier's goal cell is within
   // goal_keep_radius_m (0.9) of the followed one, which stays; 1.0 m further, it is not: the
   // same frontier (within the selector's same_goal_radius_m), its goal moved.
-  map.fillBox({4.2, 3.0}, {5.0, 5.0}, 0);
-  map.fillBox({4.2, 2.8}, {5.0, 3.0}, 100);
-  map.fillBox({4.2, 5.0}, {5.0, 5.2}, 100);
+  auto exploreWestTo = [&map](double x0, double x1) {  // corridor and its walls
+    map.fillBox({x0, 3.0}, {x1, 5.0}, 0);
+    map.fillBox({x0, 2.8}, {x1, 3.0}, 100);
+    map.fillBox({x0, 5.0}, {x1, 5.2}, 100);
+  };
+  exploreWestTo(4.2, 5.0);
   const MissionStep kept = m.step(at(map, 3.0));
   EXPECT_FALSE(kept.new_plan);
   EXPECT_EQ(kept.plan.goal_m, first.plan.goal_m);
-  map.fillBox({4.0, 3.0}, {4.2, 5.0}, 0);
-  map.fillBox({4.0, 2.8}, {4.2, 3.0}, 100);
-  map.fillBox({4.0, 5.0}, {4.2, 5.2}, 100);
+  exploreWestTo(4.0, 4.2);
   const MissionStep moved = m.step(at(map, 4.0));
   EXPECT_TRUE(moved.new_plan);
   EXPECT_EQ(moved.switch_reason, GoalSwitchReason::kNone);  // not a switch: a drift
