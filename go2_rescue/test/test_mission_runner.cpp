@@ -78,7 +78,7 @@ TEST(MissionRunner, TraceHasEveryPlanningCycleAndChangesNothing) {
             resultJson(plain.info, plain.metrics, 0.0));
   std::ifstream in(path);
   std::string line;
-  int cycles = 0, controller = 0;
+  int cycles = 0, controller = 0, drive = 0;
   std::set<std::string> states;
   while (std::getline(in, line)) {
     const nlohmann::json j = nlohmann::json::parse(line);  // every line is one JSON object
@@ -87,7 +87,12 @@ TEST(MissionRunner, TraceHasEveryPlanningCycleAndChangesNothing) {
       ++cycles;
       EXPECT_TRUE(j.contains("candidates") && j["candidates"].is_array()) << line;
       EXPECT_TRUE(j.contains("switch") && j.contains("blocked")) << line;
-    } else {
+    } else if (j.contains("drive")) {  // each second the controller drives
+      ++drive;
+      EXPECT_EQ(j["desired"].size(), 3u) << line;
+      EXPECT_TRUE(j["factors"].contains("proximity") && j["factors"].contains("collision")) << line;
+      EXPECT_EQ(j["pose"].size(), 3u) << line;
+    } else if (!j.contains("collision")) {
       ASSERT_TRUE(j.contains("controller")) << line;
       EXPECT_EQ(j["pose"].size(), 3u) << line;
       states.insert(j["controller"].get<std::string>());
@@ -99,6 +104,8 @@ TEST(MissionRunner, TraceHasEveryPlanningCycleAndChangesNothing) {
   EXPECT_EQ(cycles, 25);
   EXPECT_EQ(cycles, traced.metrics.frontier_decisions + 1);
   EXPECT_GE(controller, 2);
+  EXPECT_GE(drive, 10);  // ACTIVE from the first plan (t = 1 s) for most of 25 s
+  EXPECT_LE(drive, 25);
   EXPECT_TRUE(states.count("IDLE") && states.count("ACTIVE"));
   std::remove(path.c_str());
   o.trace_path = "/nonexistent/dir/trace.jsonl";
