@@ -374,6 +374,8 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
   int keeper = -1;  // index in `kept` of the frontier that keeps the followed goal's cell
   double keeper_d2 = 0.0;
   const double keep_r2 = params_.goal_keep_radius_m * params_.goal_keep_radius_m;
+  const Eigen::Vector2d current_m =
+      current_goal_cell >= 0 ? map.cellCenter(current_goal_cell) : Eigen::Vector2d::Zero();
   for (FrontierCluster& cluster : clusters) {
     const int visited = ++stamp_;
     queue.clear();
@@ -384,7 +386,7 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
     }
     int best = -1;
     double best_d2 = std::numeric_limits<double>::infinity();
-    double current_d2 = -1.0;  // >= 0: the followed goal's cell is a reachable choice here
+    bool reaches_current = false;  // the followed goal's cell is a reachable choice here
     while (!queue.empty()) {
       const int c = queue.front();
       queue.pop_front();
@@ -392,9 +394,7 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
       if (std::isfinite(planner.distance_m(c)) &&
           (c == current_goal_cell || (p - robot_m).squaredNorm() >= min_d2)) {
         const double d2 = (p - cluster.centroid_m).squaredNorm();
-        if (c == current_goal_cell) {
-          current_d2 = d2;
-        }
+        reaches_current = reaches_current || c == current_goal_cell;
         if (d2 < best_d2 || (d2 == best_d2 && c < best)) {
           best_d2 = d2;
           best = c;
@@ -421,10 +421,10 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
     }
     cluster.goal_cell = best;
     cluster.goal_m = map.cellCenter(best);
-    if (current_d2 >= 0.0) {
+    if (reaches_current) {
       // The search from this frontier reached the followed goal's cell: it still serves
       // this frontier. Among such frontiers, the one whose own goal is nearest to it.
-      const double d2 = (map.cellCenter(current_goal_cell) - cluster.goal_m).squaredNorm();
+      const double d2 = (current_m - cluster.goal_m).squaredNorm();
       if (d2 <= keep_r2 + 1e-9 && (keeper < 0 || d2 < keeper_d2)) {
         keeper = static_cast<int>(kept.size());
         keeper_d2 = d2;
@@ -442,7 +442,7 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
   if (keeper >= 0) {
     FrontierCluster& k = kept[static_cast<size_t>(keeper)];
     k.goal_cell = current_goal_cell;
-    k.goal_m = map.cellCenter(current_goal_cell);
+    k.goal_m = current_m;
   }
   clusters = std::move(kept);
   return removed;
