@@ -10,7 +10,7 @@ accel_x_mps2: 1.5
 accel_y_mps2: 1.5
 accel_wz_radps2: 4.0
 max_speed_mps: 0.5              # mission speed cap
-min_speed_mps: 0.05             # regulated speed floor while tracking
+min_speed_mps: 0.25             # regulated speed floor while tracking (Nav2 RPP regulated_linear_scaling_min_speed); terrain and approach cap it
 nominal_dt_s: 0.02              # dt of the first step; a step's dt is capped at 5x this
 # pure pursuit
 lookahead_time_s: 1.5           # lookahead = clamp(speed * this, min, max)

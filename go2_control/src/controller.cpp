@@ -375,12 +375,18 @@ Twist2D Controller::track(const ControllerInput& in, ControllerDiagnostics& diag
   diag.proximity_factor = f_p;
   diag.terrain_factor = f_t;
   diag.approach_factor = f_a;
-  double f = f_c * f_p * f_t * f_a;
+  // As Nav2's RPP: the regulated speed is floored at min_speed_mps (a floor, not a stop:
+  // the collision check below stops the robot before an obstacle; a floor of a few cm/s
+  // had it creep for minutes beside a door jamb). The terrain and the goal approach then
+  // cap it (the approach with its own floor, approach_min_speed_mps), so neither is undone
+  // by the floor.
+  double f = f_c * f_p * f_t;
   if (config_.regulate_by_lowest_factor) {
-    f = config_.lowest_factor_keeps_proximity ? std::min({f_c, f_t, f_a}) * f_p
-                                              : std::min({f_c, f_p, f_t, f_a});
+    f = config_.lowest_factor_keeps_proximity ? std::min(f_c, f_t) * f_p
+                                              : std::min({f_c, f_p, f_t});
   }
-  double v = std::max(config_.max_speed_mps * f, config_.min_speed_mps);
+  double v = std::min({std::max(config_.max_speed_mps * f, config_.min_speed_mps),
+                       config_.max_speed_mps * f_t, config_.max_speed_mps * f_a});
   double w = v * kappa;
   if (std::abs(w) > config_.max_wz_radps) {
     v *= config_.max_wz_radps / std::abs(w);

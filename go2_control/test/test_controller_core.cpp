@@ -182,6 +182,8 @@ TEST(PathGeometry, ProjectionSearchesForwardSoALoopIsFollowedInOrder) {
 
 // ---------------------------------------------------------------- speed regulation
 TEST(ControllerSpeed, MonotoneInCurvature) {
+  ControllerConfig c;
+  c.min_speed_mps = 0.0;  // the regulation itself (the floor: the test below)
   double last_v = 1e9;
   for (double radius : {10.0, 2.0, 1.0, 0.7, 0.5, 0.4}) {
     // An arc of this radius starting at the robot, heading +x, turning left.
@@ -191,7 +193,7 @@ TEST(ControllerSpeed, MonotoneInCurvature) {
       const double a = 0.03 * i;
       plan->poses.push_back({radius * std::sin(a), radius * (1 - std::cos(a)), a});
     }
-    const ControllerOutput o = firstUpdate(plan, Pose2D());
+    const ControllerOutput o = firstUpdate(plan, Pose2D(), {}, nullptr, c);
     ASSERT_EQ(o.status.state, ControllerState::Active);
     ASSERT_FALSE(o.diag.rotating_to_heading) << radius;
     EXPECT_LE(o.diag.desired.vx_mps, last_v + 1e-12) << "radius " << radius;
@@ -199,6 +201,33 @@ TEST(ControllerSpeed, MonotoneInCurvature) {
     last_v = o.diag.desired.vx_mps;
   }
   EXPECT_LT(last_v, 0.5 * 0.5);  // r 0.4 < regulated_min_radius 0.9
+}
+
+TEST(ControllerSpeed, TheFloorHoldsTheRegulationTerrainAndApproachCapIt) {
+  // A wall 0.1 m ahead of the footprint: proximity factor 1/6, 0.08 m/s without a floor.
+  auto plan = straightPlan(0, 0, 6, 0, 1);
+  const std::vector<Eigen::Vector2d> wall{{0.45, 0.1}, {0.45, 0.0}, {0.45, -0.1}};
+  ControllerConfig c;
+  c.stop_distance_m = 0.0;  // the speed before the collision check scales it
+  c.collision_lookahead_s = 0.05;
+  const ControllerOutput floored = firstUpdate(plan, Pose2D(), wall, nullptr, c);
+  ASSERT_EQ(floored.status.state, ControllerState::Active);
+  ASSERT_LT(floored.diag.proximity_factor, 0.2);
+  EXPECT_NEAR(floored.diag.desired.vx_mps, c.min_speed_mps, 1e-9);
+  // Difficult terrain caps the floored speed: difficulty 100 -> 0.4 x 0.5 m/s.
+  auto grid = freeGrid(-1, -2, 80, 40);
+  setColumn(*grid, 20, 100);
+  const ControllerOutput rubble = firstUpdate(plan, Pose2D(), wall, grid, c);
+  ASSERT_NEAR(rubble.diag.terrain_factor, 0.4, 1e-9);
+  EXPECT_NEAR(rubble.diag.desired.vx_mps, 0.2, 1e-9);
+  // The goal approach too (below the floor, down to its own): 0.28 m to go -> 0.28 / 0.6 x 0.5.
+  const ControllerOutput near_goal =
+      firstUpdate(straightPlan(0, 0, 0.28, 0, 1), Pose2D(), {}, nullptr, c);
+  ASSERT_EQ(near_goal.status.state, ControllerState::Active);
+  EXPECT_NEAR(near_goal.diag.desired.vx_mps, 0.28 / 0.6 * 0.5, 1e-9);
+  c.min_speed_mps = 0.05;
+  EXPECT_NEAR(firstUpdate(plan, Pose2D(), wall, nullptr, c).diag.desired.vx_mps,
+              std::max(0.5 * floored.diag.proximity_factor, 0.05), 1e-9);
 }
 
 TEST(ControllerSpeed, MonotoneInObstacleDistanceAndCappedByTheMissionSpeed) {
@@ -241,6 +270,7 @@ TEST(ControllerSpeed, FactorsCombineAsTheirProductOrTheirLowest) {
   setColumn(*grid, 20, 100);
   const std::vector<Eigen::Vector2d> wall{{0.9, 0.1}, {0.9, 0.0}, {0.9, -0.1}};
   ControllerConfig c;
+  c.min_speed_mps = 0.0;  // the combination itself (the floor: the test above)
   const ControllerOutput prod = firstUpdate(plan, Pose2D(), wall, grid, c);
   c.regulate_by_lowest_factor = true;
   const ControllerOutput low = firstUpdate(plan, Pose2D(), wall, grid, c);

@@ -16,7 +16,7 @@ struct ControllerConfig {
   double max_vx_mps = 0.8, max_vy_mps = 0.4, max_wz_radps = 1.5;
   double accel_x_mps2 = 1.5, accel_y_mps2 = 1.5, accel_wz_radps2 = 4.0;
   double max_speed_mps = 0.5;   // mission speed cap (forward)
-  double min_speed_mps = 0.05;  // regulated speed floor while tracking
+  double min_speed_mps = 0.25;  // regulated speed floor (terrain and approach cap it)
   double nominal_dt_s = 0.02;   // dt of the first step (and the cap on a step's dt x 5)
   // Pure pursuit: lookahead = clamp(speed * lookahead_time_s, min, max).
   double lookahead_time_s = 1.5, min_lookahead_m = 0.4, max_lookahead_m = 1.0;
