@@ -246,6 +246,7 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
   }
   result.goal_changed = sel.changed;
   result.goal_timed_out = sel.timed_out;
+  result.blacklist_cleared = sel.blacklist_cleared;
   result.switch_reason = sel.reason;
   if (sel.index < 0) {
     result.status = CycleResult::Status::kNoFrontier;

@@ -338,6 +338,12 @@ void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, boo
     }
     ROS_DEBUG_NAMED("frontier_planner", "frontier_planner: cycle (%s): %zu candidates, %d dropped",
                     reason, result.candidates.size(), result.unreachable_dropped);
+    if (result.blacklist_cleared) {
+      ROS_WARN_NAMED("frontier_planner",
+                     "frontier_planner: only blacklisted frontiers left, blacklist cleared to "
+                     "try them again (blacklist_retries %d)",
+                     config_.core.selector.blacklist_retries);
+    }
     if (result.goal_timed_out) {
       ROS_WARN_NAMED("frontier_planner",
                      "frontier_planner: no progress for %.1f s, goal blacklisted",

@@ -39,6 +39,7 @@ GoalSelector::GoalSelector(const GoalSelectorParams& params) : params_(params) {
   requireNonNegative("progress_min_m", params.progress_min_m);
   requireIntInRange("switch_confirm_cycles", params.switch_confirm_cycles, 1, 1000);
   requireIntInRange("abandoned_memory", params.abandoned_memory, 0, 1000);
+  requireIntInRange("blacklist_retries", params.blacklist_retries, 0, 1000);
 }
 
 bool GoalSelector::isBlacklisted(const Eigen::Vector2d& goal_m) const {
@@ -98,19 +99,35 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
       pending_reason_ = GoalSwitchReason::kBlacklisted;
     }
   }
-  bool any_fresh = false;  // a choosable candidate that was not abandoned recently
-  for (GoalCandidate& c : candidates) {
-    c.blacklisted = isBlacklisted(c.goal_m);
-    c.suppressed = !c.blacklisted && c.reachable && isRecentlyAbandoned(c.goal_m);
-    any_fresh = any_fresh || (!c.blacklisted && c.reachable && !c.suppressed);
-  }
-  int best = -1;
-  for (size_t i = 0; i < candidates.size(); ++i) {
-    const GoalCandidate& c = candidates[i];
-    const bool eligible = !c.blacklisted && c.reachable && (!c.suppressed || !any_fresh);
-    if (eligible && (best < 0 || c.score > candidates[static_cast<size_t>(best)].score)) {
-      best = static_cast<int>(i);
+  auto argmax = [&]() {
+    bool any_fresh = false;  // a choosable candidate that was not abandoned recently
+    for (GoalCandidate& c : candidates) {
+      c.blacklisted = isBlacklisted(c.goal_m);
+      c.suppressed = !c.blacklisted && c.reachable && isRecentlyAbandoned(c.goal_m);
+      any_fresh = any_fresh || (!c.blacklisted && c.reachable && !c.suppressed);
     }
+    int found = -1;
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      const GoalCandidate& c = candidates[i];
+      const bool eligible = !c.blacklisted && c.reachable && (!c.suppressed || !any_fresh);
+      if (eligible && (found < 0 || c.score > candidates[static_cast<size_t>(found)].score)) {
+        found = static_cast<int>(i);
+      }
+    }
+    return found;
+  };
+  int best = argmax();
+  // Nothing left but blacklisted frontiers: the mission would end with them unexplored
+  // (hard:21 with nf ended "explored" with the three east rooms unseen, every frontier
+  // toward them blacklisted after aborts at a rubble-strewn door). The robot stands
+  // elsewhere now and the map has grown, so they are tried once more (blacklist_retries).
+  if (best < 0 && blacklist_retries_used_ < params_.blacklist_retries &&
+      std::any_of(candidates.begin(), candidates.end(),
+                  [](const GoalCandidate& c) { return c.reachable && c.blacklisted; })) {
+    blacklist_.clear();
+    ++blacklist_retries_used_;
+    sel.blacklist_cleared = true;
+    best = argmax();
   }
   int current = -1;
   if (has_goal_) {

@@ -110,7 +110,9 @@ TEST(GoalSelector, AGoalWhoseCellJumpsIsMatchedByItsFrontier) {
 }
 
 TEST(GoalSelector, AbortedGoalsAreBlacklistedPreemptedAreNot) {
-  GoalSelector s;
+  GoalSelectorParams p;
+  p.blacklist_retries = 0;  // the retry: the test below
+  GoalSelector s(p);
   auto c = two(2.0, 1.0);
   ASSERT_EQ(s.select(c, kRobot, 0.0).index, 0);
   s.reportPreempted();
@@ -130,6 +132,51 @@ TEST(GoalSelector, AbortedGoalsAreBlacklistedPreemptedAreNot) {
   sel = s.select(c, kRobot, 4.0);
   EXPECT_EQ(sel.index, -1);  // nothing left
   EXPECT_TRUE(c[0].blacklisted && c[1].blacklisted);
+}
+
+TEST(GoalSelector, OnlyBlacklistedGoalsLeftAreTriedAgainBlacklistRetriesTimes) {
+  for (int retries : {0, 1, 2}) {
+    GoalSelectorParams p;
+    p.blacklist_retries = retries;
+    GoalSelector s(p);
+    auto c = two(2.0, 1.0);
+    double t = 0.0;
+    int cleared = 0;
+    // Abort whatever is chosen until nothing is left.
+    for (int i = 0; i < 20; ++i) {
+      const auto sel = s.select(c, kRobot, t += 1.0);
+      cleared += sel.blacklist_cleared ? 1 : 0;
+      if (sel.index < 0)
+        break;
+      s.reportAborted();
+    }
+    EXPECT_EQ(cleared, retries) << retries;
+    EXPECT_TRUE(c[0].blacklisted && c[1].blacklisted) << retries;
+    // Each retry clears the whole blacklist: the best candidate first again.
+    GoalSelector r(p);
+    auto d = two(2.0, 1.0);
+    ASSERT_EQ(r.select(d, kRobot, 0.0).index, 0);
+    r.reportAborted();
+    ASSERT_EQ(r.select(d, kRobot, 1.0).index, 1);
+    r.reportAborted();
+    const auto again = r.select(d, kRobot, 2.0);
+    EXPECT_EQ(again.blacklist_cleared, retries > 0);
+    EXPECT_EQ(again.index, retries > 0 ? 0 : -1);
+  }
+  // A blacklisted candidate that is unreachable now is no reason to clear the blacklist
+  // (nothing to try again).
+  GoalSelector u;
+  auto e = two(2.0, 1.0);
+  ASSERT_EQ(u.select(e, kRobot, 0.0).index, 0);
+  u.reportAborted();
+  e[0].reachable = false;
+  e[1].reachable = false;
+  const auto none = u.select(e, kRobot, 1.0);
+  EXPECT_EQ(none.index, -1);
+  EXPECT_FALSE(none.blacklist_cleared);
+  GoalSelectorParams bad;
+  bad.blacklist_retries = -1;
+  EXPECT_THROW(GoalSelector{bad}, std::invalid_argument);
 }
 
 TEST(GoalSelector, ReachedGoalIsForgottenWithoutHysteresis) {

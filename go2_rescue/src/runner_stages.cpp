@@ -494,6 +494,8 @@ void PlannerStage::writeTrace(double t_s, const Eigen::Vector2d& robot_xy,
     const auto& g = c.candidates[std::size_t(c.selected)].cluster.goal_m;
     std::fprintf(trace_, ", \"goal\": [%.2f, %.2f]", g.x(), g.y());
   }
+  if (c.blacklist_cleared)
+    std::fputs(", \"blacklist_cleared\": true", trace_);
   std::fputs(", \"candidates\": [", trace_);
   for (std::size_t i = 0; i < c.candidates.size(); ++i) {
     const go2_frontier::FrontierCandidate& f = c.candidates[i];

@@ -70,6 +70,7 @@ struct CycleResult {
   int selected = -1;
   bool goal_changed = false;
   bool goal_timed_out = false;
+  bool blacklist_cleared = false;  // only blacklisted frontiers were left: tried again
   GoalSwitchReason switch_reason = GoalSwitchReason::kNone;  // why, when goal_changed
   std::vector<Eigen::Vector2d> plan_m;  // robot .. goal, cell centres; empty when the
                                         // selected candidate is held (unreachable now)

@@ -37,6 +37,9 @@ struct GoalSelectorParams {
   double progress_min_m = 0.2;       // distance to goal must drop by this to count as progress
   int switch_confirm_cycles = 2;     // cycles a challenger must beat the goal by the margin (>= 1)
   int abandoned_memory = 5;          // last abandoned goals avoided while others exist (0 = off)
+  // Only blacklisted candidates left (the mission would end with them unexplored): the
+  // blacklist is cleared and they are tried again, at most this many times per mission.
+  int blacklist_retries = 1;
 };
 
 // Why the goal changed (FrontierArray.goal_switch_reason = toString()).
@@ -65,6 +68,7 @@ struct GoalSelection {
   int index = -1;          // chosen candidate, -1 when none is left
   bool changed = false;    // a different goal than in the previous cycle (or the goal dropped)
   bool timed_out = false;  // the previous goal was blacklisted for lack of progress
+  bool blacklist_cleared = false;  // only blacklisted candidates were left: a retry
   GoalSwitchReason reason = GoalSwitchReason::kNone;  // set whenever `changed`
 };
 
@@ -101,6 +105,7 @@ class GoalSelector {
 
   GoalSelectorParams params_;
   std::vector<Eigen::Vector2d> blacklist_;
+  int blacklist_retries_used_ = 0;
   std::vector<Eigen::Vector2d> reached_;
   std::deque<Eigen::Vector2d> abandoned_;  // newest last, at most abandoned_memory
   bool has_goal_ = false;
