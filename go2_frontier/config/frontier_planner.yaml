@@ -73,7 +73,7 @@ unreachable_hold_cycles: 3    # a reachable frontier stays a candidate this many
 same_goal_radius_m: 1.0
 same_frontier_radius_m: 0.3   # no goal cell that near: the candidate whose frontier centroid is this near the goal's
 blacklist_radius_m: 0.5
-blacklist_retries: 1          # only blacklisted frontiers left: clear the blacklist and try them again, this many times per mission
+blacklist_retries: 0          # only blacklisted frontiers left: clear the blacklist and try them again, this many times per mission (1 measured: longer missions, no victim gained)
 progress_timeout: 30.0        # s without progress toward any goal: blacklist the goal (0 = off)
 progress_min_m: 0.2
 

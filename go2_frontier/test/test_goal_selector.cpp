@@ -165,7 +165,9 @@ TEST(GoalSelector, OnlyBlacklistedGoalsLeftAreTriedAgainBlacklistRetriesTimes) {
   }
   // A blacklisted candidate that is unreachable now is no reason to clear the blacklist
   // (nothing to try again).
-  GoalSelector u;
+  GoalSelectorParams one;
+  one.blacklist_retries = 1;
+  GoalSelector u(one);
   auto e = two(2.0, 1.0);
   ASSERT_EQ(u.select(e, kRobot, 0.0).index, 0);
   u.reportAborted();

@@ -39,7 +39,7 @@ struct GoalSelectorParams {
   int abandoned_memory = 5;          // last abandoned goals avoided while others exist (0 = off)
   // Only blacklisted candidates left (the mission would end with them unexplored): the
   // blacklist is cleared and they are tried again, at most this many times per mission.
-  int blacklist_retries = 1;
+  int blacklist_retries = 0;
 };
 
 // Why the goal changed (FrontierArray.goal_switch_reason = toString()).
