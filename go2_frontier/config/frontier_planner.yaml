@@ -34,7 +34,8 @@ blocked_spot_on_timeout: false  # also when progress_timeout blacklists the goal
 robot_radius_m: 0.18          # inscribed = lethal radius: half the feet width + 0.015 margin
 circumscribed_radius_m: 0.34  # sqrt(0.30^2 + 0.165^2)
 inflation_radius_m: 0.6       # extra step cost falls to 0 here
-inflation_cost_weight: 1.0    # a step at the lethal edge costs twice its length
+inflation_cost_weight: 1.0    # a step at the lethal edge costs twice its length (Dijkstra: D of the score)
+path_inflation_cost_weight: 3.0  # the same for the A* plan the controller follows (4x at the lethal edge: keeps off boxes where there is room)
 occupied_threshold: 50
 allow_unknown: false
 start_search_radius_m: 1.0

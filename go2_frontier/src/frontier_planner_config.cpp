@@ -56,6 +56,7 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
                      "must be >= circumscribed_radius_m (" + str(gp.circumscribed_radius_m) + ")");
   }
   readInRange(s, "inflation_cost_weight", gp.inflation_cost_weight, 0.0, 100.0);
+  readInRange(s, "path_inflation_cost_weight", gp.path_inflation_cost_weight, 0.0, 100.0);
   readInRange(s, "occupied_threshold", gp.occupied_threshold, 1, 100);
   readBool(s, "allow_unknown", gp.allow_unknown);
   readNonNegative(s, "start_search_radius_m", gp.start_search_radius_m);

@@ -37,6 +37,7 @@ GridPlanner::GridPlanner(const GridPlannerParams& params) : params_(params) {
                                 std::to_string(params.inflation_radius_m));
   }
   requireInRange("inflation_cost_weight", params.inflation_cost_weight, 0.0, 100.0);
+  requireInRange("path_inflation_cost_weight", params.path_inflation_cost_weight, 0.0, 100.0);
   requireIntInRange("occupied_threshold", params.occupied_threshold, 1, 100);
   requireNonNegative("start_search_radius_m", params.start_search_radius_m);
   // Dial's buckets are one cell of cost wide (the cheapest step); the dearest
@@ -67,6 +68,7 @@ void GridPlanner::setMap(const OccupancyGrid& map) {
   distance_field_.compute(map, params_.occupied_threshold);
   traversable_.assign(map.size(), 0);
   factor_.assign(map.size(), 0.0f);
+  path_factor_.assign(map.size(), 0.0f);
   const float radius = static_cast<float>(params_.robot_radius_m);
   const double weight = params_.inflation_cost_weight;
   for (int i = 0; i < map.size(); ++i) {
@@ -76,8 +78,10 @@ void GridPlanner::setMap(const OccupancyGrid& map) {
     // Strictly greater: a cell at exactly robot_radius from an obstacle would touch it.
     const float d = distance_field_.distance_m(i);
     traversable_[i] = (free || unknown_ok) && d > radius;
-    if (weight > 0.0 && d < params_.inflation_radius_m) {
-      factor_[i] = static_cast<float>(weight * penalty(d));
+    if (d < params_.inflation_radius_m) {
+      const double p = penalty(d);
+      factor_[i] = static_cast<float>(weight * p);
+      path_factor_[i] = static_cast<float>(params_.path_inflation_cost_weight * p);
     }
   }
   // The outermost ring is never traversable, so the searches need no bounds checks.
@@ -291,7 +295,7 @@ std::vector<int> GridPlanner::planAStar(int start_idx, int goal_idx, double* len
         continue;
       }
       const double step = k >= 4 ? kSqrt2 : 1.0;
-      const double ng = g[idx] + step * (1.0 + 0.5 * (factor_[idx] + factor_[nidx]));
+      const double ng = g[idx] + step * (1.0 + 0.5 * (path_factor_[idx] + path_factor_[nidx]));
       if (ng < g[nidx]) {
         g[nidx] = ng;
         len[nidx] = len[idx] + step;

@@ -175,7 +175,9 @@ TEST(FootprintCost, SingleCellChangesAtTheGapEdgesKeepReachabilityAndD) {
 
 TEST(FootprintCost, DIsLengthNotCostAndAStarAgrees) {
   const OccupancyGrid map = pinch(0.725, 0.2, 0.0);
-  GridPlanner planner{GridPlannerParams()};
+  GridPlannerParams same;
+  same.path_inflation_cost_weight = same.inflation_cost_weight;  // A* on the scoring's cost
+  GridPlanner planner{same};
   planner.setMap(map);
   ASSERT_TRUE(planner.computeDistancesFrom({1.05, 1.65}));  // a cell centre: no start offset
   int gx = 0;

@@ -44,6 +44,7 @@ TEST(GridPlanner, AStarGoesAroundTheWallAndMatchesDijkstra) {
   map.fillBox({3.0, 0.0}, {3.2, 4.5}, 100);  // wall with a gap above y = 4.5
   GridPlannerParams p;
   p.robot_radius_m = 0.2;
+  p.path_inflation_cost_weight = p.inflation_cost_weight;  // A* on the scoring's cost
   GridPlanner planner(p);
   planner.setMap(map);
   ASSERT_TRUE(planner.computeDistancesFrom({1.05, 1.05}));  // a cell centre: no start offset
@@ -123,9 +124,44 @@ TEST(GridPlanner, RejectsBadParameters) {
   EXPECT_THROW(GridPlanner{p}, std::invalid_argument);
 }
 
+TEST(GridPlanner, ThePlansWeightKeepsItOffTheCornerAndLeavesDAlone) {
+  // Around the end of a wall: the plan with path_inflation_cost_weight 3 passes the
+  // corner farther out than the cheapest path of the scoring (weight 1); D is the same.
+  OccupancyGrid map(60, 50, 0.1, Eigen::Vector2d::Zero(), 0);
+  map.fillBox({3.0, 0.0}, {3.2, 2.0}, 100);
+  auto plan = [&](double path_weight, double* min_clearance, double* d) {
+    GridPlannerParams p;
+    p.path_inflation_cost_weight = path_weight;
+    GridPlanner planner(p);
+    planner.setMap(map);
+    EXPECT_TRUE(planner.computeDistancesFrom({1.05, 1.05}));
+    const int goal = map.index(50, 10);
+    double length = 0.0;
+    const auto path = planner.planAStar(planner.startCell(), goal, &length);
+    EXPECT_FALSE(path.empty());
+    *min_clearance = 1e9;
+    for (int c : path)
+      *min_clearance = std::min(*min_clearance, double(planner.distanceField().distance_m(c)));
+    *d = planner.distance_m(goal);
+    return length;
+  };
+  double clear1 = 0.0, clear3 = 0.0, d1 = 0.0, d3 = 0.0;
+  const double len1 = plan(1.0, &clear1, &d1);
+  const double len3 = plan(3.0, &clear3, &d3);
+  EXPECT_GT(clear3, clear1 + 0.05);
+  EXPECT_GE(len3, len1 - 1e-9);
+  EXPECT_NEAR(len1, d1, 1e-9);  // weight 1: the plan is the scoring's cheapest path
+  EXPECT_DOUBLE_EQ(d1, d3);
+  GridPlannerParams bad;
+  bad.path_inflation_cost_weight = -1.0;
+  EXPECT_THROW(GridPlanner{bad}, std::invalid_argument);
+}
+
 TEST(GridPlanner, BucketDijkstraIsExactAgainstAStarOnTheBuilding) {
   const auto scene = go2_frontier::makeSyntheticBuilding(40.0, 30.0, 0.1, 3u, 0.6);
-  GridPlanner planner(GridPlannerParams{});
+  GridPlannerParams same;
+  same.path_inflation_cost_weight = same.inflation_cost_weight;  // A* on the scoring's cost
+  GridPlanner planner(same);
   planner.setMap(scene.map);
   const Eigen::Vector2d robot = scene.map.cellCenter(scene.map.index(
       static_cast<int>(scene.robot_m.x() / 0.1), static_cast<int>(scene.robot_m.y() / 0.1)));

@@ -7,8 +7,10 @@
 // quadratically to 0 at inflation_radius_m. So a narrow gap is passable but
 // dear. One Dijkstra from the robot per cycle orders cells by that cost and
 // reports D(f) as the *length* [m] of the cheapest path (and a path tree); A*
-// (same cost, octile heuristic, admissible since every multiplier is >= 1)
-// gives the plan to the chosen goal. 8-connected, no corner cutting.
+// (octile heuristic, admissible since every multiplier is >= 1) gives the plan to
+// the chosen goal, with its own weight path_inflation_cost_weight (a plan that keeps
+// off obstacles where there is room; D keeps the stable weight). 8-connected, no
+// corner cutting.
 // inflation_cost_weight 0 is the old binary planner (cost = length).
 #pragma once
 
@@ -32,6 +34,10 @@ struct GridPlannerParams {
   // bought to avoid a narrow stretch; larger values let the cheapest route (and
   // its length D) switch between alternatives on small map changes (docs/frontier.md).
   double inflation_cost_weight = 1.0;
+  // The same for the A* plan to the chosen goal (what the controller follows): a path
+  // that keeps off obstacles where there is room, while D (the score's travel cost) keeps
+  // the weight above. 1 = the plan is the cheapest path of the scoring.
+  double path_inflation_cost_weight = 3.0;
   int occupied_threshold = 50;         // map value >= this is an obstacle
   bool allow_unknown = false;          // plan through unknown cells
   double start_search_radius_m = 1.0;  // robot inside inflation: start from the nearest free cell
@@ -67,8 +73,8 @@ class GridPlanner {
   // Start cell .. idx along the Dijkstra tree; empty when unreachable.
   std::vector<int> treePath(int idx) const;
 
-  // A* between two cells over the same cost; empty when unreachable.
-  // length_m gets the path length [m], cost_m (optional) its cost.
+  // A* between two cells over the cost with path_inflation_cost_weight; empty when
+  // unreachable. length_m gets the path length [m], cost_m (optional) its cost.
   std::vector<int> planAStar(int start_idx, int goal_idx, double* length_m,
                              double* cost_m = nullptr) const;
   // Length [m] of a cell sequence (sum of centre-to-centre steps).
@@ -83,6 +89,7 @@ class GridPlanner {
   DistanceField distance_field_;
   std::vector<uint8_t> traversable_;
   std::vector<float> factor_;       // cost factor - 1 per cell
+  std::vector<float> path_factor_;  // the same with path_inflation_cost_weight (A*)
   std::vector<double> cost_cells_;  // Dijkstra cost in cells
   std::vector<double> dist_cells_;  // length in cells of the cheapest path
   std::vector<int> parent_;
