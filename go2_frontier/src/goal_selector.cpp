@@ -119,8 +119,9 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
   int best = argmax();
   // Nothing left but blacklisted frontiers: the mission would end with them unexplored
   // (hard:21 with nf ended "explored" with the three east rooms unseen, every frontier
-  // toward them blacklisted after aborts at a rubble-strewn door). The robot stands
-  // elsewhere now and the map has grown, so they are tried once more (blacklist_retries).
+  // toward them blacklisted, 9 of its 11 aborts "goal inside an obstacle"). The robot
+  // stands elsewhere now and the map has grown, so they may be tried again
+  // (blacklist_retries; off by default).
   if (best < 0 && blacklist_retries_used_ < params_.blacklist_retries &&
       std::any_of(candidates.begin(), candidates.end(),
                   [](const GoalCandidate& c) { return c.reachable && c.blacklisted; })) {
