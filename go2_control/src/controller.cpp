@@ -215,6 +215,7 @@ void Controller::handlePlan(const std::shared_ptr<const Plan>& plan, const Pose2
   ladder_log_.clear();
   best_remaining_m_ = remaining_m_;
   progress_time_s_ = now;
+  blocked_since_s_ = -1.0;
 }
 
 Twist2D Controller::collisionScaled(const Twist2D& t, ControllerDiagnostics& diag, double padding_m,
@@ -434,8 +435,23 @@ Twist2D Controller::narrowPassage(const Twist2D& desired, const Twist2D& scaled,
   return out;
 }
 
+bool Controller::blockedTooLong(double now, const Twist2D& t, const ControllerDiagnostics& d) {
+  const bool blocked = config_.blocked_timeout_s > 0.0 && d.collision_factor < 1.0 &&
+                       !d.rotating_to_heading && !d.reversing &&
+                       std::hypot(t.vx_mps, t.vy_mps) < config_.blocked_speed_mps;
+  if (!blocked) {
+    blocked_since_s_ = -1.0;
+    return false;
+  }
+  if (blocked_since_s_ < 0.0) {
+    blocked_since_s_ = now;
+  }
+  return now - blocked_since_s_ >= config_.blocked_timeout_s;
+}
+
 void Controller::startLadder(double now, const Pose2D& pose) {
   state_ = ControllerState::Recovering;
+  blocked_since_s_ = -1.0;
   step_ = Step::BackOff;
   step_start_s_ = now;
   ladder_best_remaining_m_ = best_remaining_m_;
@@ -621,6 +637,7 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
     step_ = Step::Reapproach;
     step_start_s_ = now;
     message_ = ladderMessage("reapproach");
+    blocked_since_s_ = -1.0;
   }
   // Re-approach: track the path; progress beyond the best before the ladder ends it.
   const Twist2D t = track(in, diag);
@@ -636,7 +653,7 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
     progress_time_s_ = now;
     return t;
   }
-  if (now - step_start_s_ >= config_.reapproach_timeout_s) {
+  if (blockedTooLong(now, t, diag) || now - step_start_s_ >= config_.reapproach_timeout_s) {
     ++failed_ladders_;
     if (failed_ladders_ >= config_.max_recoveries) {
       abort(fmt("stuck: no progress of %.2f m along the path after %.0f recovery ladders "
@@ -772,14 +789,18 @@ ControllerOutput Controller::update(const ControllerInput& in) {
     }
     desired = track(in, out.diag);
     if (state_ == ControllerState::Active) {
+      const bool blocked = blockedTooLong(in.time_s, desired, out.diag);
       if (remaining_m_ < best_remaining_m_ - config_.progress_distance_m) {
         best_remaining_m_ = remaining_m_;
         progress_time_s_ = in.time_s;
-      } else if (in.time_s - progress_time_s_ > config_.progress_timeout_s) {
+      } else if (blocked || in.time_s - progress_time_s_ > config_.progress_timeout_s) {
         if (config_.max_recoveries == 0) {
-          abort(fmt("stuck: no progress of %.2f m along the path within %.1f s; at (%.2f, %.2f)",
-                    config_.progress_distance_m, config_.progress_timeout_s, in.pose.x_m,
-                    in.pose.y_m));
+          abort(blocked ? fmt("stuck: blocked by the collision check for %.1f s; at (%.2f, %.2f)",
+                              config_.blocked_timeout_s, in.pose.x_m, in.pose.y_m)
+                        : fmt("stuck: no progress of %.2f m along the path within %.1f s; at "
+                              "(%.2f, %.2f)",
+                              config_.progress_distance_m, config_.progress_timeout_s, in.pose.x_m,
+                              in.pose.y_m));
         } else {
           startLadder(in.time_s, in.pose);
         }

@@ -62,6 +62,8 @@ void visitRanges(Config& c, F&& f) {
   f("lateral_max_error_m", c.lateral_max_error_m, 0.0, 5.0);
   f("progress_distance_m", c.progress_distance_m, 0.01, 10.0);
   f("progress_timeout_s", c.progress_timeout_s, 0.1, 1000.0);
+  f("blocked_timeout_s", c.blocked_timeout_s, 0.0, 1000.0);
+  f("blocked_speed_mps", c.blocked_speed_mps, 0.0, 0.5);
   f("backoff_distance_m", c.backoff_distance_m, 0.0, 5.0);
   f("backoff_speed_mps", c.backoff_speed_mps, 0.01, 0.8);
   f("backoff_timeout_s", c.backoff_timeout_s, 0.0, 100.0);

@@ -436,7 +436,9 @@ TEST(ControllerTracking, AccelerationLimitsKeepTheCommandsDirection) {
 
 // ---------------------------------------------------------------- collision stop
 TEST(ControllerCollision, StopsShortOfAnObstacleInTheSweptFootprint) {
-  Harness h;
+  ControllerConfig c;
+  c.blocked_timeout_s = 0.0;  // stands before the wall until the progress timeout
+  Harness h(c);
   h.plan = straightPlan(0, 0, 4, 0, 1);  // straight through a wall at x = 2
   h.addWall(2.0, -1.0, 2.0, 1.0);
   h.runUntil([](const ControllerOutput&) { return false; }, 8.0);
@@ -484,6 +486,7 @@ TEST(ControllerCollision, CreepsThroughAGapNarrowerThanThePaddedFootprint) {
 // ---------------------------------------------------------------- stuck and recovery
 TEST(ControllerRecovery, StuckIsDetectedOnSimTimeAfterTheProgressTimeout) {
   ControllerConfig c;
+  c.blocked_timeout_s = 0.0;  // the progress timeout alone (the blocked trigger: below)
   Harness h(c);
   h.plan = straightPlan(0, 0, 4, 0, 1);
   h.addWall(1.5, -1.0, 1.5, 1.0);
@@ -502,6 +505,52 @@ TEST(ControllerRecovery, StuckIsDetectedOnSimTimeAfterTheProgressTimeout) {
   const double detected = h.t - kDt;
   EXPECT_GE(detected - last_progress_t, c.progress_timeout_s - 1e-9);
   EXPECT_LE(detected - last_progress_t, c.progress_timeout_s + 2 * kDt);
+}
+
+// The collision check holds the command at zero before a wall across the path: stuck
+// blocked_timeout_s after the command fell below blocked_speed_mps, long before the
+// progress timeout (before, the robot stood there until it: 4-5 s per box corner in the
+// generated hard worlds). A command the check only slows is not blocked.
+TEST(ControllerRecovery, ABlockedCommandStartsTheLadderBeforeTheProgressTimeout) {
+  ControllerConfig c;
+  Harness h(c);
+  h.plan = straightPlan(0, 0, 4, 0, 1);
+  h.addWall(1.5, -1.0, 1.5, 1.0);
+  double blocked_t = -1.0, last_progress_t = 0.0, best = std::numeric_limits<double>::infinity();
+  ASSERT_TRUE(h.runUntil(
+      [&](const ControllerOutput& o) {
+        if (o.status.state == ControllerState::Active) {
+          if (std::isinf(best) || o.status.distance_to_goal_m < best - c.progress_distance_m) {
+            best = o.status.distance_to_goal_m;
+            last_progress_t = h.t - kDt;
+          }
+          const bool cut =
+              o.diag.collision_factor < 1.0 &&
+              std::hypot(o.diag.desired.vx_mps, o.diag.desired.vy_mps) < c.blocked_speed_mps;
+          if (!cut) {
+            blocked_t = -1.0;
+          } else if (blocked_t < 0.0) {
+            blocked_t = h.t - kDt;
+          }
+        }
+        return stateIs(o, ControllerState::Recovering);
+      },
+      30.0));
+  ASSERT_GE(blocked_t, 0.0);
+  const double detected = h.t - kDt;
+  EXPECT_NEAR(detected - blocked_t, c.blocked_timeout_s, 2 * kDt);
+  EXPECT_LT(detected - last_progress_t, c.progress_timeout_s - 1.0);
+  EXPECT_LT(h.pose.x_m + 0.35, 1.5);  // stopped short of the wall
+
+  // Off: the progress timeout decides (StuckIsDetectedOnSimTimeAfterTheProgressTimeout).
+  ControllerConfig off = c;
+  off.blocked_timeout_s = 0.0;
+  Harness h2(off);
+  h2.plan = straightPlan(0, 0, 4, 0, 1);
+  h2.addWall(1.5, -1.0, 1.5, 1.0);
+  ASSERT_TRUE(h2.runUntil(
+      [&](const ControllerOutput& o) { return stateIs(o, ControllerState::Recovering); }, 30.0));
+  EXPECT_GT(h2.t, h.t + 2.0);
 }
 
 TEST(ControllerRecovery, LadderBacksOffTurnsReapproachesInOrderWithinBoundsThenAborts) {

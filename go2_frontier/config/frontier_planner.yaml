@@ -75,6 +75,7 @@ same_goal_radius_m: 1.0
 same_frontier_radius_m: 0.3   # no goal cell that near: the candidate whose frontier centroid is this near the goal's
 blacklist_radius_m: 0.5
 blacklist_retries: 0          # only blacklisted frontiers left: clear the blacklist and try them again, this many times per mission (1 measured: longer missions, no victim gained)
+blacklist_occupied_aborts: false  # an aborted goal the next map shows in or beside an obstacle is dropped, not blacklisted (its frontier moved)
 progress_timeout: 30.0        # s without progress toward any goal: blacklist the goal (0 = off)
 progress_min_m: 0.2
 

@@ -97,6 +97,7 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readInRange(s, "switch_confirm_cycles", sp.switch_confirm_cycles, 1, 1000);
   readInRange(s, "abandoned_memory", sp.abandoned_memory, 0, 1000);
   readInRange(s, "blacklist_retries", sp.blacklist_retries, 0, 1000);
+  readBool(s, "blacklist_occupied_aborts", sp.blacklist_occupied_aborts);
   if (ep.goal_keep_radius_m >= sp.same_goal_radius_m && ep.goal_keep_radius_m > 0.0) {
     // The kept goal lets go by jumping up to this far: the selector must still call that
     // the same goal (else it re-selects, and hysteresis is lost at every release).

@@ -107,6 +107,17 @@ CycleResult FrontierPlannerCore::runCycle(const CycleInput& in) {
   }
   const OccupancyGrid& map = withFootprintCleared(*in.map, in.robot_m);
   planner_.setMap(map);
+  // The controller aborts a goal it sees inside an obstacle (lidar points at it): when this
+  // map shows that too, the frontier beyond has only moved; blacklisting it would leave it
+  // unexplored (hard:21 nf: 9 of 11 aborts, the east rooms never entered).
+  Eigen::Vector2d aborted_m;
+  if (!params_.selector.blacklist_occupied_aborts && selector_.abortToCheck(aborted_m)) {
+    const int cell = map.cellIndex(aborted_m);
+    if (cell >= 0 && !planner_.traversable(cell)) {
+      selector_.withdrawAbort();
+      result.abort_withdrawn = true;
+    }
+  }
   planner_.blockDiscs(in.blocked_m, in.blocked_radius_m);
   if (!planner_.computeDistancesFrom(in.robot_m)) {
     result.status = CycleResult::Status::kRobotBlocked;

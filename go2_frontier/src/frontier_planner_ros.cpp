@@ -224,7 +224,9 @@ void FrontierPlannerRos::onStatus(const go2_msgs::ControllerStatus::ConstPtr& ms
     return;  // not about the plan in force, already handled, or not terminal
   }
   if (state == ControllerState::kAborted) {
-    ROS_WARN_NAMED("frontier_planner", "frontier_planner: goal aborted (%s), blacklisting it",
+    ROS_WARN_NAMED("frontier_planner",
+                   "frontier_planner: goal aborted (%s): blacklisted unless this cycle's map shows "
+                   "it in or beside an obstacle",
                    msg->message.c_str());
   }
   // In lockstep the next cycle is the next multiple of the period (sim time):
@@ -343,6 +345,11 @@ void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, boo
                      "frontier_planner: only blacklisted frontiers left, blacklist cleared to "
                      "try them again (blacklist_retries %d)",
                      config_.core.selector.blacklist_retries);
+    }
+    if (result.abort_withdrawn) {
+      ROS_INFO_NAMED("frontier_planner",
+                     "frontier_planner: the aborted goal is in or beside an obstacle on this map "
+                     "(its frontier moved): dropped, not blacklisted");
     }
     if (result.goal_timed_out) {
       ROS_WARN_NAMED("frontier_planner",

@@ -85,6 +85,7 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
                                    const Eigen::Vector2d& robot_m, double now_s,
                                    const std::vector<Eigen::Vector2d>& unreachable_frontiers_m) {
   GoalSelection sel;
+  abort_to_check_ = false;  // the core checked it against this cycle's map, or not at all
   // Progress watchdog: time without progress toward the goal in force, whichever it is.
   if (has_goal_ && params_.progress_timeout_s > 0.0) {
     const double d = (robot_m - goal_m_).norm();
@@ -225,6 +226,7 @@ void GoalSelector::reportReached() {
     }
     reached_.push_back(goal_m_);
     pending_reason_ = GoalSwitchReason::kReached;
+    abort_to_check_ = false;
   }
   has_goal_ = false;
   timer_running_ = false;
@@ -234,9 +236,29 @@ void GoalSelector::reportAborted() {
   if (has_goal_) {
     blacklist_.push_back(goal_m_);
     pending_reason_ = GoalSwitchReason::kBlacklisted;
+    abort_to_check_ = true;
   }
   has_goal_ = false;
   timer_running_ = false;
+}
+
+bool GoalSelector::abortToCheck(Eigen::Vector2d& goal_m) const {
+  if (!abort_to_check_ || blacklist_.empty()) {
+    return false;
+  }
+  goal_m = blacklist_.back();
+  return true;
+}
+
+void GoalSelector::withdrawAbort() {
+  if (!abort_to_check_ || blacklist_.empty()) {
+    return;
+  }
+  blacklist_.pop_back();
+  abort_to_check_ = false;
+  if (pending_reason_ == GoalSwitchReason::kBlacklisted) {
+    pending_reason_ = GoalSwitchReason::kGoalGone;
+  }
 }
 
 void GoalSelector::reportPreempted() {}

@@ -5,6 +5,9 @@
 #include <go2_frontier/nearest_frontier_scorer.h>
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <tuple>
+
 #include "test_scenes.h"
 
 using namespace go2_frontier;
@@ -341,5 +344,53 @@ TEST(FrontierMission, AbortWhileMovingOrWatchedTooBrieflyBlocksNothing) {
     }
     ASSERT_TRUE(m.onControllerStatus(ControllerState::kAborted, s.plan.stamp_ns));
     EXPECT_TRUE(m.blockedSpots().empty());
+  }
+}
+
+// The controller aborts a goal it sees inside an obstacle. When the next map shows the
+// goal cell in or beside an obstacle too, the frontier only moved: the goal is dropped
+// (goal_gone), not blacklisted, and the frontier stays a candidate. An abort the map does
+// not explain is blacklisted as before, and so is every abort with blacklist_occupied_aborts.
+TEST(FrontierMission, AnAbortedGoalTheMapShowsOccupiedIsDroppedNotBlacklisted) {
+  const OccupancyGrid open = go2_frontier_test::corridorMap();
+  auto abortAndStep = [&](bool blacklist_occupied, bool occupy) {
+    FrontierPlannerParams p;
+    p.selector.blacklist_occupied_aborts = blacklist_occupied;
+    auto m = std::make_unique<FrontierMission>(p, MissionParams{}, nf());
+    const MissionStep first = m->step(at(open, 1.0));
+    EXPECT_TRUE(first.new_plan);
+    const Eigen::Vector2d goal = first.plan.goal_m;
+    EXPECT_TRUE(m->onControllerStatus(ControllerState::kAborted, first.plan.stamp_ns));
+    OccupancyGrid next = open;
+    if (occupy) {  // the box the lidar saw at the goal: 0.2 m, beside the goal cell
+      next.fillBox(goal + Eigen::Vector2d(0.05, -0.1), goal + Eigen::Vector2d(0.25, 0.1), 100);
+    }
+    const MissionStep s = m->step(at(next, 2.0));
+    return std::make_tuple(std::move(m), s, goal);
+  };
+  {
+    auto [m, s, goal] = abortAndStep(false, true);
+    EXPECT_TRUE(s.cycle.abort_withdrawn);
+    EXPECT_TRUE(m->core().selector().blacklist().empty());
+    EXPECT_EQ(s.switch_reason, GoalSwitchReason::kGoalGone);
+    EXPECT_TRUE(s.new_plan);
+    ASSERT_GE(s.cycle.selected, 0);
+    // The same frontier again, its goal cell moved off the box.
+    EXPECT_LT((s.plan.goal_m - goal).norm(), 1.0);
+    EXPECT_GT((s.plan.goal_m - goal).norm(), 0.05);
+  }
+  {
+    auto [m, s, goal] = abortAndStep(false, false);
+    EXPECT_FALSE(s.cycle.abort_withdrawn);
+    ASSERT_EQ(m->core().selector().blacklist().size(), 1u);
+    EXPECT_LT((m->core().selector().blacklist()[0] - goal).norm(), 1e-9);
+    EXPECT_EQ(s.switch_reason, GoalSwitchReason::kBlacklisted);
+    EXPECT_GT((s.plan.goal_m - goal).norm(), 1.0);  // the other end of the corridor
+  }
+  {
+    auto [m, s, goal] = abortAndStep(true, true);
+    EXPECT_FALSE(s.cycle.abort_withdrawn);
+    EXPECT_EQ(m->core().selector().blacklist().size(), 1u);
+    EXPECT_EQ(s.switch_reason, GoalSwitchReason::kBlacklisted);
   }
 }

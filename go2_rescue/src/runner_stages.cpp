@@ -496,6 +496,8 @@ void PlannerStage::writeTrace(double t_s, const Eigen::Vector2d& robot_xy,
   }
   if (c.blacklist_cleared)
     std::fputs(", \"blacklist_cleared\": true", trace_);
+  if (c.abort_withdrawn)
+    std::fputs(", \"abort_withdrawn\": true", trace_);
   std::fputs(", \"candidates\": [", trace_);
   for (std::size_t i = 0; i < c.candidates.size(); ++i) {
     const go2_frontier::FrontierCandidate& f = c.candidates[i];

@@ -56,6 +56,9 @@ class Controller {
   Twist2D track(const ControllerInput& in, ControllerDiagnostics& diag);
   Twist2D recover(const ControllerInput& in, ControllerDiagnostics& diag);
   void startLadder(double now, const Pose2D& pose);
+  // Tracking held below blocked_speed_mps by the collision check for blocked_timeout_s
+  // (updates blocked_since_s_).
+  bool blockedTooLong(double now, const Twist2D& t, const ControllerDiagnostics& d);
   void startTurn(double now, const Pose2D& pose);
   // Wedged: picks the shift (none if no direction makes the nearest point farther).
   bool startShift(double now, const Pose2D& pose);
@@ -99,6 +102,7 @@ class Controller {
   Eigen::Vector2d backoff_start_ = Eigen::Vector2d::Zero(),
                   backoff_target_ = Eigen::Vector2d::Zero();
   double backoff_blocked_since_s_ = -1.0;
+  double blocked_since_s_ = -1.0;  // tracking held by the collision check since (-1: not)
   double turn_target_yaw_ = 0.0;
   Eigen::Vector2d shift_start_ = Eigen::Vector2d::Zero(), shift_target_ = Eigen::Vector2d::Zero();
   int shifts_in_ladder_ = 0;

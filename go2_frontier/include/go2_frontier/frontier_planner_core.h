@@ -71,6 +71,9 @@ struct CycleResult {
   bool goal_changed = false;
   bool goal_timed_out = false;
   bool blacklist_cleared = false;  // only blacklisted frontiers were left: tried again
+  // The goal aborted since the last cycle lies in or beside an obstacle on this map: it was
+  // dropped, not blacklisted (GoalSelectorParams::blacklist_occupied_aborts false).
+  bool abort_withdrawn = false;
   GoalSwitchReason switch_reason = GoalSwitchReason::kNone;  // why, when goal_changed
   std::vector<Eigen::Vector2d> plan_m;  // robot .. goal, cell centres; empty when the
                                         // selected candidate is held (unreachable now)

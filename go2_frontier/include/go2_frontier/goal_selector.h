@@ -40,6 +40,10 @@ struct GoalSelectorParams {
   // Only blacklisted candidates left (the mission would end with them unexplored): the
   // blacklist is cleared and they are tried again, at most this many times per mission.
   int blacklist_retries = 0;
+  // An aborted goal whose cell the next map shows in or beside an obstacle (the controller
+  // saw the goal inside one: the frontier moved, it did not fail) is only dropped, not
+  // blacklisted; true blacklists every abort (FrontierPlannerCore checks, withdrawAbort()).
+  bool blacklist_occupied_aborts = false;
 };
 
 // Why the goal changed (FrontierArray.goal_switch_reason = toString()).
@@ -84,8 +88,13 @@ class GoalSelector {
                        double now_s,
                        const std::vector<Eigen::Vector2d>& unreachable_frontiers_m = {});
   // Controller feedback about the current goal.
-  void reportReached();    // goal done: forget it (blacklisted if reached there before)
-  void reportAborted();    // blacklist it and forget it
+  void reportReached();  // goal done: forget it (blacklisted if reached there before)
+  void reportAborted();  // blacklist it and forget it
+  // The last reportAborted() goal, until the next select() (false when there is none).
+  bool abortToCheck(Eigen::Vector2d& goal_m) const;
+  // Takes that abort's blacklist entry back (the goal was seen occupied): the switch is
+  // reported as kGoalGone. No-op without an abort to check.
+  void withdrawAbort();
   void reportPreempted();  // not a failure: nothing changes
 
   void addToBlacklist(const Eigen::Vector2d& goal_m) { blacklist_.push_back(goal_m); }
@@ -106,6 +115,7 @@ class GoalSelector {
   GoalSelectorParams params_;
   std::vector<Eigen::Vector2d> blacklist_;
   int blacklist_retries_used_ = 0;
+  bool abort_to_check_ = false;  // blacklist_.back() is the goal of the last abort
   std::vector<Eigen::Vector2d> reached_;
   std::deque<Eigen::Vector2d> abandoned_;  // newest last, at most abandoned_memory
   bool has_goal_ = false;
