@@ -2,7 +2,7 @@
 uint8 IDLE=0
 uint8 ACTIVE=1
 uint8 REACHED=2
-uint8 ABORTED=3        # the goal could not be reached: the planner blacklists it
+uint8 ABORTED=3        # the goal could not be reached: the planner blacklists it (not when its next map shows the goal in an obstacle: go2_frontier README)
 uint8 PREEMPTED=4      # replaced by a newer plan: not a failure
 uint8 RECOVERING=5
 
