@@ -63,7 +63,7 @@ lateral_max_error_m: 0.3
 # progress and recovery
 progress_distance_m: 0.2
 progress_timeout_s: 6.0
-blocked_timeout_s: 2.0          # tracking or re-approach held below blocked_speed_mps by the collision check this long: stuck now (Nav2 RPP fails at once); 0 = off
+blocked_timeout_s: 2.0          # tracking held below blocked_speed_mps by the collision check this long: stuck now, the ladder starts (Nav2 RPP fails at once); 0 = off
 blocked_speed_mps: 0.02
 backoff_distance_m: 0.4
 backoff_speed_mps: 0.2

@@ -653,7 +653,10 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
     progress_time_s_ = now;
     return t;
   }
-  if (blockedTooLong(now, t, diag) || now - step_start_s_ >= config_.reapproach_timeout_s) {
+  // The re-approach keeps its full time even when blocked: a gap the ladder turned the
+  // robot toward may open on the way (S2's drum gap: a 2 s cut ended three ladders in 6 s
+  // and aborted the goals beyond it, the mission took 488 s instead of 167 s).
+  if (now - step_start_s_ >= config_.reapproach_timeout_s) {
     ++failed_ladders_;
     if (failed_ladders_ >= config_.max_recoveries) {
       abort(fmt("stuck: no progress of %.2f m along the path after %.0f recovery ladders "

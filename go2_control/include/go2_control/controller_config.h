@@ -79,9 +79,9 @@ struct ControllerConfig {
   double lateral_gain = 1.0, lateral_max_speed_mps = 0.15, lateral_max_error_m = 0.3;
   // Progress and recovery.
   double progress_distance_m = 0.2, progress_timeout_s = 6.0;
-  // Blocked: tracking (or the re-approach) commanded below blocked_speed_mps because the
-  // collision check cut it, for blocked_timeout_s: stuck now, without waiting for the
-  // progress timeout (Nav2's RPP fails at the first colliding check). 0 = off.
+  // Blocked: tracking commanded below blocked_speed_mps because the collision check cut
+  // it, for blocked_timeout_s: stuck now, without waiting for the progress timeout (Nav2's
+  // RPP fails at the first colliding check); the ladder's re-approach is not cut. 0 = off.
   double blocked_timeout_s = 2.0, blocked_speed_mps = 0.02;
   double backoff_distance_m = 0.4, backoff_speed_mps = 0.2, backoff_timeout_s = 4.0;
   double turn_timeout_s = 4.0, turn_tolerance_rad = 0.2, open_direction_range_m = 2.0;
