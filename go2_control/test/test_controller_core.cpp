@@ -580,6 +580,10 @@ TEST(ControllerRecovery, LadderBacksOffTurnsReapproachesInOrderWithinBoundsThenA
     EXPECT_EQ(steps[3 * l + 2].first, "reapproach");
     EXPECT_LE(steps[3 * l + 1].second - steps[3 * l].second, c.backoff_timeout_s + 2 * kDt);
     EXPECT_LE(steps[3 * l + 2].second - steps[3 * l + 1].second, c.turn_timeout_s + 2 * kDt);
+    if (l < 2) {  // the re-approach into the wall is blocked, and still keeps its full time
+      EXPECT_GE(steps[3 * l + 3].second - steps[3 * l + 2].second,
+                c.reapproach_timeout_s - 2 * kDt);
+    }
   }
   const double bound =
       c.max_recoveries * (c.backoff_timeout_s + c.turn_timeout_s + c.reapproach_timeout_s);
