@@ -254,6 +254,10 @@ void GoalSelector::withdrawAbort() {
   if (!abort_to_check_ || blacklist_.empty()) {
     return;
   }
+  // Not blacklisted, but abandoned: while another candidate exists, no goal within
+  // same_goal_radius_m of it is chosen right back (its frontier's next goal cell is often
+  // beside the same obstacle: medium:12 nf aborted it again 4 s later, a flip-flop).
+  abandon(blacklist_.back());
   blacklist_.pop_back();
   abort_to_check_ = false;
   if (pending_reason_ == GoalSwitchReason::kBlacklisted) {

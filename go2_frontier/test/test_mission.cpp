@@ -349,7 +349,8 @@ TEST(FrontierMission, AbortWhileMovingOrWatchedTooBrieflyBlocksNothing) {
 
 // The controller aborts a goal it sees inside an obstacle. When the next map shows the
 // goal cell in or beside an obstacle too, the frontier only moved: the goal is dropped
-// (goal_gone), not blacklisted, and the frontier stays a candidate. An abort the map does
+// (goal_gone), not blacklisted, and the frontier stays a candidate (abandoned: not chosen
+// right back while another exists). An abort the map does
 // not explain is blacklisted as before, and so is every abort with blacklist_occupied_aborts.
 TEST(FrontierMission, AnAbortedGoalTheMapShowsOccupiedIsDroppedNotBlacklisted) {
   const OccupancyGrid open = go2_frontier_test::corridorMap();
@@ -375,9 +376,18 @@ TEST(FrontierMission, AnAbortedGoalTheMapShowsOccupiedIsDroppedNotBlacklisted) {
     EXPECT_EQ(s.switch_reason, GoalSwitchReason::kGoalGone);
     EXPECT_TRUE(s.new_plan);
     ASSERT_GE(s.cycle.selected, 0);
-    // The same frontier again, its goal cell moved off the box.
-    EXPECT_LT((s.plan.goal_m - goal).norm(), 1.0);
-    EXPECT_GT((s.plan.goal_m - goal).norm(), 0.05);
+    // Its frontier stays a candidate (not blacklisted), abandoned: while the other end of
+    // the corridor is there, that is the goal (no A-B-A at the same box).
+    EXPECT_GT((s.plan.goal_m - goal).norm(), 1.0);
+    bool kept = false;
+    for (const FrontierCandidate& c : s.cycle.candidates) {
+      if ((c.cluster.goal_m - goal).norm() < 1.0) {
+        kept = true;
+        EXPECT_FALSE(c.blacklisted);
+        EXPECT_TRUE(c.suppressed);
+      }
+    }
+    EXPECT_TRUE(kept);
   }
   {
     auto [m, s, goal] = abortAndStep(false, false);

@@ -92,8 +92,9 @@ class GoalSelector {
   void reportAborted();  // blacklist it and forget it
   // The last reportAborted() goal, until the next select() (false when there is none).
   bool abortToCheck(Eigen::Vector2d& goal_m) const;
-  // Takes that abort's blacklist entry back (the goal was seen occupied): the switch is
-  // reported as kGoalGone. No-op without an abort to check.
+  // Takes that abort's blacklist entry back (the goal was seen occupied) and counts the
+  // goal as abandoned (abandoned_memory: not chosen right back while others exist); the
+  // switch is reported as kGoalGone. No-op without an abort to check.
   void withdrawAbort();
   void reportPreempted();  // not a failure: nothing changes
 
