@@ -637,7 +637,6 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
     step_ = Step::Reapproach;
     step_start_s_ = now;
     message_ = ladderMessage("reapproach");
-    blocked_since_s_ = -1.0;
   }
   // Re-approach: track the path; progress beyond the best before the ladder ends it.
   const Twist2D t = track(in, diag);

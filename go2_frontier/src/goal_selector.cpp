@@ -226,7 +226,6 @@ void GoalSelector::reportReached() {
     }
     reached_.push_back(goal_m_);
     pending_reason_ = GoalSwitchReason::kReached;
-    abort_to_check_ = false;
   }
   has_goal_ = false;
   timer_running_ = false;

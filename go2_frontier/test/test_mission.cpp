@@ -350,8 +350,8 @@ TEST(FrontierMission, AbortWhileMovingOrWatchedTooBrieflyBlocksNothing) {
 // The controller aborts a goal it sees inside an obstacle. When the next map shows the
 // goal cell in or beside an obstacle too, the frontier only moved: the goal is dropped
 // (goal_gone), not blacklisted, and the frontier stays a candidate (abandoned: not chosen
-// right back while another exists). An abort the map does
-// not explain is blacklisted as before, and so is every abort with blacklist_occupied_aborts.
+// right back while another exists). An abort the map does not explain is blacklisted as
+// before, and so is every abort with blacklist_occupied_aborts.
 TEST(FrontierMission, AnAbortedGoalTheMapShowsOccupiedIsDroppedNotBlacklisted) {
   const OccupancyGrid open = go2_frontier_test::corridorMap();
   auto abortAndStep = [&](bool blacklist_occupied, bool occupy) {

@@ -98,7 +98,10 @@ class GoalSelector {
   void withdrawAbort();
   void reportPreempted();  // not a failure: nothing changes
 
-  void addToBlacklist(const Eigen::Vector2d& goal_m) { blacklist_.push_back(goal_m); }
+  void addToBlacklist(const Eigen::Vector2d& goal_m) {
+    blacklist_.push_back(goal_m);
+    abort_to_check_ = false;  // back() is no longer the abort's goal
+  }
   bool isBlacklisted(const Eigen::Vector2d& goal_m) const;
   bool isRecentlyAbandoned(const Eigen::Vector2d& goal_m) const;
   const std::vector<Eigen::Vector2d>& blacklist() const { return blacklist_; }
