@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <limits>
 #include <stdexcept>
 
@@ -41,6 +42,7 @@ struct EmbreeRayCaster::Impl {
   EmbreeRayMode tile_mode = EmbreeRayMode::Stream;
   std::vector<int> triangle_object;
   std::vector<HitShape> shapes;  // for exact cylinder normals
+  std::string isa;               // the kernels' ISA in use ("native": Embree's pick)
   // Per triangle (primID), for castFan: unit normal (x, y, z, 0) and whether its
   // object is a cylinder (normal then computed exactly at the hit point).
   std::vector<Eigen::Vector4f> triangle_normal;
@@ -311,8 +313,19 @@ EmbreeRayCaster::EmbreeRayCaster(const World& world, const RayCasterOptions& opt
         impl_->shapes[static_cast<std::size_t>(mesh.triangle_object[i])].cylinder ? 1 : 0;
   }
 
-  const std::string config =
+  validateEmbreeIsa(options.embree_isa, "embree_isa");
+  impl_->isa = options.embree_isa;
+  if (!cpuSupportsEmbreeIsa(impl_->isa)) {
+    std::cerr << "go2_sim_bullet: this CPU cannot run Embree's '" << impl_->isa
+              << "' kernels (parameter 'embree_isa'); using Embree's own pick: ray hits, and so "
+                 "missions, can differ from those of a machine that runs '"
+              << impl_->isa << "'\n";
+    impl_->isa = "native";
+  }
+  std::string config =
       "threads=" + std::to_string(options.embree_threads) + ",set_affinity=0,verbose=0";
+  if (impl_->isa != "native")
+    config += ",isa=" + impl_->isa;
   impl_->device = rtcNewDevice(config.c_str());
   if (!impl_->device) {
     throw std::runtime_error("Embree: rtcNewDevice('" + config + "') failed (error " +
@@ -363,7 +376,12 @@ std::string EmbreeRayCaster::name() const {
     }
     return "?";
   };
-  return "embree/" + label(impl_->mode) + "+tiles:" + label(impl_->tile_mode);
+  return "embree/" + label(impl_->mode) + "+tiles:" + label(impl_->tile_mode) +
+         "/isa:" + impl_->isa;
+}
+
+const std::string& EmbreeRayCaster::isa() const {
+  return impl_->isa;
 }
 
 void EmbreeRayCaster::cast(const std::vector<Ray>& rays, float min_range_m, float max_range_m,

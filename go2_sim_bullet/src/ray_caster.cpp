@@ -85,6 +85,41 @@ EmbreeRayMode parseEmbreeRayMode(const std::string& text, const std::string& par
                               "': expected 'single', 'packet8', 'packet16' or 'stream'");
 }
 
+void validateEmbreeIsa(const std::string& text, const std::string& param) {
+  static const char* const kIsas[] = {"native", "sse2", "sse4.2", "avx", "avx2", "avx512"};
+  for (const char* isa : kIsas) {
+    if (text == isa)
+      return;
+  }
+  throw std::invalid_argument("parameter '" + param + "' = '" + text +
+                              "': expected 'avx2', 'native', 'sse2', 'sse4.2', 'avx' or 'avx512'");
+}
+
+bool cpuSupportsEmbreeIsa(const std::string& isa) {
+  if (isa == "native")
+    return true;
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_cpu_init();
+  if (isa == "sse2")
+    return __builtin_cpu_supports("sse2");
+  if (isa == "sse4.2")
+    return __builtin_cpu_supports("sse4.2");
+  if (isa == "avx")
+    return __builtin_cpu_supports("avx");
+  // Embree's AVX2 kernels also use FMA, BMI1 and BMI2; its AVX-512 ones F, CD, DQ, BW, VL.
+  if (isa == "avx2") {
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+           __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2");
+  }
+  if (isa == "avx512") {
+    return cpuSupportsEmbreeIsa("avx2") && __builtin_cpu_supports("avx512f") &&
+           __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
+           __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
+  }
+#endif
+  return false;
+}
+
 std::string objectLabel(const World& world, std::size_t index) {
   const WorldObject& o = world.objects[index];
   return "world object " + std::to_string(index) + (o.name.empty() ? "" : " '" + o.name + "'");

@@ -25,6 +25,10 @@ SensorSuiteConfig readSensorSuiteConfig(const go2_params::ParamSource& s) {
   if (s.getString("embree_tile_mode", text)) {
     c.ray.embree_tile_mode = parseEmbreeRayMode(text, "embree_tile_mode");
   }
+  if (s.getString("embree_isa", text)) {
+    validateEmbreeIsa(text, "embree_isa");
+    c.ray.embree_isa = text;
+  }
   s.getInt("cylinder_segments", c.ray.cylinder_segments);
   requireInRange("cylinder_segments", c.ray.cylinder_segments, 8, 1024);
   s.getBool("bullet_triangle_mesh", c.ray.bullet_triangle_mesh);

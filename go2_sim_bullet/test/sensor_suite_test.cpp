@@ -93,6 +93,9 @@ TEST(SensorSuiteParams, BadValuesNameTheParameter) {
   MapSource c;
   c.s["embree_mode"] = "packet4";
   expectNaming(c, "embree_mode");
+  MapSource isa;
+  isa.s["embree_isa"] = "avx3";
+  expectNaming(isa, "embree_isa");
   MapSource d;
   d.s["camera/width"] = "wide";
   expectNaming(d, "camera/width");

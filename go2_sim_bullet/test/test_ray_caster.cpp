@@ -1,4 +1,5 @@
 // Ray casting against analytic answers in a box room, for every backend.
+#include <go2_sim_bullet/embree_ray_caster.h>
 #include <go2_sim_bullet/lidar_model.h>
 #include <go2_sim_bullet/ray_caster.h>
 #include <go2_sim_bullet/sensor_bench_world.h>
@@ -298,6 +299,15 @@ TEST(RayCasterS2, BackendsAgreeWithExactReference) {
   cases[3].opt.backend = RayBackend::Bullet;
   cases[3].opt.bullet_triangle_mesh = false;
   cases[3].max_wrong_fraction = 1e-2;
+  // Every other kernel ISA this CPU runs (the default is avx2, case 0).
+  for (const char* isa : {"native", "sse2", "sse4.2", "avx", "avx512"}) {
+    if (!cpuSupportsEmbreeIsa(isa))
+      continue;
+    Case c;
+    c.opt.embree_isa = isa;
+    c.max_wrong_fraction = 2e-5;
+    cases.push_back(c);
+  }
   std::vector<std::unique_ptr<RayCaster>> casters;
   for (const Case& c : cases)
     casters.push_back(makeRayCaster(w, c.opt));
@@ -439,6 +449,29 @@ TEST(RayCasterValidation, OptionsAndParsing) {
     EXPECT_NE(std::string(e.what()).find("ray_backend"), std::string::npos);
   }
   EXPECT_THROW(parseEmbreeRayMode("packet4", "embree_mode"), std::invalid_argument);
+}
+
+// The kernels' ISA is pinned to avx2 by default (other ISAs round some hits differently,
+// and a mission diverges from one different hit); a CPU without it falls back to Embree's
+// own pick, and says so.
+TEST(RayCasterValidation, EmbreeIsaIsPinnedAndChecked) {
+  EXPECT_EQ(RayCasterOptions().embree_isa, "avx2");
+  EmbreeRayCaster pinned(boxRoom(), RayCasterOptions());
+  EXPECT_EQ(pinned.isa(), cpuSupportsEmbreeIsa("avx2") ? "avx2" : "native");
+  EXPECT_NE(pinned.name().find("/isa:" + pinned.isa()), std::string::npos) << pinned.name();
+  EXPECT_TRUE(cpuSupportsEmbreeIsa("native"));
+  EXPECT_FALSE(cpuSupportsEmbreeIsa("avx3"));
+  for (const char* isa : {"native", "sse2", "sse4.2", "avx", "avx2", "avx512"})
+    EXPECT_NO_THROW(validateEmbreeIsa(isa, "embree_isa")) << isa;
+  try {
+    validateEmbreeIsa("AVX2", "embree_isa");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'embree_isa' = 'AVX2'"), std::string::npos) << e.what();
+  }
+  RayCasterOptions bad;
+  bad.embree_isa = "neon";
+  EXPECT_THROW(makeRayCaster(boxRoom(), bad), std::invalid_argument);
 }
 
 }  // namespace

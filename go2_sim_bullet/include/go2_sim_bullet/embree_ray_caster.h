@@ -28,6 +28,8 @@ class EmbreeRayCaster : public RayCaster {
   bool threadSafe() const override { return true; }  // rtcIntersect* on a committed scene
 
   std::size_t triangleCount() const;
+  // The ISA of the kernels in use: options.embree_isa, or "native" after a fallback.
+  const std::string& isa() const;
 
  private:
   struct Impl;

@@ -108,12 +108,23 @@ struct RayCasterOptions {
   int embree_threads = 1;  // threads Embree may use for BVH builds
   // RTC_SCENE_FLAG_ROBUST (watertight traversal, no fast approximations at edges).
   bool embree_robust = false;
+  // Instruction set of Embree's kernels: "avx2" (default), "sse2", "sse4.2", "avx",
+  // "avx512" or "native" (Embree's own pick, the best the CPU has). Kernels of different
+  // ISAs round some hits differently, and a closed-loop mission turns one different hit
+  // into another mission, so the default is pinned: every x86-64 CPU with AVX2 runs the
+  // same kernels and the same missions. A CPU without the requested ISA falls back to
+  // "native" (EmbreeRayCaster::isa() says so, with a warning on stderr).
+  std::string embree_isa = "avx2";
 };
 
 // Parses "embree" / "bullet" (throws std::invalid_argument naming `param`).
 RayBackend parseRayBackend(const std::string& text, const std::string& param);
 // Parses "single" / "packet8" / "packet16" / "stream".
 EmbreeRayMode parseEmbreeRayMode(const std::string& text, const std::string& param);
+// Checks an `embree_isa` value (throws std::invalid_argument naming `param`).
+void validateEmbreeIsa(const std::string& text, const std::string& param);
+// Whether this CPU can run Embree's kernels of `isa` ("native": always).
+bool cpuSupportsEmbreeIsa(const std::string& isa);
 
 // Builds the backend selected in `options` over `world` (copied geometry; the
 // World may be destroyed afterwards). Throws std::invalid_argument on bad options
