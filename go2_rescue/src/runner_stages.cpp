@@ -290,40 +290,47 @@ MapSnapshot MapperStage::snapshot(double t_s) {
     terrain_.assign(n, -1);
   }
   // As the octomap_server in lockstep: projection and terrain go out with scans,
-  // coverage with depth frames (all three when the grid grows).
+  // coverage with depth frames (all three when the grid grows). A layer that did not
+  // change is handed out again (the same grid, no copy).
   const go2_mapping::OccupancyMapper& m = *mapper_;
-  if (regrid || scan_changed_) {
-    maps_stamp_s_ = t_s;
-    const go2_mapping::CellBox region = regrid ? grid : chunked(m.lastChangedBox());
-    fill(projected_, grid, region, [&](int x, int y) { return m.projected(x, y); });
-    fill(terrain_, grid, region, [&](int x, int y) { return m.terrain(x, y); });
-    mapper_->clearChangedBox();
-  }
-  if (regrid || coverage_changed_) {
-    coverage_stamp_s_ = t_s;
-    fill(coverage_, grid, regrid ? grid : chunked(m.lastCoverageBox()),
-         [&](int x, int y) { return m.coverage(x, y); });
-    mapper_->clearCoverageBox();
-  }
-  scan_changed_ = coverage_changed_ = false;
-
   const double res = m.resolution();
   const Eigen::Vector2d origin(m.keyToCoord(grid.min_x) - 0.5 * res,
                                m.keyToCoord(grid.min_y) - 0.5 * res);
   // nav_msgs/MapMetaData.resolution is a float32: the graph's consumers read that value.
   const double res_msg = double(float(res));
   const int w = int(grid.width()), h = int(grid.height());
+  if (regrid || scan_changed_) {
+    maps_stamp_s_ = t_s;
+    const go2_mapping::CellBox region = regrid ? grid : chunked(m.lastChangedBox());
+    fill(projected_, grid, region, [&](int x, int y) { return m.projected(x, y); });
+    fill(terrain_, grid, region, [&](int x, int y) { return m.terrain(x, y); });
+    mapper_->clearChangedBox();
+    projected_grid_ =
+        std::make_shared<const go2_frontier::OccupancyGrid>(w, h, res_msg, origin, projected_);
+    terrain_grid_ =
+        std::make_shared<const go2_frontier::OccupancyGrid>(w, h, res_msg, origin, terrain_);
+    explored_m2_ = knownAreaM2(projected_.data(), projected_.size(), res);
+  }
+  if (regrid || coverage_changed_) {
+    coverage_stamp_s_ = t_s;
+    fill(coverage_, grid, regrid ? grid : chunked(m.lastCoverageBox()),
+         [&](int x, int y) { return m.coverage(x, y); });
+    mapper_->clearCoverageBox();
+    coverage_grid_ =
+        std::make_shared<const go2_frontier::OccupancyGrid>(w, h, res_msg, origin, coverage_);
+    covered_m2_ = cameraCoveredAreaM2(coverage_.data(), coverage_.size(), res);
+  }
+  scan_changed_ = coverage_changed_ = false;
+
   s.version = ++version_;
   s.stamp_s = t_s;
   s.maps_stamp_s = maps_stamp_s_;
   s.coverage_stamp_s = coverage_stamp_s_;
-  s.projected =
-      std::make_shared<const go2_frontier::OccupancyGrid>(w, h, res_msg, origin, projected_);
-  s.coverage =
-      std::make_shared<const go2_frontier::OccupancyGrid>(w, h, res_msg, origin, coverage_);
-  s.terrain = std::make_shared<const go2_frontier::OccupancyGrid>(w, h, res_msg, origin, terrain_);
-  s.explored_m2 = knownAreaM2(projected_.data(), projected_.size(), res);
-  s.covered_m2 = cameraCoveredAreaM2(coverage_.data(), coverage_.size(), res);
+  s.projected = projected_grid_;
+  s.coverage = coverage_grid_;
+  s.terrain = terrain_grid_;
+  s.explored_m2 = explored_m2_;
+  s.covered_m2 = covered_m2_;
   return s;
 }
 
@@ -544,7 +551,10 @@ struct ControllerStage::Impl {
   Eigen::Isometry3d T_base_lidar = Eigen::Isometry3d::Identity();
   std::shared_ptr<const go2_control::ObstacleScan> scan;
   std::shared_ptr<const go2_control::Grid2D> occupancy, terrain;
-  std::uint64_t map_version = 0;
+  // The mapper's grids the controller's were made from (a snapshot of depth frames
+  // alone hands out the same projection and terrain: nothing to convert). Held, so
+  // that a new grid cannot reuse the address.
+  std::shared_ptr<const go2_frontier::OccupancyGrid> occupancy_src, terrain_src;
   std::shared_ptr<const go2_control::Plan> plan;
 };
 
@@ -584,9 +594,12 @@ ControllerOutputSnapshot ControllerStage::update(double t_s, const SimBoundary& 
     }
     c.scan = std::move(scan);
   }
-  if (maps.version != c.map_version) {
-    c.map_version = maps.version;
+  if (maps.projected != c.occupancy_src) {
+    c.occupancy_src = maps.projected;
     c.occupancy = maps.projected ? toGrid2D(*maps.projected, maps.maps_stamp_s) : nullptr;
+  }
+  if (maps.terrain != c.terrain_src) {
+    c.terrain_src = maps.terrain;
     c.terrain = maps.terrain ? toGrid2D(*maps.terrain, maps.maps_stamp_s) : nullptr;
   }
   if (plan.stamp_ns != 0 && (!c.plan || c.plan->stamp_ns != plan.stamp_ns)) {

@@ -148,6 +148,9 @@ class MapperStage {
   go2_mapping::CellBox grid_box_;
   bool scan_changed_ = false, coverage_changed_ = false;
   std::vector<std::int8_t> projected_, coverage_, terrain_;
+  // The layers as last handed out, shared again while a layer does not change.
+  std::shared_ptr<const go2_frontier::OccupancyGrid> projected_grid_, coverage_grid_, terrain_grid_;
+  double explored_m2_ = 0.0, covered_m2_ = 0.0;
   std::uint64_t version_ = 0;
   double maps_stamp_s_ = 0.0, coverage_stamp_s_ = 0.0;
 };

@@ -111,8 +111,22 @@ void DetectorConfig::validate(const std::string& ns) const {
   check(ns + "no_head_factor", no_head_factor, 0.0, 1.0);
 }
 
-VictimDetector::VictimDetector(const DetectorConfig& config) : config_(config) {
+VictimDetector::VictimDetector(const DetectorConfig& config)
+    : config_(config), colour_cache_(std::size_t(1) << 14, 0u) {
   config_.validate();
+}
+
+inline unsigned VictimDetector::colourClasses(const std::uint8_t* p) {
+  const std::uint32_t rgb = (std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2];
+  std::uint32_t& entry = colour_cache_[(rgb * 2654435761u) >> 18];
+  if ((entry >> 2) == rgb + 1)
+    return entry & 3u;
+  double hue, sat, val;
+  hsv(p, hue, sat, val);
+  const bool body = config_.body.contains(hue, sat, val);
+  const bool head = !body && config_.head.contains(hue, sat, val);
+  entry = ((rgb + 1) << 2) | (head ? 2u : 0u) | (body ? 1u : 0u);
+  return entry & 3u;
 }
 
 FrameStatus VictimDetector::detect(const RgbView& rgb, const DepthView& depth,
@@ -143,16 +157,19 @@ FrameStatus VictimDetector::detect(const RgbView& rgb, const DepthView& depth,
   // 1. Colour classes.
   body_.create(h, w, CV_8U);
   head_.create(h, w, CV_8U);
+  bool any_body = false;
   for (int v = 0; v < h; ++v) {
     std::uint8_t* bm = body_.ptr<std::uint8_t>(v);
     std::uint8_t* hm = head_.ptr<std::uint8_t>(v);
     for (int u = 0; u < w; ++u) {
-      double hue, sat, val;
-      hsv(rgb.pixel(u, v), hue, sat, val);
-      bm[u] = c.body.contains(hue, sat, val) ? 1 : 0;
-      hm[u] = !bm[u] && c.head.contains(hue, sat, val) ? 1 : 0;
+      const unsigned classes = colourClasses(rgb.pixel(u, v));
+      bm[u] = classes & 1u;
+      hm[u] = (classes >> 1) & 1u;
+      any_body |= bm[u] != 0;
     }
   }
+  if (!any_body)
+    return FrameStatus::Ok;  // no blob (what the labelling below would find)
   // 2. Cut body pixels at depth discontinuities (two objects overlapping in the image).
   auto jump = [&](float a, float b) {
     return std::isfinite(a) && std::isfinite(b) && std::abs(a - b) > c.depth_split_m;

@@ -3,6 +3,7 @@
 #include <go2_victims/victim_detector.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -149,6 +150,65 @@ TEST(VictimDetector, SameFrameSameCues) {
   for (std::size_t i = 0; i < a.cues.size(); ++i) {
     EXPECT_EQ(a.cues[i].position_m, b.cues[i].position_m);
     EXPECT_EQ(a.cues[i].confidence, b.cues[i].confidence);
+  }
+}
+
+// The colour classes come from a cache of recent colours: over images of 2^20 colours
+// (a 5-bit grid of every channel plus orange and skin tones; many share a cache slot),
+// seen twice by one detector, the masks equal the HSV rule applied to every pixel.
+TEST(VictimDetector, ColourClassesEqualTheHsvRuleForEveryColour) {
+  const int w = 1024, h = 1024;
+  std::vector<std::uint8_t> rgb(3u * w * h);
+  for (int i = 0; i < w * h; ++i) {
+    std::uint8_t* p = &rgb[3u * std::size_t(i)];
+    if (i % 4 == 0) {  // orange and skin-like colours, where the class boundaries are
+      p[0] = std::uint8_t(128 + (i >> 2) % 128);
+      p[1] = std::uint8_t((i >> 9) % 160);
+      p[2] = std::uint8_t((i >> 16) % 96);
+    } else {
+      p[0] = std::uint8_t((i & 31) * 8 + 3);
+      p[1] = std::uint8_t(((i >> 5) & 31) * 8 + 5);
+      p[2] = std::uint8_t(((i >> 10) & 31) * 8 + 7);
+    }
+  }
+  const std::vector<float> depth(std::size_t(w) * h, 2.0f);
+  const DetectorConfig config;
+  auto expected = [&](const std::uint8_t* p, bool head) {
+    const int r = p[0], g = p[1], b = p[2];
+    const int mx = std::max(r, std::max(g, b)), mn = std::min(r, std::min(g, b));
+    double hue = 0.0, sat = 0.0;
+    if (mx != 0 && mx != mn) {
+      const double d = mx - mn;
+      sat = d / mx;
+      hue = mx == r   ? 60.0 * (g - b) / d
+            : mx == g ? 60.0 * (b - r) / d + 120.0
+                      : 60.0 * (r - g) / d + 240.0;
+      if (hue < 0.0)
+        hue += 360.0;
+    }
+    const bool body = config.body.contains(hue, sat, mx / 255.0);
+    return head ? !body && config.head.contains(hue, sat, mx / 255.0) : body;
+  };
+  VictimDetector det(config);
+  std::vector<Cue> cues;
+  for (int pass = 0; pass < 2; ++pass) {
+    ASSERT_EQ(det.detect(RgbView{rgb.data(), 3u * w, w, h}, DepthView{depth.data(), 4u * w, w, h},
+                         PinholeIntrinsics{500.0, 500.0, 511.5, 511.5},
+                         Eigen::Isometry3d::Identity(), 1.0, cues),
+              FrameStatus::Ok);
+    int wrong = 0, body = 0, head = 0;
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const std::uint8_t* p = &rgb[3u * std::size_t(v * w + u)];
+        body += det.bodyMask().at<std::uint8_t>(v, u);
+        head += det.headMask().at<std::uint8_t>(v, u);
+        wrong += det.bodyMask().at<std::uint8_t>(v, u) != expected(p, false) ||
+                 det.headMask().at<std::uint8_t>(v, u) != expected(p, true);
+      }
+    }
+    EXPECT_EQ(wrong, 0) << "pass " << pass;
+    EXPECT_GT(body, 1000);
+    EXPECT_GT(head, 1000);
   }
 }
 

@@ -98,8 +98,8 @@ enum class EmbreeRayMode { Single, Packet8, Packet16, Stream };
 
 struct RayCasterOptions {
   RayBackend backend = RayBackend::Embree;
-  EmbreeRayMode embree_mode = EmbreeRayMode::Packet8;        // for RayPattern::Scan
-  EmbreeRayMode embree_tile_mode = EmbreeRayMode::Packet16;  // for RayPattern::Tiles
+  EmbreeRayMode embree_mode = EmbreeRayMode::Packet8;       // for RayPattern::Scan
+  EmbreeRayMode embree_tile_mode = EmbreeRayMode::Packet8;  // for RayPattern::Tiles
   int cylinder_segments = 32;  // tessellation of cylinders in triangle meshes
   // Bullet: true = one static btBvhTriangleMeshShape of the same mesh as Embree
   // (exact triangle ray tests); false = one btBoxShape / btCylinderShapeZ per object

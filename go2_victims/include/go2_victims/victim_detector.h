@@ -75,6 +75,11 @@ class VictimDetector {
   cv::Mat body_, head_, labels_, stats_, centroids_, head_labels_, head_stats_, head_centroids_,
       labels_f_, dilated_;
   std::vector<float> xs_, ys_, zs_, head_z_;
+  // The colour classes of recently seen rgb8 values (direct mapped, 2^14 entries;
+  // entry = ((rgb + 1) << 2) | head << 1 | body, 0 = empty): a rendered image has far
+  // fewer distinct colours than pixels, and the class is a function of the colour.
+  std::vector<std::uint32_t> colour_cache_;
+  unsigned colourClasses(const std::uint8_t* p);
 };
 
 }  // namespace go2_victims
