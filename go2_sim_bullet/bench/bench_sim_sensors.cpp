@@ -258,6 +258,21 @@ void benchWorld(const World& world, const std::string& prefix, bool full,
     const double t = bestOf(3, [&] { render_all(camera, embree, poses.size()); });
     key(std::string("camera_ms_per_frame_embree_") + label) = 1e3 * t / poses.size();
   }
+  // The kernels' ISA: the pinned default (avx2) against Embree's own pick (native, the
+  // baseline) and the others this CPU runs (docs/sim_sensors.md, "Kernel ISA").
+  for (const char* isa : {"native", "avx2", "avx512", "sse4.2"}) {
+    if (!cpuSupportsEmbreeIsa(isa))
+      continue;
+    RayCasterOptions opt;
+    opt.embree_isa = isa;
+    EmbreeRayCaster embree(world, opt);
+    const double t = bestOf(3, [&] { render_all(camera, embree, poses.size()); });
+    key(std::string("camera_ms_per_frame_isa_") + isa) = 1e3 * t / poses.size();
+  }
+  if (key("camera_ms_per_frame_isa_native") > 0.0) {
+    key("camera_isa_avx2_over_native") =
+        key("camera_ms_per_frame_isa_avx2") / key("camera_ms_per_frame_isa_native");
+  }
   CameraConfig cfg2;
   cfg2.render_threads = 2;
   const CameraModel camera2(cfg2, world);
