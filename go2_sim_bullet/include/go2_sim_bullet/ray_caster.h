@@ -111,8 +111,9 @@ struct RayCasterOptions {
   // Instruction set of Embree's kernels: "avx2" (default), "sse2", "sse4.2", "avx",
   // "avx512" or "native" (Embree's own pick, the best the CPU has). Kernels of different
   // ISAs round some hits differently, and a closed-loop mission turns one different hit
-  // into another mission, so the default is pinned: every x86-64 CPU with AVX2 runs the
-  // same kernels and the same missions. A CPU without the requested ISA falls back to
+  // into another mission, so the default is pinned: CPUs with AVX2 run the same kernels
+  // (measured: two AMD EPYCs, with and without AVX-512, give the same missions; Intel
+  // against AMD not checked). A CPU without the requested ISA falls back to
   // "native" (EmbreeRayCaster::isa() says so, with a warning on stderr).
   std::string embree_isa = "avx2";
 };
