@@ -473,33 +473,20 @@ void Controller::startLadder(double now, const Pose2D& pose) {
                              Eigen::Vector2d(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
   }
   const Eigen::Vector2d l = toLocal(pose, backoff_target_);
-  // The way it came is ahead when it reversed into this spot (reversing mode, a back-off
-  // or a shift): then retrace it forward (generated hard world 21, nf: reversed against a
-  // wall between two boxes, the turn blocked; skipping the back-off left it there 500 s).
-  backoff_forward_ = found && l.x() > 0.0;
-  // Free that way? The twist must get at least half the distance before contact.
-  const Twist2D t = backoffTwist(l);
-  const double free_way = obstacles_.firstContactDistance(
+  // Free behind? The reverse twist must get at least half the distance before contact.
+  const double v = config_.backoff_speed_mps;
+  const Twist2D t{-v, 0.0, l.x() < 0.0 ? -v * 2.0 * l.y() / std::max(l.squaredNorm(), 1e-6) : 0.0};
+  const double free_behind = obstacles_.firstContactDistance(
       t, config_.backoff_distance_m, config_.collision_step_m, config_.recovery_padding_m);
   message_ = ladderMessage("");
-  if (config_.backoff_distance_m <= 0.0 || (!backoff_forward_ && l.x() >= 0.0) ||
-      free_way < 0.5 * config_.backoff_distance_m + 0.5 * config_.stop_distance_m) {
-    ladder_log_ = backoff_forward_ ? "back-off skipped (the way it came is not free)"
-                                   : "back-off skipped (not free behind)";
+  if (config_.backoff_distance_m <= 0.0 || l.x() >= 0.0 ||
+      free_behind < 0.5 * config_.backoff_distance_m + 0.5 * config_.stop_distance_m) {
+    ladder_log_ = "back-off skipped (not free behind)";
     startTurn(now, pose);
     return;
   }
   ladder_log_.clear();
-  message_ += backoff_forward_ ? ": back_off (forward, along the way it reversed)" : ": back_off";
-}
-
-Twist2D Controller::backoffTwist(const Eigen::Vector2d& l) const {
-  // Pure pursuit toward the trail point, backwards (or forwards after reversing).
-  const double v = backoff_forward_ ? config_.backoff_speed_mps : -config_.backoff_speed_mps;
-  const bool target_that_way = backoff_forward_ ? l.x() > 0.0 : l.x() < 0.0;
-  Twist2D t{v, 0.0, target_that_way ? v * 2.0 * l.y() / std::max(l.squaredNorm(), 1e-6) : 0.0};
-  t.wz_radps = std::clamp(t.wz_radps, -config_.max_wz_radps, config_.max_wz_radps);
-  return t;
+  message_ += ": back_off";
 }
 
 void Controller::startTurn(double now, const Pose2D& pose) {
@@ -595,12 +582,15 @@ Twist2D Controller::recover(const ControllerInput& in, ControllerDiagnostics& di
                       now - step_start_s_ >= config_.backoff_timeout_s ||
                       blockedLongerThan(now, 1.0);
     if (!done) {
-      Twist2D t = backoffTwist(toLocal(in.pose, backoff_target_));
+      const Eigen::Vector2d l = toLocal(in.pose, backoff_target_);
+      const double v = -config_.backoff_speed_mps;
+      Twist2D t{v, 0.0, l.x() < 0.0 ? v * 2.0 * l.y() / std::max(l.squaredNorm(), 1e-6) : 0.0};
+      t.wz_radps = std::clamp(t.wz_radps, -config_.max_wz_radps, config_.max_wz_radps);
       t = collisionScaled(t, diag, config_.recovery_padding_m);
       noteBlocked(now, diag.collision_factor);
       return t;
     }
-    ladder_log_ = fmt("backed off %.2f m", backed) + (backoff_forward_ ? " forward" : "");
+    ladder_log_ = fmt("backed off %.2f m", backed);
     startTurn(now, in.pose);
   }
   if (step_ == Step::Shift) {

@@ -631,39 +631,6 @@ TEST(ControllerRecovery, BackOffIsSkippedWhenNotFreeBehind) {
   EXPECT_EQ(first_step, "turn");
 }
 
-TEST(ControllerRecovery, BacksOffForwardAlongTheWayItReversedIn) {
-  // It reversed 0.8 m into a spot with a wall 0.02 m behind its padded footprint (its
-  // trail lies ahead); the path leaves to its left, and turning there sweeps the rear
-  // corners into the wall (generated hard world 21, nf, walls[43] between box21 and
-  // box22). The ladder's first step retraces the way it came, forward, then it turns.
-  ControllerConfig c;
-  Harness h(c);
-  h.pose = Pose2D{0.8, 0.0, 0.0};
-  while (h.pose.x_m > 0.0) {  // reversing along +x to the origin (no plan: IDLE)
-    h.step();
-    h.pose.x_m -= 0.01;
-  }
-  h.pose.x_m = 0.0;
-  h.addWall(-0.42, -1.0, -0.42, 1.0);  // right behind
-  h.plan = straightPlan(0, 0, 0.3, 3.0, 1);
-  std::string first_step;
-  double x_at_turn = -1.0, min_rear = 1e9;
-  ASSERT_TRUE(h.runUntil(
-      [&](const ControllerOutput& o) {
-        if (!o.diag.recovery_step.empty() && first_step.empty())
-          first_step = o.diag.recovery_step;
-        if (o.diag.recovery_step == "turn" && x_at_turn < 0.0)
-          x_at_turn = h.pose.x_m;
-        min_rear = std::min(min_rear, h.pose.x_m - 0.35 * std::abs(std::cos(h.pose.yaw_rad)));
-        return stateIs(o, ControllerState::Reached);
-      },
-      60.0))
-      << h.last.status.message;
-  EXPECT_EQ(first_step, "back_off");
-  EXPECT_GT(x_at_turn, 0.3);   // it went forward along its trail before turning
-  EXPECT_GT(min_rear, -0.42);  // never into the wall
-}
-
 TEST(ControllerRecovery, EscapesADeadEndWithTheGoalBehind) {
   // A dead-end corridor 0.9 m wide, the robot at its end facing the end wall; the goal
   // is 3 m behind. Turning in place is blocked by the side walls near the nose.

@@ -54,8 +54,6 @@ class Controller {
   void abort(const std::string& reason);
   // Pure pursuit toward the path; sets diag; may switch to REACHED.
   Twist2D track(const ControllerInput& in, ControllerDiagnostics& diag);
-  // The back-off step's twist toward the trail point at `l` (base frame).
-  Twist2D backoffTwist(const Eigen::Vector2d& l) const;
   Twist2D recover(const ControllerInput& in, ControllerDiagnostics& diag);
   void startLadder(double now, const Pose2D& pose);
   // Tracking held below blocked_speed_mps by the collision check for blocked_timeout_s
@@ -103,8 +101,6 @@ class Controller {
   double step_start_s_ = 0.0, ladder_best_remaining_m_ = 0.0;
   Eigen::Vector2d backoff_start_ = Eigen::Vector2d::Zero(),
                   backoff_target_ = Eigen::Vector2d::Zero();
-  // The way it came lies ahead (it reversed into this spot): back off forward.
-  bool backoff_forward_ = false;
   double backoff_blocked_since_s_ = -1.0;
   double blocked_since_s_ = -1.0;  // tracking held by the collision check since (-1: not)
   double turn_target_yaw_ = 0.0;
