@@ -269,7 +269,7 @@ void benchWorld(const World& world, const std::string& prefix, bool full,
     const double t = bestOf(3, [&] { render_all(camera, embree, poses.size()); });
     key(std::string("camera_ms_per_frame_isa_") + isa) = 1e3 * t / poses.size();
   }
-  if (key("camera_ms_per_frame_isa_native") > 0.0) {
+  if (cpuSupportsEmbreeIsa("avx2")) {  // native always runs
     key("camera_isa_avx2_over_native") =
         key("camera_ms_per_frame_isa_avx2") / key("camera_ms_per_frame_isa_native");
   }
