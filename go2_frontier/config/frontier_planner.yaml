@@ -47,6 +47,7 @@ max_frontier_length_m: 3.0
 incremental_extraction: true
 goal_search_radius_m: 1.0
 goal_search_min_clearance_m: 0.15  # the goal search passes only cells farther than this from obstacles (no leaking through wall holes)
+goal_turn_clearance_m: 0.45   # goal cells this far from obstacles preferred (the controller's footprint turns in place there); 0 = off
 min_goal_distance_m: 0.5
 goal_keep_radius_m: 0.9       # the followed goal stays while its frontier reaches it and its own goal is this near (< same_goal_radius_m)
 

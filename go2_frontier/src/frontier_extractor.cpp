@@ -33,6 +33,7 @@ FrontierExtractor::FrontierExtractor(const FrontierExtractorParams& params) : pa
   requireNonNegative("min_frontier_size", params.min_frontier_size_m);
   requireNonNegative("goal_search_radius_m", params.goal_search_radius_m);
   requireNonNegative("goal_search_min_clearance_m", params.goal_search_min_clearance_m);
+  requireNonNegative("goal_turn_clearance_m", params.goal_turn_clearance_m);
   requireNonNegative("min_goal_distance_m", params.min_goal_distance_m);
   requireNonNegative("goal_keep_radius_m", params.goal_keep_radius_m);
   requirePositive("max_frontier_length_m", params.max_frontier_length_m);
@@ -367,6 +368,10 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
   // two goal cells of one frontier, on either side of a wall).
   const DistanceField& clearance = planner.distanceField();
   const float min_clearance = static_cast<float>(params_.goal_search_min_clearance_m);
+  // A goal is where the robot stops and then turns to its next goal: a cell from which it
+  // can turn in place is preferred (hard:21 nf: a goal in a pocket between two boxes and a
+  // wall, 0.45 m from each, and the robot stood there for 530 s, unable to turn or back out).
+  const float turn_clearance = static_cast<float>(params_.goal_turn_clearance_m);
   int removed = 0;
   std::vector<FrontierCluster> kept;
   kept.reserve(clusters.size());
@@ -384,8 +389,8 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
       geo_[c] = 0;
       queue.push_back(c);
     }
-    int best = -1;
-    double best_d2 = std::numeric_limits<double>::infinity();
+    int best = -1, best_turn = -1;
+    double best_d2 = std::numeric_limits<double>::infinity(), best_turn_d2 = best_d2;
     bool reaches_current = false;  // the followed goal's cell is a reachable choice here
     while (!queue.empty()) {
       const int c = queue.front();
@@ -399,6 +404,11 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
           best_d2 = d2;
           best = c;
         }
+        if (turn_clearance > 0.0f && clearance.distance_m(c) >= turn_clearance &&
+            (d2 < best_turn_d2 || (d2 == best_turn_d2 && c < best_turn))) {
+          best_turn_d2 = d2;
+          best_turn = c;
+        }
       }
       if (geo_[c] >= max_steps) {
         continue;
@@ -411,6 +421,9 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
           queue.push_back(ni);
         }
       });
+    }
+    if (best_turn >= 0) {
+      best = best_turn;
     }
     if (best < 0) {
       ++removed;

@@ -66,6 +66,7 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readPositive(s, "max_frontier_length_m", ep.max_frontier_length_m);
   readNonNegative(s, "goal_search_radius_m", ep.goal_search_radius_m);
   readInRange(s, "goal_search_min_clearance_m", ep.goal_search_min_clearance_m, 0.0, 1.0);
+  readInRange(s, "goal_turn_clearance_m", ep.goal_turn_clearance_m, 0.0, 2.0);
   readNonNegative(s, "min_goal_distance_m", ep.min_goal_distance_m);
   readNonNegative(s, "goal_keep_radius_m", ep.goal_keep_radius_m);
 

@@ -91,6 +91,7 @@ TEST(FrontierPlannerConfig, ThePackageYamlHoldsTheCodeDefaults) {
   EXPECT_EQ(e.max_frontier_length_m, ed.max_frontier_length_m);
   EXPECT_EQ(e.goal_search_radius_m, ed.goal_search_radius_m);
   EXPECT_EQ(e.goal_search_min_clearance_m, ed.goal_search_min_clearance_m);
+  EXPECT_EQ(e.goal_turn_clearance_m, ed.goal_turn_clearance_m);
   EXPECT_EQ(e.min_goal_distance_m, ed.min_goal_distance_m);
   EXPECT_EQ(e.goal_keep_radius_m, ed.goal_keep_radius_m);
   const FeatureComputerParams &f = c.core.features, &fd = d.core.features;

@@ -23,6 +23,11 @@ struct FrontierExtractorParams {
   // The search enters a free cell only when it is farther than this from every
   // occupied cell: it does not leak through a wall's one-cell holes (0 = any free cell).
   double goal_search_min_clearance_m = 0.15;
+  // Of the cells the search reaches, those at least this far from every obstacle are
+  // preferred as the goal (where the robot can turn in place: the controller's 0.70 x 0.36 m
+  // footprint sweeps a 0.394 m radius, 0.444 m with its 0.05 m padding); the nearest cell
+  // as before when the search reaches none (0 = off).
+  double goal_turn_clearance_m = 0.45;
   double min_goal_distance_m = 0.5;  // no goal this close to the robot
   // The followed goal's cell stays its frontier's goal while the frontier's search reaches
   // it and it is within this of the frontier's own goal cell (0 = only that cell); below
@@ -56,7 +61,8 @@ class FrontierExtractor {
   // `planner`, at least min_goal_distance_m from the robot, reached from the
   // cluster through known-free cells within goal_search_radius_m, each farther than
   // goal_search_min_clearance_m from an obstacle, the cluster's own excepted) closest to its
-  // centroid; clusters without one are removed (moved to `unreachable` when
+  // centroid, preferring cells at least goal_turn_clearance_m from every obstacle
+  // when there are any; clusters without one are removed (moved to `unreachable` when
   // given, goal_cell -1). Returns how many were removed. `current_goal_cell` (the
   // goal being followed, -1 = none) is exempt from min_goal_distance_m: a robot
   // approaching its goal must be able to reach it (goal_tolerance < min distance
