@@ -372,6 +372,7 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
   // can turn in place is preferred (hard:21 nf: a goal in a pocket between two boxes and a
   // wall, 0.45 m from each, and the robot stood there for 530 s, unable to turn or back out).
   const float turn_clearance = static_cast<float>(params_.goal_turn_clearance_m);
+  const float turn_hysteresis = static_cast<float>(map.resolution_m());
   int removed = 0;
   std::vector<FrontierCluster> kept;
   kept.reserve(clusters.size());
@@ -404,7 +405,12 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
           best_d2 = d2;
           best = c;
         }
-        if (turn_clearance > 0.0f && clearance.distance_m(c) >= turn_clearance &&
+        // The followed goal's cell keeps its place with one cell less: a wall's face
+        // voxel at a cell boundary moved its clearance across the threshold and back, and
+        // the goal between it and the nearest cell 1.9 m away (hard:21 ra: 28 flip-flops).
+        const float need = c == current_goal_cell ? turn_clearance - turn_hysteresis
+                                                  : turn_clearance;
+        if (turn_clearance > 0.0f && clearance.distance_m(c) >= need &&
             (d2 < best_turn_d2 || (d2 == best_turn_d2 && c < best_turn))) {
           best_turn_d2 = d2;
           best_turn = c;

@@ -301,6 +301,50 @@ TEST(FrontierExtractor, TheGoalSearchDoesNotLeakThroughAHoleInAWall) {
   }
 }
 
+TEST(FrontierExtractor, TheGoalIsACellWhereTheRobotCanTurnWhenTheSearchReachesOne) {
+  // hard:21 nf: a frontier goal in a pocket between two boxes and a wall, 0.45 m from each;
+  // the robot reached it and could neither turn nor back out (530 s, 0 of 3 victims). A
+  // room (y < 2.5 m), a wall band above it with a 0.7 m wide alcove, unknown beyond the
+  // alcove's end: the frontier is the alcove's end, no alcove cell is 0.45 m from a wall.
+  auto scene = [](double alcove_end_y) {
+    OccupancyGrid map(50, 40, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
+    map.fillBox({0.0, 0.0}, {5.0, 2.5}, 0);
+    map.fillBox({0.0, 2.5}, {5.0, alcove_end_y}, 100);
+    map.fillBox({2.0, 2.5}, {2.7, alcove_end_y}, 0);
+    return map;
+  };
+  const Eigen::Vector2d robot(2.35, 0.5);
+  const OccupancyGrid shallow = scene(2.9);
+  GridPlanner planner = plannerOn(shallow);
+  ASSERT_TRUE(planner.computeDistancesFrom(robot));
+  FrontierExtractorParams off = insideOnly();
+  off.goal_turn_clearance_m = 0.0;  // the former rule: the reachable cell nearest the centroid
+  FrontierExtractor old_ex(off);
+  auto old_goal = old_ex.extract(shallow);
+  ASSERT_EQ(old_goal.size(), 1u);
+  ASSERT_EQ(old_ex.assignGoals(planner, robot, old_goal), 0);
+  EXPECT_GT(old_goal[0].goal_m.y(), 2.5) << "the former goal: inside the alcove";
+
+  FrontierExtractor ex(insideOnly());  // goal_turn_clearance_m 0.45
+  auto goal = ex.extract(shallow);
+  ASSERT_EQ(goal.size(), 1u);
+  ASSERT_EQ(ex.assignGoals(planner, robot, goal), 0);
+  EXPECT_LT(goal[0].goal_m.y(), 2.5) << "in the room, in front of the alcove";
+  EXPECT_GE(planner.distanceField().distance_m(goal[0].goal_cell), 0.45f);
+  EXPECT_LT((goal[0].goal_m - old_goal[0].goal_m).norm(), 1.0 + 1e-9);
+
+  // A deeper alcove: the search (1 m) reaches no such cell; the goal stays the nearest one.
+  const OccupancyGrid deep = scene(3.6);
+  GridPlanner deep_planner = plannerOn(deep);
+  ASSERT_TRUE(deep_planner.computeDistancesFrom(robot));
+  auto deep_goal = ex.extract(deep);
+  ASSERT_EQ(deep_goal.size(), 1u);
+  ASSERT_EQ(ex.assignGoals(deep_planner, robot, deep_goal), 0) << "not removed";
+  auto deep_old = old_ex.extract(deep);
+  ASSERT_EQ(old_ex.assignGoals(deep_planner, robot, deep_old), 0);
+  EXPECT_EQ(deep_goal[0].goal_cell, deep_old[0].goal_cell);
+}
+
 TEST(FrontierExtractor, RejectsBadParameters) {
   FrontierExtractorParams p;
   p.min_frontier_size_m = -1.0;
@@ -316,6 +360,14 @@ TEST(FrontierExtractor, RejectsBadParameters) {
   p = FrontierExtractorParams{};
   p.goal_search_min_clearance_m = -0.1;
   EXPECT_THROW(FrontierExtractor{p}, std::invalid_argument);
+  p = FrontierExtractorParams{};
+  p.goal_turn_clearance_m = -0.1;
+  try {
+    FrontierExtractor ex(p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("goal_turn_clearance_m"), std::string::npos);
+  }
 }
 
 TEST(FrontierExtractor, IncrementalEqualsFullRebuildOverASequenceOfUpdates) {
