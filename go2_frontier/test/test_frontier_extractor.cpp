@@ -345,6 +345,50 @@ TEST(FrontierExtractor, TheGoalIsACellWhereTheRobotCanTurnWhenTheSearchReachesOn
   EXPECT_EQ(deep_goal[0].goal_cell, deep_old[0].goal_cell);
 }
 
+TEST(FrontierExtractor, TheFollowedGoalKeepsItsRoomToTurnWithOneCellLess) {
+  // hard:21 ra: a wall's face voxel at a cell boundary moved the turnable goal's clearance
+  // across 0.45 m and back, and the goal between it and the nearest cell 1.9 m away (28
+  // flip-flops). The alcove of the test above, 0.8 m deep: the search reaches the room's
+  // cells with 0.45 m only at its 1 m limit (y = 2.25 m, in front of the alcove); the
+  // nearest cell is the alcove's end, 1 m away (beyond the keep radius).
+  auto scene = [](double row_y) {
+    OccupancyGrid map(50, 40, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
+    map.fillBox({0.0, 0.0}, {5.0, 2.5}, 0);
+    map.fillBox({0.0, 2.5}, {5.0, 3.3}, 100);
+    map.fillBox({2.0, 2.5}, {2.7, 3.3}, 0);
+    if (row_y > 0.0) {
+      map.fillBox({0.0, row_y}, {4.0, row_y + 0.1}, 100);  // a row of boxes, a way at x > 4
+    }
+    return map;
+  };
+  const Eigen::Vector2d robot(2.35, 0.5);
+  FrontierExtractor ex(insideOnly());  // goal_turn_clearance_m 0.45, keep radius 0.9
+  auto goalOf = [&](const OccupancyGrid& map, int current) {
+    GridPlanner planner = plannerOn(map);
+    EXPECT_TRUE(planner.computeDistancesFrom(robot));
+    auto clusters = ex.extract(map);
+    EXPECT_EQ(clusters.size(), 1u);
+    EXPECT_EQ(ex.assignGoals(planner, robot, clusters, nullptr, current), 0);
+    return clusters.empty() ? -1 : clusters[0].goal_cell;
+  };
+  const OccupancyGrid open = scene(0.0);
+  const int g = goalOf(open, -1);
+  ASSERT_GE(g, 0);
+  EXPECT_NEAR(open.cellCenter(g).y(), 2.25, 1e-9) << "a room cell at the search's limit";
+
+  // The row 0.4 m in front of g: no cell the search reaches has 0.45 m any more.
+  const OccupancyGrid near_row = scene(1.8);
+  const int fresh = goalOf(near_row, -1);
+  EXPECT_NE(fresh, g);
+  EXPECT_GT(near_row.cellCenter(fresh).y(), 2.5) << "the nearest cell, in the alcove";
+  EXPECT_EQ(goalOf(near_row, g), g) << "followed, g keeps its place with 0.4 m";
+
+  // 0.3 m: below the hysteresis; the followed goal lets go (farther than the keep radius).
+  const OccupancyGrid nearer_row = scene(1.9);
+  EXPECT_EQ(goalOf(nearer_row, g), goalOf(nearer_row, -1));
+  EXPECT_NE(goalOf(nearer_row, g), g);
+}
+
 TEST(FrontierExtractor, RejectsBadParameters) {
   FrontierExtractorParams p;
   p.min_frontier_size_m = -1.0;
