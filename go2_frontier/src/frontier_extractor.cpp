@@ -408,8 +408,8 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
         // The followed goal's cell keeps its place with one cell less: a wall's face
         // voxel at a cell boundary moved its clearance across the threshold and back, and
         // the goal between it and the nearest cell 1.9 m away (hard:21 ra: 28 flip-flops).
-        const float need = c == current_goal_cell ? turn_clearance - turn_hysteresis
-                                                  : turn_clearance;
+        const float need =
+            c == current_goal_cell ? turn_clearance - turn_hysteresis : turn_clearance;
         if (turn_clearance > 0.0f && clearance.distance_m(c) >= need &&
             (d2 < best_turn_d2 || (d2 == best_turn_d2 && c < best_turn))) {
           best_turn_d2 = d2;
