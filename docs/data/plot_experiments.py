@@ -13,7 +13,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 if len(sys.argv) > 2:
     out = sys.argv[1]
     cfg = [tuple(a.split('=', 1)) for a in sys.argv[2:]]
-    title = 'bench_exploration, 28 missions per configuration (spawn seed 1)'
+    title = None  # from the files: missions and spawn seeds per configuration
 elif len(sys.argv) == 1:
     out = os.path.join(HERE, '..', 'img', 'exploration_2026-12-19.png')
     cfg = [('default', os.path.join(HERE, 'exploration_2026-12-19_default.json')),
@@ -25,6 +25,11 @@ else:
 worlds=['s1','s2','medium:11','medium:12','medium:13','hard:21','hard:22']
 metrics=[('victims_confirmed','victims confirmed (4 methods)'),('flip_flops','flip-flops (4 methods)'),('standstill_s','standstill s (mean of 4 methods)'),('explored_fraction_at_1000s','explored fraction at 1000 s (mean)')]
 runs_of = {p: json.load(open(p))['runs'] for _, p in cfg}
+if title is None:
+    n = sorted({len(r) for r in runs_of.values()})
+    seeds = sorted({x['spawn_seed'] for r in runs_of.values() for x in r})
+    title = 'bench_exploration, %s missions per configuration (spawn seed%s %s)' % (
+        '/'.join(map(str, n)), 's' if len(seeds) > 1 else '', ', '.join(map(str, seeds)))
 # the simulator's collisions: only when every file records them (bench runs since 2026-12-23)
 if all('collisions' in runs_of[p][0] for _, p in cfg):
     metrics += [('collisions','simulator collisions (4 methods)'),('sim_time_s','mission sim s (mean; 1000 = budget)')]
