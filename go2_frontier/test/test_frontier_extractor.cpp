@@ -390,14 +390,18 @@ TEST(FrontierExtractor, TheFollowedGoalKeepsItsRoomToTurnWithOneCellLess) {
 }
 
 TEST(FrontierExtractor, RejectsBadParameters) {
+  // The message names the parameter.
+  auto expectRejected = [](const FrontierExtractorParams& p, const char* name) {
+    try {
+      FrontierExtractor ex(p);
+      ADD_FAILURE() << name << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  };
   FrontierExtractorParams p;
   p.min_frontier_size_m = -1.0;
-  try {
-    FrontierExtractor ex(p);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("min_frontier_size"), std::string::npos);
-  }
+  expectRejected(p, "min_frontier_size");
   p = FrontierExtractorParams{};
   p.max_frontier_length_m = 0.0;
   EXPECT_THROW(FrontierExtractor{p}, std::invalid_argument);
@@ -406,12 +410,7 @@ TEST(FrontierExtractor, RejectsBadParameters) {
   EXPECT_THROW(FrontierExtractor{p}, std::invalid_argument);
   p = FrontierExtractorParams{};
   p.goal_turn_clearance_m = -0.1;
-  try {
-    FrontierExtractor ex(p);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("goal_turn_clearance_m"), std::string::npos);
-  }
+  expectRejected(p, "goal_turn_clearance_m");
 }
 
 TEST(FrontierExtractor, IncrementalEqualsFullRebuildOverASequenceOfUpdates) {
