@@ -31,6 +31,19 @@ GridPlanner plannerOn(const OccupancyGrid& map) {
   planner.setMap(map);
   return planner;
 }
+// A 5 x 2.5 m room, above it a wall band up to alcove_end_y with a 0.7 m wide alcove
+// (x 2.0-2.7 m), unknown beyond; with row_y > 0, a 0.1 m row of boxes across x 0-4 m at
+// row_y (the way round it at x > 4 m).
+OccupancyGrid roomWithAlcove(double alcove_end_y, double row_y = 0.0) {
+  OccupancyGrid map(50, 40, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
+  map.fillBox({0.0, 0.0}, {5.0, 2.5}, 0);
+  map.fillBox({0.0, 2.5}, {5.0, alcove_end_y}, 100);
+  map.fillBox({2.0, 2.5}, {2.7, alcove_end_y}, 0);
+  if (row_y > 0.0) {
+    map.fillBox({0.0, row_y}, {4.0, row_y + 0.1}, 100);
+  }
+  return map;
+}
 FrontierExtractorParams insideOnly() {
   FrontierExtractorParams p;
   p.outside_is_unknown = false;
@@ -306,15 +319,8 @@ TEST(FrontierExtractor, TheGoalIsACellWhereTheRobotCanTurnWhenTheSearchReachesOn
   // the robot reached it and could neither turn nor back out (530 s, 0 of 3 victims). A
   // room (y < 2.5 m), a wall band above it with a 0.7 m wide alcove, unknown beyond the
   // alcove's end: the frontier is the alcove's end, no alcove cell is 0.45 m from a wall.
-  auto scene = [](double alcove_end_y) {
-    OccupancyGrid map(50, 40, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
-    map.fillBox({0.0, 0.0}, {5.0, 2.5}, 0);
-    map.fillBox({0.0, 2.5}, {5.0, alcove_end_y}, 100);
-    map.fillBox({2.0, 2.5}, {2.7, alcove_end_y}, 0);
-    return map;
-  };
   const Eigen::Vector2d robot(2.35, 0.5);
-  const OccupancyGrid shallow = scene(2.9);
+  const OccupancyGrid shallow = roomWithAlcove(2.9);
   GridPlanner planner = plannerOn(shallow);
   ASSERT_TRUE(planner.computeDistancesFrom(robot));
   FrontierExtractorParams off = insideOnly();
@@ -334,7 +340,7 @@ TEST(FrontierExtractor, TheGoalIsACellWhereTheRobotCanTurnWhenTheSearchReachesOn
   EXPECT_LT((goal[0].goal_m - old_goal[0].goal_m).norm(), 1.0 + 1e-9);
 
   // A deeper alcove: the search (1 m) reaches no such cell; the goal stays the nearest one.
-  const OccupancyGrid deep = scene(3.6);
+  const OccupancyGrid deep = roomWithAlcove(3.6);
   GridPlanner deep_planner = plannerOn(deep);
   ASSERT_TRUE(deep_planner.computeDistancesFrom(robot));
   auto deep_goal = ex.extract(deep);
@@ -351,16 +357,7 @@ TEST(FrontierExtractor, TheFollowedGoalKeepsItsRoomToTurnWithOneCellLess) {
   // flip-flops). The alcove of the test above, 0.8 m deep: the search reaches the room's
   // cells with 0.45 m only at its 1 m limit (y = 2.25 m, in front of the alcove); the
   // nearest cell is the alcove's end, 1 m away (beyond the keep radius).
-  auto scene = [](double row_y) {
-    OccupancyGrid map(50, 40, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
-    map.fillBox({0.0, 0.0}, {5.0, 2.5}, 0);
-    map.fillBox({0.0, 2.5}, {5.0, 3.3}, 100);
-    map.fillBox({2.0, 2.5}, {2.7, 3.3}, 0);
-    if (row_y > 0.0) {
-      map.fillBox({0.0, row_y}, {4.0, row_y + 0.1}, 100);  // a row of boxes, a way at x > 4
-    }
-    return map;
-  };
+  auto scene = [](double row_y) { return roomWithAlcove(3.3, row_y); };
   const Eigen::Vector2d robot(2.35, 0.5);
   FrontierExtractor ex(insideOnly());  // goal_turn_clearance_m 0.45, keep radius 0.9
   auto goalOf = [&](const OccupancyGrid& map, int current) {
