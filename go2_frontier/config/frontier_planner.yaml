@@ -28,6 +28,7 @@ blocked_spot_ahead_m: 0.5
 stuck_window_s: 30.0
 stuck_max_move_m: 0.75
 blocked_spot_on_timeout: false  # also when progress_timeout blacklists the goal, robot stuck
+blocked_spot_lift: true       # no reachable frontier but open ones left: lift every blocked spot
 
 # footprint-aware cost grid (Go2: trunk 0.376 x 0.094 m, feet ~0.33 m apart
 # outside to outside, ~0.60 m long with the legs)

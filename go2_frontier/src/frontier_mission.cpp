@@ -85,6 +85,13 @@ MissionStep FrontierMission::step(const CycleInput& in) {
       }
       break;
     case CycleResult::Status::kNoFrontier: {
+      if (params_.blocked_spot_lift && r.open_unreachable > 0 && !blocked_.empty()) {
+        // The frontiers left may be behind a blocked spot: the next cycle plans without
+        // them (this one stays transient, the plan in force stays).
+        out.blocked_lifted = static_cast<int>(blocked_.size());
+        blocked_.clear();
+        break;
+      }
       if (++no_frontier_cycles_ < params_.finished_after_cycles ||
           state_ == MissionState::kFinished ||
           (state_ == MissionState::kNoReachableFrontier && r.open_unreachable > 0)) {

@@ -41,6 +41,7 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readNonNegative(s, "stuck_window_s", m.stuck_window_s);
   readNonNegative(s, "stuck_max_move_m", m.stuck_max_move_m);
   readBool(s, "blocked_spot_on_timeout", m.blocked_spot_on_timeout);
+  readBool(s, "blocked_spot_lift", m.blocked_spot_lift);
 
   FrontierPlannerParams& p = c.core;
   GridPlannerParams& gp = p.planner;

@@ -351,6 +351,12 @@ void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, boo
                      "frontier_planner: the aborted goal is in or beside an obstacle on this map "
                      "(its frontier moved): dropped, not blacklisted");
     }
+    if (step.blocked_lifted > 0) {
+      ROS_WARN_NAMED("frontier_planner",
+                     "frontier_planner: no frontier reachable with %d blocked spots in force, "
+                     "%d left beyond them: blocked spots lifted (blocked_spot_lift)",
+                     step.blocked_lifted, result.open_unreachable);
+    }
     if (result.goal_timed_out) {
       ROS_WARN_NAMED("frontier_planner",
                      "frontier_planner: no progress for %.1f s, goal blacklisted",

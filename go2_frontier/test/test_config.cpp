@@ -78,6 +78,7 @@ TEST(FrontierPlannerConfig, ThePackageYamlHoldsTheCodeDefaults) {
   EXPECT_EQ(c.mission.stuck_window_s, d.mission.stuck_window_s);
   EXPECT_EQ(c.mission.stuck_max_move_m, d.mission.stuck_max_move_m);
   EXPECT_EQ(c.mission.blocked_spot_on_timeout, d.mission.blocked_spot_on_timeout);
+  EXPECT_EQ(c.mission.blocked_spot_lift, d.mission.blocked_spot_lift);
   const GridPlannerParams &g = c.core.planner, &gd = d.core.planner;
   EXPECT_EQ(g.robot_radius_m, gd.robot_radius_m);
   EXPECT_EQ(g.circumscribed_radius_m, gd.circumscribed_radius_m);

@@ -5,6 +5,7 @@
 #include <go2_frontier/nearest_frontier_scorer.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <tuple>
 
@@ -312,6 +313,70 @@ TEST(FrontierMission, ProgressTimeoutWithTheRobotStuckBlocksTheSpotAhead) {
   }
   EXPECT_TRUE(timed_out);
   EXPECT_TRUE(off.blockedSpots().empty());
+}
+
+TEST(FrontierMission, BlockedSpotsAreLiftedWhenEveryFrontierLeftIsBehindThem) {
+  // A wall across the corridor at x = 6.4 with a 0.6 m door; the east end closed. The robot
+  // stands stuck before the door on its way to the west frontier until the controller
+  // aborts: the spot in the door is blocked, the goal blacklisted. The next map shows more
+  // of the west (its frontier now 3 m beyond the blacklisted goal), reachable only through
+  // the door: the spots are lifted and the next cycle plans through it. Without
+  // blocked_spot_lift the mission stops (no reachable frontier) until the spot expires.
+  auto corridorWithDoor = [](double west_end_x) {
+    OccupancyGrid map(160, 80, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
+    map.fillBox({west_end_x, 3.0}, {11.0, 5.0}, 0);
+    map.fillBox({west_end_x, 2.8}, {11.2, 3.0}, 100);
+    map.fillBox({west_end_x, 5.0}, {11.2, 5.2}, 100);
+    map.fillBox({11.0, 3.0}, {11.2, 5.0}, 100);  // the east end
+    map.fillBox({6.3, 3.0}, {6.5, 3.7}, 100);    // the wall, door y in [3.7, 4.3]
+    map.fillBox({6.3, 4.3}, {6.5, 5.0}, 100);
+    return map;
+  };
+  const OccupancyGrid first_map = corridorWithDoor(5.0);
+  const OccupancyGrid more_west = corridorWithDoor(2.0);
+  const Eigen::Vector2d robot(7.0, 4.0);
+  FrontierPlannerParams core;
+  core.selector.progress_timeout_s = 0.0;
+  for (const bool lift : {true, false}) {
+    SCOPED_TRACE(lift ? "blocked_spot_lift" : "without blocked_spot_lift");
+    MissionParams mp;
+    mp.blocked_spot_lift = lift;
+    FrontierMission m(core, mp, nf());
+    MissionStep s;
+    for (int t = 0; t <= 40; ++t) {
+      s = m.step(at(first_map, t, robot));
+    }
+    ASSERT_FALSE(s.plan.poses_m.empty());
+    ASSERT_LT(s.plan.goal_m.x(), 6.0);  // west, through the door
+    ASSERT_TRUE(m.onControllerStatus(ControllerState::kAborted, s.plan.stamp_ns));
+    ASSERT_EQ(m.blockedSpots().size(), 1u);
+    const BlockedSpot b = m.blockedSpots()[0];
+    ASSERT_NEAR(b.centre_m.x(), 6.5, 0.11);  // in the door
+    s = m.step(at(more_west, 41.0, robot));
+    EXPECT_GT(s.cycle.open_unreachable, 0);  // the frontier at x = 2 is beyond the door
+    ASSERT_EQ(s.cycle.status, CycleResult::Status::kNoFrontier);
+    if (!lift) {
+      EXPECT_EQ(s.blocked_lifted, 0);
+      for (int t = 42; t <= 45; ++t) {
+        s = m.step(at(more_west, t, robot));
+      }
+      EXPECT_EQ(s.state, MissionState::kNoReachableFrontier);
+      EXPECT_EQ(m.blockedSpots().size(), 1u);
+      continue;
+    }
+    EXPECT_EQ(s.blocked_lifted, 1);
+    EXPECT_TRUE(m.blockedSpots().empty());
+    EXPECT_NE(s.state, MissionState::kNoReachableFrontier);
+    s = m.step(at(more_west, 42.0, robot));
+    ASSERT_EQ(s.cycle.status, CycleResult::Status::kGoalSelected);
+    EXPECT_EQ(s.state, MissionState::kExploring);
+    ASSERT_TRUE(s.new_plan);
+    EXPECT_LT(s.plan.goal_m.x(), 3.0);
+    EXPECT_TRUE(
+        std::any_of(s.plan.poses_m.begin(), s.plan.poses_m.end(), [&](const Eigen::Vector2d& p) {
+          return (p - b.centre_m).norm() < mp.blocked_spot_radius_m;
+        }));  // through the door
+  }
 }
 
 TEST(FrontierMission, AbortWhileMovingOrWatchedTooBrieflyBlocksNothing) {

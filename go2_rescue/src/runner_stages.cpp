@@ -505,6 +505,8 @@ void PlannerStage::writeTrace(double t_s, const Eigen::Vector2d& robot_xy,
     std::fputs(", \"blacklist_cleared\": true", trace_);
   if (c.abort_withdrawn)
     std::fputs(", \"abort_withdrawn\": true", trace_);
+  if (step.blocked_lifted > 0)
+    std::fprintf(trace_, ", \"blocked_lifted\": %d", step.blocked_lifted);
   std::fputs(", \"candidates\": [", trace_);
   for (std::size_t i = 0; i < c.candidates.size(); ++i) {
     const go2_frontier::FrontierCandidate& f = c.candidates[i];

@@ -51,6 +51,12 @@ struct MissionParams {
   // Off by default: on the 28-mission bench it found 5 more victims but made 21 more
   // flip-flops (docs/exploration.md, 2026-12-19).
   bool blocked_spot_on_timeout = false;
+  // A cycle finds no reachable frontier while frontiers joined to the robot by known-free
+  // cells are left (CycleResult::open_unreachable > 0) and blocked spots are in force: they
+  // are all lifted and the next cycle plans without them. Blocked spots exist to route
+  // around a place; they must never end the exploration (study trial s1.sa.r14: two spots
+  // across the only door of a room, no goal for 226 s until the first one expired).
+  bool blocked_spot_lift = true;
 };
 
 struct BlockedSpot {
@@ -95,6 +101,7 @@ struct MissionStep {
   bool exploration_finished = false;
   GoalSwitchReason switch_reason = GoalSwitchReason::kNone;
   bool astar_failed = false;  // a goal was chosen but A* found no path (the plan stays)
+  int blocked_lifted = 0;     // blocked spots lifted by this cycle (blocked_spot_lift)
 };
 
 class FrontierMission {
