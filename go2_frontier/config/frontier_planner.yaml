@@ -51,6 +51,7 @@ goal_search_min_clearance_m: 0.15  # the goal search passes only cells farther t
 goal_turn_clearance_m: 0.45   # goal cells this far from obstacles preferred (the controller's footprint turns in place there); 0 = off
 min_goal_distance_m: 0.5
 goal_keep_radius_m: 0.9       # the followed goal stays while its frontier reaches it and its own goal is this near (< same_goal_radius_m)
+goal_left_memory_cycles: 10   # ... and, however far its own goal, while that goal is a cell the followed goal left within this many cycles (0 = off)
 
 # features
 sensor_range_m: 4.0

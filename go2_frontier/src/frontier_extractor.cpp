@@ -36,6 +36,7 @@ FrontierExtractor::FrontierExtractor(const FrontierExtractorParams& params) : pa
   requireNonNegative("goal_turn_clearance_m", params.goal_turn_clearance_m);
   requireNonNegative("min_goal_distance_m", params.min_goal_distance_m);
   requireNonNegative("goal_keep_radius_m", params.goal_keep_radius_m);
+  requireIntInRange("goal_left_memory_cycles", params.goal_left_memory_cycles, 0, 1000000);
   requirePositive("max_frontier_length_m", params.max_frontier_length_m);
   requireIntInRange("occupied_threshold", params.occupied_threshold, 1, 100);
 }
@@ -382,6 +383,35 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
   const double keep_r2 = params_.goal_keep_radius_m * params_.goal_keep_radius_m;
   const Eigen::Vector2d current_m =
       current_goal_cell >= 0 ? map.cellCenter(current_goal_cell) : Eigen::Vector2d::Zero();
+  // The cells the followed goal left in the last goal_left_memory_cycles calls.
+  ++goal_calls_;
+  const double cell_m = map.resolution_m();
+  if (current_goal_cell >= 0) {
+    if (have_followed_ && (current_m - followed_m_).norm() > 0.5 * cell_m) {
+      left_goals_.emplace_back(followed_m_, goal_calls_);
+    }
+    followed_m_ = current_m;
+    have_followed_ = true;
+  }
+  const int memory = params_.goal_left_memory_cycles;
+  left_goals_.erase(std::remove_if(left_goals_.begin(), left_goals_.end(),
+                                   [&](const std::pair<Eigen::Vector2d, int>& g) {
+                                     return g.second <= goal_calls_ - memory;
+                                   }),
+                    left_goals_.end());
+  // A left cell that pulls at the goal again is remembered anew: while it keeps
+  // flickering the followed goal stays (until its frontier no longer reaches it, or
+  // the selector drops it: reached, aborted, no progress).
+  auto wasLeft = [&](const Eigen::Vector2d& p) {
+    bool left = false;
+    for (std::pair<Eigen::Vector2d, int>& g : left_goals_) {
+      if ((g.first - p).norm() <= 1.5 * cell_m) {
+        g.second = goal_calls_;
+        left = true;
+      }
+    }
+    return left;
+  };
   for (FrontierCluster& cluster : clusters) {
     const int visited = ++stamp_;
     queue.clear();
@@ -444,7 +474,8 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
       // The search from this frontier reached the followed goal's cell: it still serves
       // this frontier. Among such frontiers, the one whose own goal is nearest to it.
       const double d2 = (current_m - cluster.goal_m).squaredNorm();
-      if (d2 <= keep_r2 + 1e-9 && (keeper < 0 || d2 < keeper_d2)) {
+      const bool near = d2 <= keep_r2 + 1e-9 || wasLeft(cluster.goal_m);
+      if (near && (keeper < 0 || d2 < keeper_d2)) {
         keeper = static_cast<int>(kept.size());
         keeper_d2 = d2;
       }
@@ -457,7 +488,9 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
   // map grows, and jumps when two frontiers merge and split again (a frontier near
   // max_frontier_length_m: 16 + 15 cells, then 29, then 13 + 15), and its nearest cell
   // went with it 0.6-0.9 m back and forth (hard:21 nf, 5 flip-flops in 10 s). Until
-  // 2026-12-24 it was kept only while at most a cell farther from the centroid.
+  // 2026-12-24 it was kept only while at most a cell farther from the centroid. It also
+  // stays while the frontier's own goal is a cell it left a few cycles ago: that cell's
+  // reachability flickers (hard:22 nf, a goal 0.20 m from a box and a wall: 7 flip-flops).
   if (keeper >= 0) {
     FrontierCluster& k = kept[static_cast<size_t>(keeper)];
     k.goal_cell = current_goal_cell;

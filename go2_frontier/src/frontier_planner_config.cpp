@@ -70,6 +70,7 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readInRange(s, "goal_turn_clearance_m", ep.goal_turn_clearance_m, 0.0, 2.0);
   readNonNegative(s, "min_goal_distance_m", ep.min_goal_distance_m);
   readNonNegative(s, "goal_keep_radius_m", ep.goal_keep_radius_m);
+  readInRange(s, "goal_left_memory_cycles", ep.goal_left_memory_cycles, 0, 1000000);
 
   FeatureComputerParams& fp = p.features;
   readPositive(s, "sensor_range_m", fp.sensor_range_m);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <set>
+#include <string>
 
 #include <random>
 
@@ -272,6 +273,46 @@ TEST(FrontierExtractor, TheGoalBeingFollowedKeepsItsCellAgainstAnEquallyNearOne)
   EXPECT_EQ(far[0].goal_cell, c);
 }
 
+TEST(FrontierExtractor, TheFollowedGoalDoesNotGoBackToACellItLeftAFewCyclesAgo) {
+  // hard:22 nf: the frontier's nearest cell to its centroid lay in a 0.4 m gap between a box
+  // and a wall, 0.20 m from both (lethal radius 0.18 m); its reachability flickered, the
+  // goal went to a cell 1.1 m away (beyond goal_keep_radius_m) and back: 7 flip-flops in
+  // 12 s. Here a box beside the frontier comes and goes: A (at the centroid) is unreachable
+  // for one cycle, the goal moves to B 1.2 m away; when A is reachable again the goal stays B.
+  OccupancyGrid open_map(40, 40, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
+  open_map.fillBox({0.0, 0.0}, {2.0, 4.0}, 0);  // one frontier along x = 2, centroid (1.95, 2)
+  OccupancyGrid boxed = open_map;
+  boxed.fillBox({1.2, 0.9}, {1.9, 3.1}, 100);
+  GridPlanner open_planner = plannerOn(open_map), boxed_planner = plannerOn(boxed);
+  const Eigen::Vector2d robot(0.5, 2.0);
+  ASSERT_TRUE(open_planner.computeDistancesFrom(robot));
+  ASSERT_TRUE(boxed_planner.computeDistancesFrom(robot));
+  for (const int memory : {10, 0}) {
+    SCOPED_TRACE("goal_left_memory_cycles " + std::to_string(memory));
+    FrontierExtractorParams p = insideOnly();
+    p.goal_left_memory_cycles = memory;
+    FrontierExtractor ex(p);
+    auto first = ex.extract(open_map);
+    ASSERT_EQ(ex.assignGoals(open_planner, robot, first), 0);
+    ASSERT_EQ(first.size(), 1u);
+    const int a = first[0].goal_cell;
+    auto second = ex.extract(boxed);
+    ASSERT_EQ(ex.assignGoals(boxed_planner, robot, second, nullptr, a), 0);
+    ASSERT_EQ(second.size(), 1u);
+    const int b = second[0].goal_cell;
+    ASSERT_GT((second[0].goal_m - first[0].goal_m).norm(), p.goal_keep_radius_m);
+    for (int cycle = 0; cycle < 15; ++cycle) {
+      auto again = ex.extract(open_map);
+      ASSERT_EQ(ex.assignGoals(open_planner, robot, again, nullptr, b), 0);
+      if (memory > 0) {
+        EXPECT_EQ(again[0].goal_cell, b) << "cycle " << cycle << ": back to the cell it left";
+      } else {
+        EXPECT_EQ(again[0].goal_cell, a) << "off: back to the nearest cell, as before";
+      }
+    }
+  }
+}
+
 TEST(FrontierExtractor, TheGoalSearchDoesNotLeakThroughAHoleInAWall) {
   // medium:12 nf: a ray grazing a wall left a one-cell hole in it; the goal search went
   // from a frontier behind the wall through the hole to a goal cell on the robot's side,
@@ -408,6 +449,9 @@ TEST(FrontierExtractor, RejectsBadParameters) {
   p = FrontierExtractorParams{};
   p.goal_turn_clearance_m = -0.1;
   expectRejected(p, "goal_turn_clearance_m");
+  p = FrontierExtractorParams{};
+  p.goal_left_memory_cycles = -1;
+  expectRejected(p, "goal_left_memory_cycles");
 }
 
 TEST(FrontierExtractor, IncrementalEqualsFullRebuildOverASequenceOfUpdates) {

@@ -33,6 +33,11 @@ struct FrontierExtractorParams {
   // it and it is within this of the frontier's own goal cell (0 = only that cell); below
   // the selector's same_goal_radius_m, so the goal's move when it lets go is still "the same goal".
   double goal_keep_radius_m = 0.9;
+  // ... and, however far the frontier's own goal cell is, while that cell is one the followed
+  // goal left within the last goal_left_memory_cycles calls (0 = off): a cell whose
+  // reachability flickers (in a 0.4 m gap, 0.20 m from both sides, the lethal radius 0.18 m)
+  // took the goal away and gave it back every cycle or two (hard:22 nf: 7 flip-flops in 12 s).
+  int goal_left_memory_cycles = 10;
   int occupied_threshold = 50;
   bool outside_is_unknown = true;  // the grid's outside counts as unknown
 };
@@ -70,7 +75,9 @@ class FrontierExtractor {
   // and stays the goal of the one frontier whose search still reaches it and whose own
   // goal cell is within goal_keep_radius_m of it (of several, the one whose goal is
   // nearest): centroids move as the map grows and jump when frontiers merge and split,
-  // and the nearest cell moved with them A-B-A.
+  // and the nearest cell moved with them A-B-A. It also stays, whatever the distance,
+  // while the frontier's own goal cell is one the followed goal left in the last
+  // goal_left_memory_cycles calls (the extractor remembers them across calls).
   int assignGoals(const GridPlanner& planner, const Eigen::Vector2d& robot_m,
                   std::vector<FrontierCluster>& clusters,
                   std::vector<FrontierCluster>* unreachable = nullptr, int current_goal_cell = -1);
@@ -102,6 +109,12 @@ class FrontierExtractor {
   std::map<int, Component> comps_;
   int next_comp_id_ = 0;
   int last_updated_cells_ = 0;
+  // assignGoals(): the followed goal's last position and the positions it left, with the
+  // call they were left at (metres: cell indices change when the map grows).
+  int goal_calls_ = 0;
+  bool have_followed_ = false;
+  Eigen::Vector2d followed_m_ = Eigen::Vector2d::Zero();
+  std::vector<std::pair<Eigen::Vector2d, int>> left_goals_;
   bool last_incremental_ = false;
   std::array<int, 4> changed_box_{{0, 0, -1, -1}};  // x0, y0, x1, y1; x1 < 0: no change
 };
