@@ -467,7 +467,11 @@ void Controller::startLadder(double now, const Pose2D& pose) {
       break;
     }
   }
-  if (!found) {  // no trail (just spawned): straight back
+  // No trail (just spawned), or the way it came lies ahead (it turned round since, e.g. to
+  // leave a room by the door it came in through): straight back. Before, a trail point
+  // ahead skipped the back-off, and the ladder turned and re-approached with the nose at
+  // the door's jamb for 100 s (study trial s1.sa.r14).
+  if (!found || toLocal(pose, backoff_target_).x() >= 0.0) {
     backoff_target_ =
         backoff_start_ - config_.backoff_distance_m *
                              Eigen::Vector2d(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));

@@ -631,6 +631,35 @@ TEST(ControllerRecovery, BackOffIsSkippedWhenNotFreeBehind) {
   EXPECT_EQ(first_step, "turn");
 }
 
+TEST(ControllerRecovery, BacksOffStraightBackWhenTheWayItCameIsAhead) {
+  // Study trial s1.sa.r14: the robot came into a room through its door, turned round to
+  // leave by it and stopped with its nose at the jamb. The back-off follows the trail (the
+  // way it came), which now lay ahead: the back-off was skipped, and turn + re-approach
+  // with the nose at the jamb failed three ladders in a row, three times (100 s). With
+  // the way it came ahead it backs off straight back.
+  ControllerConfig c;
+  Harness h(c);
+  h.pose = Pose2D{-1.5, 0.0, 0.0};
+  h.plan = straightPlan(-1.5, 0, 0, 0, 1);  // in through the door, eastward
+  ASSERT_TRUE(h.runUntil(
+      [](const ControllerOutput& o) { return stateIs(o, ControllerState::Reached); }, 30.0));
+  h.addWall(-0.6, -1.0, -0.6, 1.0);  // back west: a wall just past the nose once turned
+  h.plan = straightPlan(h.pose.x_m, h.pose.y_m, -3.0, 0, 2);
+  std::string first_step;
+  ASSERT_TRUE(h.runUntil(
+      [&](const ControllerOutput& o) {
+        if (!o.diag.recovery_step.empty() && first_step.empty())
+          first_step = o.diag.recovery_step;
+        return !first_step.empty();
+      },
+      30.0));
+  EXPECT_GT(std::abs(h.pose.yaw_rad), 2.5);  // it had turned round, facing west
+  EXPECT_EQ(first_step, "back_off");
+  const double x0 = h.pose.x_m;
+  h.runUntil([](const ControllerOutput& o) { return o.diag.recovery_step != "back_off"; }, 10.0);
+  EXPECT_GT(h.pose.x_m, x0 + 0.5 * c.backoff_distance_m);  // backed off east, away from the wall
+}
+
 TEST(ControllerRecovery, EscapesADeadEndWithTheGoalBehind) {
   // A dead-end corridor 0.9 m wide, the robot at its end facing the end wall; the goal
   // is 3 m behind. Turning in place is blocked by the side walls near the nose.
