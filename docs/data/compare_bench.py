@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Compares two bench_exploration result files (build/bench/exploration.json or the copies in
 docs/data/): the aggregates docs/exploration.md reports per experiment, then every mission whose
-outcome, time, path, victims, flip-flops, standstill or collisions differ.
+outcome, time, path, victims, flip-flops, standstill or collisions differ. A file made before
+2026-12-24 (no standstill_active_s) has standstill_s with the controller ACTIVE only: it is
+compared as standstill_active_s, its standstill_s is 'not recorded'.
 
 Usage: /usr/bin/python3 docs/data/compare_bench.py BASE.json EXPERIMENT.json
 """
@@ -17,6 +19,12 @@ def load(path):
         sys.exit(f"compare_bench: {path}: {e}")
     if 'runs' not in d:
         sys.exit(f"compare_bench: {path}: no 'runs' (not a bench_exploration result)")
+    for r in d['runs']:
+        # Made before standstill_active_s existed: their standstill_s counted ACTIVE only.
+        if 'standstill_active_s' not in r:
+            r['standstill_active_s'] = r['standstill_s']
+            r['standstill_s'] = None
+            r['stalled_s'] = None  # the part of that standstill_s: not comparable either
     return d
 
 
@@ -31,8 +39,13 @@ def aggregates(d):
     return {
         'missions': n,
         'flip_flops': sum(r['flip_flops'] for r in runs),
-        'standstill_s (mean)': sum(r['standstill_s'] for r in runs) / n,
-        'stalled_s (mean)': sum(r['stalled_s'] or 0 for r in runs) / n,
+        'standstill_s (mean)': (sum(r['standstill_s'] for r in runs) / n
+                                if all(r['standstill_s'] is not None for r in runs)
+                                else 'not recorded'),
+        'standstill_active_s (mean)': sum(r['standstill_active_s'] for r in runs) / n,
+        'stalled_s (mean)': (sum(r['stalled_s'] or 0 for r in runs) / n
+                             if all('stalled_s' in r and r['stalled_s'] is not None for r in runs)
+                             else 'not recorded'),
         'explored fraction (mean)': sum(r['explored_fraction_at_1000s'] or 0 for r in runs) / n,
         'victims': f"{sum(r['victims_confirmed'] for r in runs)}/{sum(r['victims_total'] for r in runs)}",
         'false confirmations': sum(r['false_confirmations'] for r in runs),
@@ -60,7 +73,7 @@ def main():
     ra = {key(r): r for r in a['runs']}
     rb = {key(r): r for r in b['runs']}
     fields = ['outcome', 'sim_time_s', 'path_length_m', 'victims_confirmed', 'flip_flops',
-              'standstill_s', 'collisions', 'falls']
+              'standstill_s', 'standstill_active_s', 'collisions', 'falls']
     changed = []
     print("\nmissions (base -> experiment), changed only:")
     for k in sorted(set(ra) | set(rb)):
@@ -69,7 +82,8 @@ def main():
             print(f"  {k}: only in {'experiment' if x is None else 'base'}")
             continue
         # a field the base file does not record (older bench) is not a change
-        diff = [f for f in fields if f in x and x.get(f) != y.get(f)]
+        diff = [f for f in fields
+                if f in x and x.get(f) is not None and y.get(f) is not None and x.get(f) != y.get(f)]
         if not diff:
             continue
         changed.append(f"{k[0]}_{k[1]}".replace(':', '_'))

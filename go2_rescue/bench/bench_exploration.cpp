@@ -306,7 +306,7 @@ int main(int argc, char** argv) {
 
   Json runs = Json::array();
   Json per = Json::object();
-  std::vector<double> standstill, stalled, fraction_1000;
+  std::vector<double> standstill, standstill_active, stalled, fraction_1000;
   int flip_flops = 0, failed = 0;
   double sim_total = 0, wall_total = 0, cpu_total = 0;
   std::map<std::string, double> comp;
@@ -334,6 +334,7 @@ int main(int argc, char** argv) {
       ++path95_missed[m.scenario][m.method];
     flip_flops += m.r["flip_flops"].get<int>();
     standstill.push_back(m.r["standstill_s"]);
+    standstill_active.push_back(m.r.value("standstill_active_s", std::nan("")));
     stalled.push_back(m.r.value("stalled_s", std::nan("")));
     fraction_1000.push_back(frac);
     sim_total += m.r["sim_time_s"].get<double>();
@@ -354,6 +355,7 @@ int main(int argc, char** argv) {
                     {"flip_flops", m.r["flip_flops"]},
                     {"goal_switches", m.r["goal_switches"]},
                     {"standstill_s", m.r["standstill_s"]},
+                    {"standstill_active_s", m.r.value("standstill_active_s", Json())},
                     {"stalled_s", m.r.value("stalled_s", Json())},
                     {"aborted_goals", m.r["aborted_goals"]},
                     {"recoveries", m.r["recoveries"]},
@@ -393,6 +395,9 @@ int main(int argc, char** argv) {
   out["jobs"] = jobs;
   out["flip_flops"] = flip_flops;
   out["standstill_s"] = numberOrNull(mean(standstill));
+  // The part of standstill_s with the controller ACTIVE (standstill_s before 2026-12-24,
+  // when a robot standing through recovery ladders did not count).
+  out["standstill_active_s"] = numberOrNull(mean(standstill_active));
   // The part of standstill_s neither creeping (>= 2 cm/s) nor turning (>= 0.1 rad/s).
   out["stalled_s"] = numberOrNull(mean(stalled));
   out["explored_fraction_at_1000s"] = numberOrNull(mean(fraction_1000));

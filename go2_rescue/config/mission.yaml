@@ -18,7 +18,7 @@ supervisor:
   sample_period_s: 1.0        # trajectory and curves
   flip_flop_window: 5         # decisions: a return to a goal abandoned within them is a flip-flop
   same_goal_radius_m: 0.5     # goals closer than this are the same goal (flip-flops)
-  standstill_min_move_m: 0.1  # per sample period with an ACTIVE goal, else standstill
+  standstill_min_move_m: 0.1  # per sample period with a goal in force (ACTIVE or RECOVERING), else standstill
   stalled_max_move_m: 0.02    # ... and stalled: moved less than this
   stalled_max_turn_rad: 0.1   #     and turned less than this (not creeping, not turning)
   end_when_all_confirmed: true  # false: keep exploring after the last victim (benchmarks)

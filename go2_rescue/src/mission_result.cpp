@@ -62,6 +62,7 @@ std::string resultJson(const MissionInfo& info, const MissionMetrics& m, double 
   j["goal_switches"] = m.goal_switches;
   j["flip_flops"] = m.flip_flops;
   j["standstill_s"] = m.standstill_s;
+  j["standstill_active_s"] = m.standstill_active_s;
   j["stalled_s"] = m.stalled_s;
   j["trajectory"] = m.trajectory;
   Json conf = Json::array();

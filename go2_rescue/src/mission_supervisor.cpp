@@ -145,6 +145,8 @@ void MissionSupervisor::onControllerStatus(double t_s, const ControllerReport& r
   }
   if (r.state != ControllerState::Active)
     active_whole_sample_ = false;
+  if (r.state != ControllerState::Active && r.state != ControllerState::Recovering)
+    goal_whole_sample_ = false;
   has_controller_ = true;
   last_controller_ = r;
 }
@@ -227,12 +229,20 @@ void MissionSupervisor::sample(double t_s, double x_m, double y_m, double yaw_ra
   m_.curves.covered_m2.push_back(r(covered_m2_, 1e4));
   m_.curves.path_m.push_back(r(m_.path_length_m, 1e4));
   m_.curves.victims.push_back(m_.victims_confirmed);
-  if (next_sample_ > 0 && active_whole_sample_ && has_controller_ &&
-      last_controller_.state == ControllerState::Active) {
+  // A goal in force throughout the sample: the controller ACTIVE or RECOVERING (its ladder
+  // works on the plan in force). Until 2026-12-24 only ACTIVE counted (standstill_active_s):
+  // a robot standing through recovery ladders was not standing still (study trial
+  // s1.sa.r14: 100 s at a door jamb, standstill 17 s).
+  if (next_sample_ > 0 && goal_whole_sample_ && has_controller_ &&
+      (last_controller_.state == ControllerState::Active ||
+       last_controller_.state == ControllerState::Recovering)) {
     const double moved = std::hypot(x_m - sample_x_m_, y_m - sample_y_m_);
     const double turned = std::abs(std::remainder(yaw_rad - sample_yaw_rad_, 2.0 * M_PI));
-    if (moved < config_.standstill_min_move_m)
+    if (moved < config_.standstill_min_move_m) {
       m_.standstill_s += config_.sample_period_s;
+      if (active_whole_sample_ && last_controller_.state == ControllerState::Active)
+        m_.standstill_active_s += config_.sample_period_s;
+    }
     if (moved < config_.stalled_max_move_m && turned < config_.stalled_max_turn_rad)
       m_.stalled_s += config_.sample_period_s;
   }
@@ -240,6 +250,8 @@ void MissionSupervisor::sample(double t_s, double x_m, double y_m, double yaw_ra
   sample_y_m_ = y_m;
   sample_yaw_rad_ = yaw_rad;
   active_whole_sample_ = has_controller_ && last_controller_.state == ControllerState::Active;
+  goal_whole_sample_ = has_controller_ && (last_controller_.state == ControllerState::Active ||
+                                           last_controller_.state == ControllerState::Recovering);
   ++next_sample_;
 }
 

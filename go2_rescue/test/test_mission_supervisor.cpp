@@ -342,7 +342,11 @@ TEST(MissionSupervisor, ControllerAbortsRecoveriesAndStandstill) {
   const MissionMetrics m = h.sup.metrics();
   EXPECT_EQ(m.aborted_goals, 2);
   EXPECT_EQ(m.recoveries, 2);
-  EXPECT_NEAR(m.standstill_s, 5.0, 1e-9);  // not ACTIVE for whole seconds since
+  // A goal in force (ACTIVE or RECOVERING) from 7 s on: 7-8, 8-9 and 9-10 count; the
+  // aborted seconds 5-7 do not. Only the first 5 s were ACTIVE throughout.
+  EXPECT_NEAR(m.standstill_s, 8.0, 1e-9);
+  EXPECT_NEAR(m.standstill_active_s, 5.0, 1e-9);
+  EXPECT_NEAR(m.stalled_s, 8.0, 1e-9);
 }
 
 TEST(MissionSupervisor, CreepingAndTurningInPlaceAreStandstillButNotStalled) {

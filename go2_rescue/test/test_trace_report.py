@@ -28,18 +28,20 @@ def planner(t, goal, switch=""):
 
 class Standstill(unittest.TestCase):
     def test_samples_are_counted_and_attributed_as_the_supervisor_counts_them(self):
-        # 0-1 s walking, 1-3 s creeping (proximity), 3-4 s turning in place, 4-5 s RECOVERING,
-        # 5-6 s creeping while tracking at full factors.
+        # 0-1 s walking, 1-3 s creeping (proximity), 3-4 s turning in place, 4-5 s RECOVERING
+        # (a goal in force: counted), 5-6 s creeping while tracking at full factors, 6-7 s
+        # ABORTED (no goal in force: not counted).
         traj = [[0, 0.0, 0, 0], [1, 0.5, 0, 0], [2, 0.55, 0, 0], [3, 0.6, 0, 0], [4, 0.6, 0, 1.0],
-                [5, 0.6, 0, 1.0], [6, 0.65, 0, 1.0]]
+                [5, 0.6, 0, 1.0], [6, 0.65, 0, 1.0], [7, 0.65, 0, 1.0]]
         lines = [{"t": 0.0, "controller": "ACTIVE"}, drive(1.0), drive(2.0, proximity=0.1),
                  drive(3.0, proximity=0.2), drive(4.0, "rotating"),
-                 {"t": 4.5, "controller": "RECOVERING"}, {"t": 5.0, "controller": "ACTIVE"},
-                 drive(6.0)]
+                 {"t": 4.5, "controller": "RECOVERING"}, drive(5.0, "back_off"),
+                 {"t": 5.0, "controller": "ACTIVE"}, drive(6.0),
+                 {"t": 6.5, "controller": "ABORTED"}, drive(7.0)]
         still = TR.standstill({"trajectory": traj}, lines)
-        self.assertEqual([s[0] for s in still], [2, 3, 4, 6])  # 4-5 s: not ACTIVE throughout
+        self.assertEqual([s[0] for s in still], [2, 3, 4, 5, 6])
         self.assertEqual([s[1] for s in still],
-                         ["tracking, proximity", "tracking, proximity", "rotating",
+                         ["tracking, proximity", "tracking, proximity", "rotating", "back_off",
                           "tracking, base slower than the command"])
 
 

@@ -69,8 +69,9 @@ struct MissionMetrics {
   int falls = 0, collisions = 0, recoveries = 0, aborted_goals = 0;
   int frontier_decisions = 0, goal_switches = 0;
   int flip_flops = 0;         // switches back to a goal abandoned within the window
-  double standstill_s = 0.0;  // controller ACTIVE and the base moved < min per sample
-  double stalled_s = 0.0;     // ... and neither moved 2 cm nor turned 0.1 rad (not creeping)
+  double standstill_s = 0.0;  // controller ACTIVE or RECOVERING, the base moved < min per sample
+  double standstill_active_s = 0.0;  // the part with the controller ACTIVE (before 2026-12-24: all)
+  double stalled_s = 0.0;            // ... and neither moved 2 cm nor turned 0.1 rad (not creeping)
   std::vector<std::vector<double>> trajectory;  // [t, x, y, yaw] at 1 Hz
   std::vector<Confirmation> confirmations;
   struct Curves {

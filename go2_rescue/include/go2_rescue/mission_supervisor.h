@@ -144,6 +144,7 @@ class MissionSupervisor {
   double sample_x_m_ = 0.0, sample_y_m_ = 0.0;  // pose at the last sample (standstill)
   double sample_yaw_rad_ = 0.0;
   bool active_whole_sample_ = false;  // controller ACTIVE since the last sample
+  bool goal_whole_sample_ = false;    // ... ACTIVE or RECOVERING (a goal in force)
 
   std::map<std::string, double> last_heard_s_;  // watched component -> last report time
   std::vector<char> victim_matched_;
