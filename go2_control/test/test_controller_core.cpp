@@ -643,7 +643,8 @@ TEST(ControllerRecovery, BacksOffStraightBackWhenTheWayItCameIsAhead) {
   h.plan = straightPlan(-1.5, 0, 0, 0, 1);  // in through the door, eastward
   ASSERT_TRUE(h.runUntil(
       [](const ControllerOutput& o) { return stateIs(o, ControllerState::Reached); }, 30.0));
-  h.addWall(-0.6, -1.0, -0.6, 1.0);  // back west: a wall just past the nose once turned
+  // Back west: a wall 0.7 m from the base, room to turn round (0.444 m) but not to walk.
+  h.addWall(-0.75, -1.0, -0.75, 1.0);
   h.plan = straightPlan(h.pose.x_m, h.pose.y_m, -3.0, 0, 2);
   std::string first_step;
   ASSERT_TRUE(h.runUntil(

@@ -342,11 +342,12 @@ TEST(MissionSupervisor, ControllerAbortsRecoveriesAndStandstill) {
   const MissionMetrics m = h.sup.metrics();
   EXPECT_EQ(m.aborted_goals, 2);
   EXPECT_EQ(m.recoveries, 2);
-  // A goal in force (ACTIVE or RECOVERING) from 7 s on: 7-8, 8-9 and 9-10 count; the
-  // aborted seconds 5-7 do not. Only the first 5 s were ACTIVE throughout.
-  EXPECT_NEAR(m.standstill_s, 8.0, 1e-9);
+  // A goal in force (ACTIVE or RECOVERING) from 7 s on: the samples 7-8 (RECOVERING, then
+  // ACTIVE) and 8-9 s count (the run ends before the one at 10 s); the aborted seconds 5-7
+  // do not. Only the first 5 s were ACTIVE throughout.
+  EXPECT_NEAR(m.standstill_s, 7.0, 1e-9);
   EXPECT_NEAR(m.standstill_active_s, 5.0, 1e-9);
-  EXPECT_NEAR(m.stalled_s, 8.0, 1e-9);
+  EXPECT_NEAR(m.stalled_s, 7.0, 1e-9);
 }
 
 TEST(MissionSupervisor, CreepingAndTurningInPlaceAreStandstillButNotStalled) {
@@ -500,6 +501,7 @@ TEST(ResultFile, HoldsEveryKeyOfTheFormat) {
                           "goal_switches",
                           "flip_flops",
                           "standstill_s",
+                          "standstill_active_s",
                           "stalled_s",
                           "trajectory",
                           "confirmations",
