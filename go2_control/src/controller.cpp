@@ -38,6 +38,10 @@ bool finite(const Pose2D& p) {
   return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad);
 }
 
+bool finite(const Twist2D& t) {
+  return std::isfinite(t.vx_mps) && std::isfinite(t.vy_mps) && std::isfinite(t.wz_radps);
+}
+
 }  // namespace
 
 int Grid2D::valueAt(double x_m, double y_m) const {
@@ -820,6 +824,11 @@ ControllerOutput Controller::update(const ControllerInput& in) {
     desired = Twist2D();
   }
   out.diag.recovery_step = stepName();
+  // Never a non-finite command: it would stay in the rate limiter's blend for good.
+  if (!finite(desired)) {
+    ++stats_.non_finite_command;
+    desired = Twist2D();
+  }
   out.diag.desired = desired;
   out.cmd = rateLimited(desired, dt);
   // The acceleration limits blend the previous command into the new one; the blend is

@@ -480,6 +480,7 @@ void ControllerRos::publishStats(const ros::Time& stamp) {
   addValue(s.get(), "updates", double(c.updates));
   addValue(s.get(), "non_finite_pose", double(c.non_finite_pose));
   addValue(s.get(), "non_finite_points", double(c.non_finite_points));
+  addValue(s.get(), "non_finite_command", double(c.non_finite_command));
   addValue(s.get(), "misses_dropped", double(c.misses_dropped));
   addValue(s.get(), "plans_rejected", double(c.plans_rejected));
   addValue(s.get(), "failed_recoveries", double(ctl_->failedRecoveries()));

@@ -64,6 +64,13 @@ Eigen::Vector2d PathGeometry::lookahead(const Eigen::Vector2d& p, const PathProj
     // Solve |a + u (b - a) - p|^2 = r^2 for the largest u in [0, 1].
     const Eigen::Vector2d d = b - a, f = a - p;
     const double A = d.squaredNorm(), B = 2.0 * f.dot(d), C = f.squaredNorm() - r2;
+    if (A < 1e-18) {
+      // The projection is the segment's end (the robot off the path beyond a corner, both
+      // legs equally near): nothing of this segment is left; 0 / 0 made the point NaN, and
+      // the NaN turn rate stuck in the rate limiter for the rest of the mission (S2 nf
+      // spawn 1 after a back-off, 2026-12-24).
+      continue;
+    }
     const double disc = std::max(0.0, B * B - 4.0 * A * C);
     const double u = std::clamp((-B + std::sqrt(disc)) / (2.0 * A), 0.0, 1.0);
     return a + u * d;

@@ -169,6 +169,22 @@ TEST(PathGeometry, LookaheadPointIsOnThePathAtTheLookaheadDistance) {
   EXPECT_NEAR(g.length(), 4.0, 1e-12);
 }
 
+TEST(PathGeometry, LookaheadIsFiniteWhenTheProjectionIsACornerFarFromTheRobot) {
+  // S2 nf spawn 1: a back-off left the robot 0.65 m off the path outside a corner; its
+  // projection was the corner itself (the end of the first leg, as near as the start of
+  // the second), the corner farther than the lookahead distance, and the circle equation
+  // of the zero-length rest of the first leg gave 0 / 0: a NaN lookahead point, a NaN turn
+  // rate, kept by the rate limiter for the remaining 400 s of the mission.
+  PathGeometry g({{0, 0}, {1, 0}, {1, 1}});
+  const Eigen::Vector2d robot(1.6, -0.6);  // outside the corner, 0.85 m from it
+  const PathProjection pr = g.project(robot, 0, -1.0);
+  ASSERT_EQ(pr.segment, 0);
+  ASSERT_NEAR((pr.point - Eigen::Vector2d(1, 0)).norm(), 0.0, 1e-12);
+  const Eigen::Vector2d la = g.lookahead(robot, pr, 0.5);
+  ASSERT_TRUE(la.allFinite()) << la.transpose();
+  EXPECT_NEAR(la.x(), 1.0, 1e-9);  // on the second leg (its end: the circle misses the path)
+}
+
 TEST(PathGeometry, ProjectionSearchesForwardSoALoopIsFollowedInOrder) {
   // Out along y = 0 and back along y = 0.2: at (0.5, 0.1) the forward search from the
   // first segment stays on the outbound leg even though the return leg is as close.

@@ -127,6 +127,7 @@ struct ControllerStats {
   std::uint64_t updates = 0;
   std::uint64_t non_finite_pose = 0;
   std::uint64_t non_finite_points = 0;
+  std::uint64_t non_finite_command = 0;  // a computed command was not finite: zero sent (a bug)
   std::uint64_t misses_dropped = 0;
   std::uint64_t plans_received = 0;
   std::uint64_t plans_rejected = 0;
