@@ -23,8 +23,12 @@ elif len(sys.argv) == 1:
 else:
     sys.exit(__doc__.strip())
 worlds=['s1','s2','medium:11','medium:12','medium:13','hard:21','hard:22']
-metrics=[('victims_confirmed','victims confirmed (4 methods)'),('flip_flops','flip-flops (4 methods)'),('standstill_s','standstill s (mean of 4 methods)'),('explored_fraction_at_1000s','explored fraction at 1000 s (mean)')]
+metrics=[('victims_confirmed','victims confirmed (4 methods)'),('flip_flops','flip-flops (4 methods)'),('standstill_active_s','standstill s, controller ACTIVE (mean of 4 methods)'),('explored_fraction_at_1000s','explored fraction at 1000 s (mean)')]
 runs_of = {p: json.load(open(p))['runs'] for _, p in cfg}
+# Files made before 2026-12-24's standstill_active_s: their standstill_s counted ACTIVE only.
+for runs in runs_of.values():
+    for r in runs:
+        r.setdefault('standstill_active_s', r['standstill_s'])
 if title is None:
     n = sorted({len(r) for r in runs_of.values()})
     seeds = sorted({x['spawn_seed'] for r in runs_of.values() for x in r})
