@@ -29,6 +29,11 @@ void require(bool ok, const std::string& field, const std::string& why) {
     throw std::invalid_argument("supervisor config '" + field + "': " + why);
 }
 
+// A goal in force: the controller follows the plan (ACTIVE) or works on it (RECOVERING).
+bool goalInForce(ControllerState s) {
+  return s == ControllerState::Active || s == ControllerState::Recovering;
+}
+
 }  // namespace
 
 SupervisorConfig readSupervisorConfig(const go2_params::ParamSource& s, SupervisorConfig c) {
@@ -145,7 +150,7 @@ void MissionSupervisor::onControllerStatus(double t_s, const ControllerReport& r
   }
   if (r.state != ControllerState::Active)
     active_whole_sample_ = false;
-  if (r.state != ControllerState::Active && r.state != ControllerState::Recovering)
+  if (!goalInForce(r.state))
     goal_whole_sample_ = false;
   has_controller_ = true;
   last_controller_ = r;
@@ -234,8 +239,7 @@ void MissionSupervisor::sample(double t_s, double x_m, double y_m, double yaw_ra
   // a robot standing through recovery ladders was not standing still (study trial
   // s1.sa.r14: 100 s at a door jamb, standstill 17 s).
   if (next_sample_ > 0 && goal_whole_sample_ && has_controller_ &&
-      (last_controller_.state == ControllerState::Active ||
-       last_controller_.state == ControllerState::Recovering)) {
+      goalInForce(last_controller_.state)) {
     const double moved = std::hypot(x_m - sample_x_m_, y_m - sample_y_m_);
     const double turned = std::abs(std::remainder(yaw_rad - sample_yaw_rad_, 2.0 * M_PI));
     if (moved < config_.standstill_min_move_m) {
@@ -250,8 +254,7 @@ void MissionSupervisor::sample(double t_s, double x_m, double y_m, double yaw_ra
   sample_y_m_ = y_m;
   sample_yaw_rad_ = yaw_rad;
   active_whole_sample_ = has_controller_ && last_controller_.state == ControllerState::Active;
-  goal_whole_sample_ = has_controller_ && (last_controller_.state == ControllerState::Active ||
-                                           last_controller_.state == ControllerState::Recovering);
+  goal_whole_sample_ = has_controller_ && goalInForce(last_controller_.state);
   ++next_sample_;
 }
 
