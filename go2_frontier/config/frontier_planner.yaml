@@ -52,6 +52,7 @@ goal_turn_clearance_m: 0.45   # goal cells this far from obstacles preferred (th
 min_goal_distance_m: 0.5
 goal_keep_radius_m: 0.9       # the followed goal stays while its frontier reaches it and its own goal is this near (< same_goal_radius_m)
 goal_left_memory_cycles: 10   # ... and, however far its own goal, while that goal is a cell the followed goal left within this many cycles (0 = off)
+goal_left_memory_lost_only: true  # ... a cell it left because no frontier's search reached it (false: every cell it left)
 
 # features
 sensor_range_m: 4.0

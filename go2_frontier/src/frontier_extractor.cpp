@@ -386,13 +386,18 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
   // The cells the followed goal left in the last goal_left_memory_cycles calls.
   ++goal_calls_;
   const double cell_m = map.resolution_m();
+  const bool lost_only = params_.goal_left_memory_lost_only;
   if (current_goal_cell >= 0) {
-    if (have_followed_ && (current_m - followed_m_).norm() > 0.5 * cell_m) {
+    if (have_followed_ && (current_m - followed_m_).norm() > 0.5 * cell_m &&
+        (!lost_only || followed_lost_)) {
       left_goals_.emplace_back(followed_m_, goal_calls_);
     }
     followed_m_ = current_m;
     have_followed_ = true;
+  } else if (lost_only) {
+    have_followed_ = false;  // no goal this call: the next one is not a move away from it
   }
+  bool any_reaches_current = false;
   const int memory = params_.goal_left_memory_cycles;
   left_goals_.erase(std::remove_if(left_goals_.begin(), left_goals_.end(),
                                    [&](const std::pair<Eigen::Vector2d, int>& g) {
@@ -470,6 +475,7 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
     }
     cluster.goal_cell = best;
     cluster.goal_m = map.cellCenter(best);
+    any_reaches_current = any_reaches_current || reaches_current;
     if (reaches_current) {
       // The search from this frontier reached the followed goal's cell: it still serves
       // this frontier. Among such frontiers, the one whose own goal is nearest to it.
@@ -491,6 +497,7 @@ int FrontierExtractor::assignGoals(const GridPlanner& planner, const Eigen::Vect
   // 2026-12-24 it was kept only while at most a cell farther from the centroid. It also
   // stays while the frontier's own goal is a cell it left a few cycles ago: that cell's
   // reachability flickers (hard:22 nf, a goal 0.20 m from a box and a wall: 7 flip-flops).
+  followed_lost_ = current_goal_cell >= 0 && !any_reaches_current;
   if (keeper >= 0) {
     FrontierCluster& k = kept[static_cast<size_t>(keeper)];
     k.goal_cell = current_goal_cell;

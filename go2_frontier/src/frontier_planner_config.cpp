@@ -71,6 +71,7 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readNonNegative(s, "min_goal_distance_m", ep.min_goal_distance_m);
   readNonNegative(s, "goal_keep_radius_m", ep.goal_keep_radius_m);
   readInRange(s, "goal_left_memory_cycles", ep.goal_left_memory_cycles, 0, 1000000);
+  readBool(s, "goal_left_memory_lost_only", ep.goal_left_memory_lost_only);
 
   FeatureComputerParams& fp = p.features;
   readPositive(s, "sensor_range_m", fp.sensor_range_m);

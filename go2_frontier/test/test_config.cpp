@@ -96,6 +96,7 @@ TEST(FrontierPlannerConfig, ThePackageYamlHoldsTheCodeDefaults) {
   EXPECT_EQ(e.min_goal_distance_m, ed.min_goal_distance_m);
   EXPECT_EQ(e.goal_keep_radius_m, ed.goal_keep_radius_m);
   EXPECT_EQ(e.goal_left_memory_cycles, ed.goal_left_memory_cycles);
+  EXPECT_EQ(e.goal_left_memory_lost_only, ed.goal_left_memory_lost_only);
   const FeatureComputerParams &f = c.core.features, &fd = d.core.features;
   EXPECT_EQ(f.sensor_range_m, fd.sensor_range_m);
   EXPECT_EQ(f.ray_count, fd.ray_count);

@@ -313,6 +313,48 @@ TEST(FrontierExtractor, TheFollowedGoalDoesNotGoBackToACellItLeftAFewCyclesAgo) 
   }
 }
 
+TEST(FrontierExtractor, OnlyACellTheFollowedGoalLostIsRemembered) {
+  // goal_left_memory_lost_only: a cell the followed goal left while a frontier's search
+  // still reached it (a reached goal, the selector's choice) is not remembered, so the
+  // frontier's own goal takes over again; with the option off every cell left is.
+  OccupancyGrid open_map(40, 40, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
+  open_map.fillBox({0.0, 0.0}, {2.0, 4.0}, 0);
+  OccupancyGrid boxed = open_map;
+  boxed.fillBox({1.2, 0.9}, {1.9, 3.1}, 100);
+  GridPlanner open_planner = plannerOn(open_map), boxed_planner = plannerOn(boxed);
+  const Eigen::Vector2d robot(0.5, 2.0);
+  ASSERT_TRUE(open_planner.computeDistancesFrom(robot));
+  ASSERT_TRUE(boxed_planner.computeDistancesFrom(robot));
+  int a = -1, b = -1;
+  {
+    FrontierExtractor ex(insideOnly());
+    auto first = ex.extract(open_map);
+    ASSERT_EQ(ex.assignGoals(open_planner, robot, first), 0);
+    a = first[0].goal_cell;
+    auto second = ex.extract(boxed);
+    ASSERT_EQ(ex.assignGoals(boxed_planner, robot, second, nullptr, a), 0);
+    b = second[0].goal_cell;  // the cell the goal moves to when a is lost
+  }
+  ASSERT_NE(a, b);
+  for (const bool lost_only : {true, false}) {
+    SCOPED_TRACE(std::string("goal_left_memory_lost_only ") + (lost_only ? "true" : "false"));
+    FrontierExtractorParams p = insideOnly();
+    p.goal_left_memory_lost_only = lost_only;
+    ASSERT_GT(p.goal_left_memory_cycles, 0);
+    FrontierExtractor ex(p);
+    auto first = ex.extract(open_map);
+    ASSERT_EQ(ex.assignGoals(open_planner, robot, first), 0);
+    ASSERT_EQ(first[0].goal_cell, a);
+    auto second = ex.extract(open_map);  // a followed, and reached by the search
+    ASSERT_EQ(ex.assignGoals(open_planner, robot, second, nullptr, a), 0);
+    ASSERT_EQ(second[0].goal_cell, a);
+    // The selector moved the goal to b while a was still reachable.
+    auto third = ex.extract(open_map);
+    ASSERT_EQ(ex.assignGoals(open_planner, robot, third, nullptr, b), 0);
+    EXPECT_EQ(third[0].goal_cell, lost_only ? a : b);
+  }
+}
+
 TEST(FrontierExtractor, TheGoalSearchDoesNotLeakThroughAHoleInAWall) {
   // medium:12 nf: a ray grazing a wall left a one-cell hole in it; the goal search went
   // from a frontier behind the wall through the hole to a goal cell on the robot's side,

@@ -38,6 +38,11 @@ struct FrontierExtractorParams {
   // reachability flickers (in a 0.4 m gap, 0.20 m from both sides, the lethal radius 0.18 m)
   // took the goal away and gave it back every cycle or two (hard:22 nf: 7 flip-flops in 12 s).
   int goal_left_memory_cycles = 10;
+  // Remember only a cell the followed goal lost because no frontier's search reached it as a
+  // reachable choice in the call before it moved (the flicker above), not every cell it left
+  // (a reached goal, a centroid that moved on); a call without a goal starts afresh.
+  // false: every cell it left (the rule of a0eca5b).
+  bool goal_left_memory_lost_only = true;
   int occupied_threshold = 50;
   bool outside_is_unknown = true;  // the grid's outside counts as unknown
 };
@@ -113,6 +118,7 @@ class FrontierExtractor {
   // call they were left at (metres: cell indices change when the map grows).
   int goal_calls_ = 0;
   bool have_followed_ = false;
+  bool followed_lost_ = false;  // no frontier's search reached the followed cell in the last call
   Eigen::Vector2d followed_m_ = Eigen::Vector2d::Zero();
   std::vector<std::pair<Eigen::Vector2d, int>> left_goals_;
   bool last_incremental_ = false;
