@@ -29,6 +29,7 @@ stuck_window_s: 30.0
 stuck_max_move_m: 0.75
 blocked_spot_on_timeout: false  # also when progress_timeout blacklists the goal, robot stuck
 blocked_spot_lift: true       # no reachable frontier but open ones left: lift every blocked spot
+unreachable_finish_s: 30.0    # only frontiers behind too narrow passages left this long (sim s), no blocked spot: finished, they are given up (0 = never)
 
 # footprint-aware cost grid (Go2: trunk 0.376 x 0.094 m, feet ~0.33 m apart
 # outside to outside, ~0.60 m long with the legs)

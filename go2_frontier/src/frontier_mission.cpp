@@ -33,6 +33,7 @@ FrontierMission::FrontierMission(const FrontierPlannerParams& core, const Missio
   requireNonNegative("blocked_spot_ahead_m", mission.blocked_spot_ahead_m);
   requireNonNegative("stuck_window_s", mission.stuck_window_s);
   requireNonNegative("stuck_max_move_m", mission.stuck_max_move_m);
+  requireNonNegative("unreachable_finish_s", mission.unreachable_finish_s);
 }
 
 void FrontierMission::makePlan(const std::vector<Eigen::Vector2d>& poses_m,
@@ -92,12 +93,22 @@ MissionStep FrontierMission::step(const CycleInput& in) {
         blocked_.clear();
         break;
       }
-      if (++no_frontier_cycles_ < params_.finished_after_cycles ||
-          state_ == MissionState::kFinished ||
-          (state_ == MissionState::kNoReachableFrontier && r.open_unreachable > 0)) {
+      // Settled with only frontiers behind too narrow passages left, no blocked spot in
+      // force (the lift above clears them): nothing will change while the robot stands.
+      const bool unreachable_only =
+          state_ == MissionState::kNoReachableFrontier && r.open_unreachable > 0;
+      const bool give_up = unreachable_only && params_.unreachable_finish_s > 0.0 &&
+                           in.now_s - no_reachable_since_s_ >= params_.unreachable_finish_s;
+      if (!give_up && (++no_frontier_cycles_ < params_.finished_after_cycles ||
+                       state_ == MissionState::kFinished || unreachable_only)) {
         break;  // transient (the plan in force stays), or already settled
       }
-      const bool closed = r.open_unreachable == 0;
+      const bool closed = r.open_unreachable == 0 || give_up;
+      if (give_up) {
+        out.unreachable_left = r.open_unreachable;
+      } else if (!closed) {
+        no_reachable_since_s_ = in.now_s;
+      }
       state_ = closed ? MissionState::kFinished : MissionState::kNoReachableFrontier;
       has_goal_plan_ = false;
       if (closed && params_.return_to_start && !returned_to_start_) {

@@ -42,6 +42,7 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readNonNegative(s, "stuck_max_move_m", m.stuck_max_move_m);
   readBool(s, "blocked_spot_on_timeout", m.blocked_spot_on_timeout);
   readBool(s, "blocked_spot_lift", m.blocked_spot_lift);
+  readNonNegative(s, "unreachable_finish_s", m.unreachable_finish_s);
 
   FrontierPlannerParams& p = c.core;
   GridPlannerParams& gp = p.planner;

@@ -357,6 +357,12 @@ void FrontierPlannerRos::planCycle(const char* reason, const ros::Time& now, boo
                      "%d left beyond them: blocked spots lifted (blocked_spot_lift)",
                      step.blocked_lifted, result.open_unreachable);
     }
+    if (step.unreachable_left > 0) {
+      ROS_WARN_NAMED("frontier_planner",
+                     "frontier_planner: only frontiers behind passages too narrow for the robot "
+                     "left for %.0f s: exploration finished, %d given up (unreachable_finish_s)",
+                     config_.mission.unreachable_finish_s, step.unreachable_left);
+    }
     if (result.goal_timed_out) {
       ROS_WARN_NAMED("frontier_planner",
                      "frontier_planner: no progress for %.1f s, goal blacklisted",

@@ -79,6 +79,7 @@ TEST(FrontierPlannerConfig, ThePackageYamlHoldsTheCodeDefaults) {
   EXPECT_EQ(c.mission.stuck_max_move_m, d.mission.stuck_max_move_m);
   EXPECT_EQ(c.mission.blocked_spot_on_timeout, d.mission.blocked_spot_on_timeout);
   EXPECT_EQ(c.mission.blocked_spot_lift, d.mission.blocked_spot_lift);
+  EXPECT_EQ(c.mission.unreachable_finish_s, d.mission.unreachable_finish_s);
   const GridPlannerParams &g = c.core.planner, &gd = d.core.planner;
   EXPECT_EQ(g.robot_radius_m, gd.robot_radius_m);
   EXPECT_EQ(g.circumscribed_radius_m, gd.circumscribed_radius_m);

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include "test_scenes.h"
@@ -146,6 +148,61 @@ TEST(FrontierMission, FrontiersBehindATooNarrowPassageAreNotFinished) {
   EXPECT_GT(s.cycle.open_unreachable, 0);
   ASSERT_TRUE(s.new_plan);
   EXPECT_TRUE(s.plan.poses_m.empty());  // stop: nothing reachable to go to
+}
+
+TEST(FrontierMission, FrontiersBehindATooNarrowPassageAreGivenUpAfterUnreachableFinishS) {
+  // Generated hard world 21 with nf (spawn 2): the robot stood 340 s with only frontiers
+  // behind too narrow passages left (no_reachable_frontier) until the budget ran out. Now
+  // unreachable_finish_s of it finishes the exploration, those frontiers given up; 0 = never.
+  OccupancyGrid map = closedCorridor();
+  map.fillBox({9.0, 3.0}, {11.0, 5.0}, OccupancyGrid::kUnknown);
+  map.fillBox({8.0, 3.0}, {8.2, 5.0}, 100);
+  map.fillBox({8.0, 3.9}, {8.2, 4.1}, 0);  // a 0.2 m slot
+  map.fillBox({8.2, 3.0}, {9.0, 5.0}, 0);
+  FrontierPlannerParams p;
+  p.unreachable_hold_cycles = 0;
+  for (const double finish_s : {30.0, 0.0}) {
+    SCOPED_TRACE("unreachable_finish_s " + std::to_string(finish_s));
+    MissionParams mp;
+    mp.finished_after_cycles = 1;
+    mp.unreachable_finish_s = finish_s;
+    FrontierMission m(p, mp, nf());
+    MissionStep s = m.step(at(map, 1.0));
+    ASSERT_EQ(s.state, MissionState::kNoReachableFrontier);
+    const int left = s.cycle.open_unreachable;
+    ASSERT_GT(left, 0);
+    for (int t = 2; t < 31; ++t) {
+      s = m.step(at(map, t));
+      ASSERT_EQ(s.state, MissionState::kNoReachableFrontier) << "t " << t;
+      EXPECT_FALSE(s.new_plan);
+      EXPECT_EQ(s.unreachable_left, 0);
+    }
+    s = m.step(at(map, 31.0));  // 30 s after it settled
+    if (finish_s > 0.0) {
+      EXPECT_EQ(s.state, MissionState::kFinished);
+      EXPECT_TRUE(s.exploration_finished);
+      EXPECT_EQ(s.unreachable_left, left);
+      ASSERT_TRUE(s.new_plan);
+      EXPECT_TRUE(s.plan.poses_m.empty());
+      s = m.step(at(map, 32.0));  // settled: reported once
+      EXPECT_EQ(s.state, MissionState::kFinished);
+      EXPECT_EQ(s.unreachable_left, 0);
+      EXPECT_FALSE(s.new_plan);
+    } else {
+      for (int t = 31; t <= 200; t += 10)
+        s = m.step(at(map, t));
+      EXPECT_EQ(s.state, MissionState::kNoReachableFrontier);
+      EXPECT_FALSE(s.exploration_finished);
+    }
+  }
+  MissionParams bad;
+  bad.unreachable_finish_s = -1.0;
+  try {
+    FrontierMission m(p, bad, nf());
+    ADD_FAILURE() << "a negative unreachable_finish_s was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unreachable_finish_s"), std::string::npos) << e.what();
+  }
 }
 
 TEST(FrontierMission, AnEnclosedPocketDoesNotHoldOffFinished) {

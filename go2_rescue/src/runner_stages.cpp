@@ -507,6 +507,8 @@ void PlannerStage::writeTrace(double t_s, const Eigen::Vector2d& robot_xy,
     std::fputs(", \"abort_withdrawn\": true", trace_);
   if (step.blocked_lifted > 0)
     std::fprintf(trace_, ", \"blocked_lifted\": %d", step.blocked_lifted);
+  if (step.unreachable_left > 0)
+    std::fprintf(trace_, ", \"unreachable_left\": %d", step.unreachable_left);
   std::fputs(", \"candidates\": [", trace_);
   for (std::size_t i = 0; i < c.candidates.size(); ++i) {
     const go2_frontier::FrontierCandidate& f = c.candidates[i];

@@ -19,7 +19,7 @@
 // cycles *and* no frontier joined to the robot by known-free cells but too
 // narrow for the footprint (CycleResult::open_unreachable);
 // with frontiers left but none reachable the state is kNoReachableFrontier
-// (not finished). Either way the plan becomes the empty plan (or, when
+// (not finished; after unreachable_finish_s of it, finished with them given up). Either way the plan becomes the empty plan (or, when
 // finished with return_to_start, one plan back to the first robot position).
 // New frontiers resume exploration.
 #pragma once
@@ -57,6 +57,13 @@ struct MissionParams {
   // around a place; they must never end the exploration (study trial s1.sa.r14: two spots
   // across the only door of a room, no goal for 226 s until the first one expired).
   bool blocked_spot_lift = true;
+  // No reachable frontier for this long (sim s) while the frontiers left are all behind
+  // passages too narrow for the footprint (CycleResult::open_unreachable > 0) and no blocked
+  // spot is in force: finished, those frontiers given up (MissionStep::unreachable_left).
+  // The robot stands still with nothing to go to, so the map no longer changes: generated
+  // hard world 21 with nf (spawn 2) stood 340 s so, until the budget ran out. 0 = never
+  // (kNoReachableFrontier until a frontier becomes reachable).
+  double unreachable_finish_s = 30.0;
 };
 
 struct BlockedSpot {
@@ -102,6 +109,7 @@ struct MissionStep {
   GoalSwitchReason switch_reason = GoalSwitchReason::kNone;
   bool astar_failed = false;  // a goal was chosen but A* found no path (the plan stays)
   int blocked_lifted = 0;     // blocked spots lifted by this cycle (blocked_spot_lift)
+  int unreachable_left = 0;   // finished this cycle with this many frontiers given up (unreachable_finish_s)
 };
 
 class FrontierMission {
@@ -143,6 +151,7 @@ class FrontierMission {
   bool force_plan_ = true;
   bool has_goal_plan_ = false;  // plan_ leads to a frontier goal
   int no_frontier_cycles_ = 0;
+  double no_reachable_since_s_ = 0.0;  // sim time kNoReachableFrontier began
   bool returned_to_start_ = false;
   bool have_start_ = false;
   Eigen::Vector2d start_m_ = Eigen::Vector2d::Zero();
