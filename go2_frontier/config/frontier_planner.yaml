@@ -27,7 +27,7 @@ blocked_spot_radius_m: 0.3
 blocked_spot_ahead_m: 0.5
 stuck_window_s: 30.0
 stuck_max_move_m: 0.75
-blocked_spot_on_timeout: false  # also when progress_timeout blacklists the goal, robot stuck
+blocked_spot_on_timeout: true   # also when progress_timeout blacklists the goal, robot stuck
 blocked_spot_lift: true       # no reachable frontier but open ones left: lift every blocked spot
 unreachable_finish_s: 30.0    # only frontiers behind too narrow passages left this long (sim s), no blocked spot: finished, they are given up (0 = never)
 

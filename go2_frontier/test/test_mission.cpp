@@ -362,8 +362,10 @@ TEST(FrontierMission, ProgressTimeoutWithTheRobotStuckBlocksTheSpotAhead) {
   }
   EXPECT_TRUE(timed_out);
   EXPECT_TRUE(moving.blockedSpots().empty());
-  // Off (the default): the same stuck timeout blocks nothing.
-  FrontierMission off(core, MissionParams{}, nf());
+  // Off: the same stuck timeout blocks nothing.
+  MissionParams off_params;
+  off_params.blocked_spot_on_timeout = false;
+  FrontierMission off(core, off_params, nf());
   timed_out = false;
   for (int t = 0; t <= 40; ++t) {
     timed_out = off.step(at(map, t)).cycle.goal_timed_out || timed_out;

@@ -48,9 +48,10 @@ struct MissionParams {
   double blocked_spot_ahead_m = 0.5;
   double stuck_window_s = 30.0;
   double stuck_max_move_m = 0.75;
-  // Off by default: on the 28-mission bench it found 5 more victims but made 21 more
-  // flip-flops (docs/exploration.md, 2026-12-19).
-  bool blocked_spot_on_timeout = false;
+  // On by default since 2026-12-24 (84-mission bench: standstill 61 -> 50 s, collisions
+  // 10 -> 0, flip-flops 20 either way; docs/exploration.md, seventh run). In 2026-12-19's
+  // 28-mission bench it had made 21 more flip-flops, before the goal-cell fixes.
+  bool blocked_spot_on_timeout = true;
   // A cycle finds no reachable frontier while frontiers joined to the robot by known-free
   // cells are left (CycleResult::open_unreachable > 0) and blocked spots are in force: they
   // are all lifted and the next cycle plans without them. Blocked spots exist to route
