@@ -19,9 +19,9 @@
 // cycles *and* no frontier joined to the robot by known-free cells but too
 // narrow for the footprint (CycleResult::open_unreachable);
 // with frontiers left but none reachable the state is kNoReachableFrontier
-// (not finished; after unreachable_finish_s of it, finished with them given up). Either way the plan becomes the empty plan (or, when
-// finished with return_to_start, one plan back to the first robot position).
-// New frontiers resume exploration.
+// (not finished; after unreachable_finish_s of it, finished with them given up). Either way the
+// plan becomes the empty plan (or, when finished with return_to_start, one plan back to the first
+// robot position). New frontiers resume exploration.
 #pragma once
 
 #include <Eigen/Core>
@@ -110,7 +110,8 @@ struct MissionStep {
   GoalSwitchReason switch_reason = GoalSwitchReason::kNone;
   bool astar_failed = false;  // a goal was chosen but A* found no path (the plan stays)
   int blocked_lifted = 0;     // blocked spots lifted by this cycle (blocked_spot_lift)
-  int unreachable_left = 0;   // finished this cycle with this many frontiers given up (unreachable_finish_s)
+  // Finished this cycle with this many frontiers given up (unreachable_finish_s).
+  int unreachable_left = 0;
 };
 
 class FrontierMission {
