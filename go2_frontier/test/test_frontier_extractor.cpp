@@ -273,20 +273,44 @@ TEST(FrontierExtractor, TheGoalBeingFollowedKeepsItsCellAgainstAnEquallyNearOne)
   EXPECT_EQ(far[0].goal_cell, c);
 }
 
+namespace {
+// The goal-memory scenes: one frontier along x = 2 (centroid (1.95, 2)); the boxed map puts
+// a box beside it, so the cell at the centroid is unreachable.
+OccupancyGrid flickerOpenMap() {
+  OccupancyGrid map(40, 40, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
+  map.fillBox({0.0, 0.0}, {2.0, 4.0}, 0);
+  return map;
+}
+
+OccupancyGrid flickerBoxedMap() {
+  OccupancyGrid map = flickerOpenMap();
+  map.fillBox({1.2, 0.9}, {1.9, 3.1}, 100);
+  return map;
+}
+
+// Both maps with their planners, distances from the robot computed (ok: both succeeded).
+struct FlickerScene {
+  FlickerScene() : open_planner(plannerOn(open_map)), boxed_planner(plannerOn(boxed)) {
+    ok = open_planner.computeDistancesFrom(robot) && boxed_planner.computeDistancesFrom(robot);
+  }
+  const OccupancyGrid open_map = flickerOpenMap(), boxed = flickerBoxedMap();
+  const Eigen::Vector2d robot{0.5, 2.0};
+  GridPlanner open_planner, boxed_planner;
+  bool ok = false;
+};
+}  // namespace
+
 TEST(FrontierExtractor, TheFollowedGoalDoesNotGoBackToACellItLeftAFewCyclesAgo) {
   // hard:22 nf: the frontier's nearest cell to its centroid lay in a 0.4 m gap between a box
   // and a wall, 0.20 m from both (lethal radius 0.18 m); its reachability flickered, the
   // goal went to a cell 1.1 m away (beyond goal_keep_radius_m) and back: 7 flip-flops in
   // 12 s. Here a box beside the frontier comes and goes: A (at the centroid) is unreachable
   // for one cycle, the goal moves to B 1.2 m away; when A is reachable again the goal stays B.
-  OccupancyGrid open_map(40, 40, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
-  open_map.fillBox({0.0, 0.0}, {2.0, 4.0}, 0);  // one frontier along x = 2, centroid (1.95, 2)
-  OccupancyGrid boxed = open_map;
-  boxed.fillBox({1.2, 0.9}, {1.9, 3.1}, 100);
-  GridPlanner open_planner = plannerOn(open_map), boxed_planner = plannerOn(boxed);
-  const Eigen::Vector2d robot(0.5, 2.0);
-  ASSERT_TRUE(open_planner.computeDistancesFrom(robot));
-  ASSERT_TRUE(boxed_planner.computeDistancesFrom(robot));
+  FlickerScene scene;
+  ASSERT_TRUE(scene.ok);
+  const OccupancyGrid &open_map = scene.open_map, &boxed = scene.boxed;
+  const GridPlanner &open_planner = scene.open_planner, &boxed_planner = scene.boxed_planner;
+  const Eigen::Vector2d robot = scene.robot;
   for (const int memory : {10, 0}) {
     SCOPED_TRACE("goal_left_memory_cycles " + std::to_string(memory));
     FrontierExtractorParams p = insideOnly();
@@ -317,14 +341,11 @@ TEST(FrontierExtractor, OnlyACellTheFollowedGoalLostIsRemembered) {
   // goal_left_memory_lost_only: a cell the followed goal left while a frontier's search
   // still reached it (a reached goal, the selector's choice) is not remembered, so the
   // frontier's own goal takes over again; with the option off every cell left is.
-  OccupancyGrid open_map(40, 40, 0.1, Eigen::Vector2d::Zero(), OccupancyGrid::kUnknown);
-  open_map.fillBox({0.0, 0.0}, {2.0, 4.0}, 0);
-  OccupancyGrid boxed = open_map;
-  boxed.fillBox({1.2, 0.9}, {1.9, 3.1}, 100);
-  GridPlanner open_planner = plannerOn(open_map), boxed_planner = plannerOn(boxed);
-  const Eigen::Vector2d robot(0.5, 2.0);
-  ASSERT_TRUE(open_planner.computeDistancesFrom(robot));
-  ASSERT_TRUE(boxed_planner.computeDistancesFrom(robot));
+  FlickerScene scene;
+  ASSERT_TRUE(scene.ok);
+  const OccupancyGrid &open_map = scene.open_map, &boxed = scene.boxed;
+  const GridPlanner &open_planner = scene.open_planner, &boxed_planner = scene.boxed_planner;
+  const Eigen::Vector2d robot = scene.robot;
   int a = -1, b = -1;
   {
     FrontierExtractor ex(insideOnly());
