@@ -94,10 +94,12 @@ MissionStep FrontierMission::step(const CycleInput& in) {
         break;
       }
       // Settled with only frontiers behind too narrow passages left, no blocked spot in
-      // force (the lift above clears them): nothing will change while the robot stands.
+      // force (with blocked_spot_lift the lift above has cleared them): nothing will change
+      // while the robot stands.
       const bool unreachable_only =
           state_ == MissionState::kNoReachableFrontier && r.open_unreachable > 0;
-      const bool give_up = unreachable_only && params_.unreachable_finish_s > 0.0 &&
+      const bool give_up = unreachable_only && blocked_.empty() &&
+                           params_.unreachable_finish_s > 0.0 &&
                            in.now_s - no_reachable_since_s_ >= params_.unreachable_finish_s;
       if (!give_up && (++no_frontier_cycles_ < params_.finished_after_cycles ||
                        state_ == MissionState::kFinished || unreachable_only)) {
