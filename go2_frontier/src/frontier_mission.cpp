@@ -34,6 +34,7 @@ FrontierMission::FrontierMission(const FrontierPlannerParams& core, const Missio
   requireNonNegative("stuck_window_s", mission.stuck_window_s);
   requireNonNegative("stuck_max_move_m", mission.stuck_max_move_m);
   requireNonNegative("unreachable_finish_s", mission.unreachable_finish_s);
+  requireNonNegative("recovery_replan_max_shift_m", mission.recovery_replan_max_shift_m);
 }
 
 void FrontierMission::makePlan(const std::vector<Eigen::Vector2d>& poses_m,
@@ -47,6 +48,7 @@ void FrontierMission::makePlan(const std::vector<Eigen::Vector2d>& poses_m,
   plan_.look_at_m = look_at_m;
   plan_.length_m = length_m;
   plan_.to_start = to_start;
+  controller_recovering_ = false;  // until the controller reports on this plan
 }
 
 MissionStep FrontierMission::step(const CycleInput& in) {
@@ -135,9 +137,12 @@ MissionStep FrontierMission::step(const CycleInput& in) {
       if (!sel.reachable) {
         break;  // held goal: keep the plan in force
       }
-      const bool moved = has_goal_plan_ &&
-                         (sel.cluster.goal_m - plan_.goal_m).norm() > params_.goal_replan_shift_m;
-      if (force_plan_ || r.goal_changed || !has_goal_plan_ || moved) {
+      const double shift_m = (sel.cluster.goal_m - plan_.goal_m).norm();
+      const bool moved = has_goal_plan_ && shift_m > params_.goal_replan_shift_m;
+      const bool recovery_replan = params_.replan_while_recovering && controller_recovering_ &&
+                                   has_goal_plan_ && !r.goal_changed &&
+                                   shift_m <= params_.recovery_replan_max_shift_m;
+      if (force_plan_ || r.goal_changed || !has_goal_plan_ || moved || recovery_replan) {
         if (r.plan_m.empty()) {
           out.astar_failed = true;
         } else {
@@ -165,6 +170,9 @@ const Plan& FrontierMission::ensurePlan(double now_s) {
 }
 
 bool FrontierMission::onControllerStatus(ControllerState state, int64_t plan_stamp_ns) {
+  if (plan_.valid() && plan_stamp_ns == plan_.stamp_ns) {
+    controller_recovering_ = state == ControllerState::kRecovering;
+  }
   if (!plan_.valid() || plan_stamp_ns != plan_.stamp_ns || handled_stamp_ns_ == plan_stamp_ns) {
     return false;  // not about the plan in force, or already handled
   }

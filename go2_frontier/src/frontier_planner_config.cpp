@@ -43,6 +43,8 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readBool(s, "blocked_spot_on_timeout", m.blocked_spot_on_timeout);
   readBool(s, "blocked_spot_lift", m.blocked_spot_lift);
   readNonNegative(s, "unreachable_finish_s", m.unreachable_finish_s);
+  readBool(s, "replan_while_recovering", m.replan_while_recovering);
+  readNonNegative(s, "recovery_replan_max_shift_m", m.recovery_replan_max_shift_m);
 
   FrontierPlannerParams& p = c.core;
   GridPlannerParams& gp = p.planner;

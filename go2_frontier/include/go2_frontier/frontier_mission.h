@@ -65,6 +65,14 @@ struct MissionParams {
   // hard world 21 with nf (spawn 2) stood 340 s so, until the budget ran out. 0 = never
   // (kNoReachableFrontier until a frontier becomes reachable).
   double unreachable_finish_s = 30.0;
+  // While the controller reports RECOVERING for the plan in force, each cycle sends the
+  // cycle's fresh A* path to the same goal (the goal moved at most
+  // recovery_replan_max_shift_m): the ladder's re-approach then tracks a path that starts
+  // where the back-off and the turn left the robot, not the old one it had strayed from.
+  // The controller continues a plan to the same goal (same_goal_radius_m), so its ladder
+  // count is kept.
+  bool replan_while_recovering = false;
+  double recovery_replan_max_shift_m = 0.25;
 };
 
 struct BlockedSpot {
@@ -152,6 +160,7 @@ class FrontierMission {
   int64_t handled_stamp_ns_ = -1;  // plan id of the last terminal status handled
   bool force_plan_ = true;
   bool has_goal_plan_ = false;  // plan_ leads to a frontier goal
+  bool controller_recovering_ = false;  // the last status of the plan in force: RECOVERING
   int no_frontier_cycles_ = 0;
   double no_reachable_since_s_ = 0.0;  // sim time kNoReachableFrontier began
   bool returned_to_start_ = false;
