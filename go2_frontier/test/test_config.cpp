@@ -80,6 +80,8 @@ TEST(FrontierPlannerConfig, ThePackageYamlHoldsTheCodeDefaults) {
   EXPECT_EQ(c.mission.blocked_spot_on_timeout, d.mission.blocked_spot_on_timeout);
   EXPECT_EQ(c.mission.blocked_spot_lift, d.mission.blocked_spot_lift);
   EXPECT_EQ(c.mission.unreachable_finish_s, d.mission.unreachable_finish_s);
+  EXPECT_EQ(c.mission.replan_while_recovering, d.mission.replan_while_recovering);
+  EXPECT_EQ(c.mission.recovery_replan_max_shift_m, d.mission.recovery_replan_max_shift_m);
   const GridPlannerParams &g = c.core.planner, &gd = d.core.planner;
   EXPECT_EQ(g.robot_radius_m, gd.robot_radius_m);
   EXPECT_EQ(g.circumscribed_radius_m, gd.circumscribed_radius_m);

@@ -528,3 +528,49 @@ TEST(FrontierMission, AnAbortedGoalTheMapShowsOccupiedIsDroppedNotBlacklisted) {
     EXPECT_EQ(s.switch_reason, GoalSwitchReason::kBlacklisted);
   }
 }
+
+TEST(FrontierMission, WhileTheControllerRecoversEachCycleSendsAFreshPathToTheSameGoal) {
+  // The controller reports RECOVERING for the plan in force (its ladder backed the robot off
+  // the path): with replan_while_recovering the next cycle sends a new plan to the same goal
+  // that starts where the robot now stands; once it reports ACTIVE again, no more. Off, the
+  // plan in force stays.
+  const OccupancyGrid map = go2_frontier_test::corridorMap();
+  const Eigen::Vector2d backed_off(7.9, 3.6);  // 0.4 m back and sideways of kRobot
+  for (const bool on : {true, false}) {
+    SCOPED_TRACE(on ? "replan_while_recovering" : "off");
+    MissionParams mp;
+    mp.replan_while_recovering = on;
+    FrontierPlannerParams core;
+    core.selector.progress_timeout_s = 0.0;
+    FrontierMission m(core, mp, nf());
+    const MissionStep first = m.step(at(map, 1.0));
+    ASSERT_TRUE(first.new_plan);
+    ASSERT_FALSE(first.plan.poses_m.empty());
+    EXPECT_FALSE(m.onControllerStatus(ControllerState::kRecovering, first.plan.stamp_ns));
+    MissionStep s = m.step(at(map, 2.0, backed_off));
+    EXPECT_EQ(s.new_plan, on);
+    EXPECT_EQ(s.switch_reason, GoalSwitchReason::kNone);  // not a goal switch
+    EXPECT_LT((s.plan.goal_m - first.plan.goal_m).norm(), mp.recovery_replan_max_shift_m);
+    if (on) {
+      EXPECT_GT(s.plan.stamp_ns, first.plan.stamp_ns);
+      EXPECT_LT((s.plan.poses_m.front() - backed_off).norm(), 0.1);  // from where it stands
+      EXPECT_GT((first.plan.poses_m.front() - backed_off).norm(), 0.3);
+    } else {
+      EXPECT_EQ(s.plan.stamp_ns, first.plan.stamp_ns);
+    }
+    // A status of the plan before does not count; ACTIVE of the plan in force ends it.
+    EXPECT_FALSE(m.onControllerStatus(ControllerState::kRecovering, first.plan.stamp_ns - 1));
+    EXPECT_FALSE(m.onControllerStatus(ControllerState::kActive, s.plan.stamp_ns));
+    const MissionStep after = m.step(at(map, 3.0, backed_off));
+    EXPECT_FALSE(after.new_plan);
+  }
+  MissionParams bad;
+  bad.recovery_replan_max_shift_m = -0.1;
+  try {
+    FrontierMission m(FrontierPlannerParams{}, bad, nf());
+    ADD_FAILURE() << "a negative recovery_replan_max_shift_m was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("recovery_replan_max_shift_m"), std::string::npos)
+        << e.what();
+  }
+}
