@@ -59,7 +59,9 @@ TEST(FrontierMission, PlanIdsAreSimTimeAndStrictlyIncreasing) {
 }
 
 TEST(FrontierMission, StatusesOfOtherPlansAndRepeatsAreIgnored) {
-  FrontierMission m(FrontierPlannerParams{}, MissionParams{}, nf());
+  MissionParams mp;
+  mp.replan_while_recovering = false;  // RECOVERING of the plan in force: its own test
+  FrontierMission m(FrontierPlannerParams{}, mp, nf());
   const OccupancyGrid map = go2_frontier_test::corridorMap();
   const MissionStep first = m.step(at(map, 1.0));
   ASSERT_TRUE(first.new_plan);
