@@ -103,6 +103,7 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readNonNegative(s, "progress_min_m", sp.progress_min_m);
   readInRange(s, "switch_confirm_cycles", sp.switch_confirm_cycles, 1, 1000);
   readInRange(s, "abandoned_memory", sp.abandoned_memory, 0, 1000);
+  readBool(s, "abandon_goal_trail", sp.abandon_goal_trail);
   readInRange(s, "blacklist_retries", sp.blacklist_retries, 0, 1000);
   readBool(s, "blacklist_occupied_aborts", sp.blacklist_occupied_aborts);
   if (ep.goal_keep_radius_m >= sp.same_goal_radius_m && ep.goal_keep_radius_m > 0.0) {

@@ -8,6 +8,9 @@
 #include <string>
 
 namespace go2_frontier {
+namespace {
+constexpr std::size_t kMaxTrail = 8;  // earlier goal cells kept per followed goal
+}  // namespace
 
 const char* toString(GoalSwitchReason reason) {
   switch (reason) {
@@ -54,15 +57,19 @@ bool GoalSelector::isBlacklisted(const Eigen::Vector2d& goal_m) const {
 
 bool GoalSelector::isRecentlyAbandoned(const Eigen::Vector2d& goal_m) const {
   const double r2 = params_.same_goal_radius_m * params_.same_goal_radius_m;
-  return std::any_of(abandoned_.begin(), abandoned_.end(),
-                     [&](const Eigen::Vector2d& a) { return (a - goal_m).squaredNorm() <= r2; });
+  return std::any_of(abandoned_.begin(), abandoned_.end(), [&](const std::vector<Eigen::Vector2d>& g) {
+    return std::any_of(g.begin(), g.end(),
+                       [&](const Eigen::Vector2d& a) { return (a - goal_m).squaredNorm() <= r2; });
+  });
 }
 
-void GoalSelector::abandon(const Eigen::Vector2d& goal_m) {
+void GoalSelector::abandon(const Eigen::Vector2d& goal_m, const std::vector<Eigen::Vector2d>& trail) {
   if (params_.abandoned_memory <= 0) {
     return;
   }
-  abandoned_.push_back(goal_m);
+  std::vector<Eigen::Vector2d> entry = trail;
+  entry.push_back(goal_m);
+  abandoned_.push_back(std::move(entry));
   while (static_cast<int>(abandoned_.size()) > params_.abandoned_memory) {
     abandoned_.pop_front();
   }
@@ -73,6 +80,7 @@ void GoalSelector::setGoal(const GoalCandidate& goal, const Eigen::Vector2d& rob
   has_goal_ = true;
   goal_m_ = goal.goal_m;
   frontier_m_ = goal.frontier_m;
+  trail_.clear();
   best_distance_m_ = (robot_m - goal_m_).norm();
   if (reset_timer || !timer_running_) {
     last_progress_s_ = now_s;
@@ -177,6 +185,13 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
     if (!beaten || challenger_cycles_ < params_.switch_confirm_cycles) {
       // Keep following the same frontier (its goal may drift as the map grows).
       if (cur.reachable) {
+        const double r = params_.same_goal_radius_m;
+        if (params_.abandon_goal_trail && (cur.goal_m - goal_m_).squaredNorm() > r * r) {
+          trail_.push_back(goal_m_);  // the goal cell jumped: where it was stays on the trail
+          if (trail_.size() > kMaxTrail) {
+            trail_.erase(trail_.begin());
+          }
+        }
         goal_m_ = cur.goal_m;
         frontier_m_ = cur.frontier_m;
       }
@@ -196,7 +211,7 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
   }
   const bool had_goal = has_goal_;
   if (had_goal) {
-    abandon(goal_m_);
+    abandon(goal_m_, trail_);
   }
   pending_reason_ = GoalSwitchReason::kNone;
   if (best < 0) {

@@ -6,7 +6,10 @@
 // - a candidate the core still holds although it became unreachable
 //   (GoalCandidate::reachable false) may stay the current goal, never becomes a new one;
 // - the last abandoned_memory abandoned goals are not chosen again while another
-//   candidate exists (no A-B-A-B);
+//   candidate exists (no A-B-A-B); with abandon_goal_trail, each of them together with
+//   the cells its goal had while it was followed (a goal cell that jumped farther than
+//   same_goal_radius_m leaves its old cell on the trail), so a return to where the
+//   followed goal was before the jump is an A-B-A too;
 // - the goal in force is matched by its goal cell (within same_goal_radius_m) or, when
 //   no goal cell is that near, by its frontier's centroid (GoalCandidate::frontier_m,
 //   within same_frontier_radius_m): a frontier whose goal cell jumps farther (two cells
@@ -37,6 +40,7 @@ struct GoalSelectorParams {
   double progress_min_m = 0.2;       // distance to goal must drop by this to count as progress
   int switch_confirm_cycles = 2;     // cycles a challenger must beat the goal by the margin (>= 1)
   int abandoned_memory = 5;          // last abandoned goals avoided while others exist (0 = off)
+  bool abandon_goal_trail = false;   // ... with the earlier cells of each (see above)
   // Only blacklisted candidates left (the mission would end with them unexplored): the
   // blacklist is cleared and they are tried again, at most this many times per mission.
   int blacklist_retries = 0;
@@ -105,7 +109,8 @@ class GoalSelector {
   bool isBlacklisted(const Eigen::Vector2d& goal_m) const;
   bool isRecentlyAbandoned(const Eigen::Vector2d& goal_m) const;
   const std::vector<Eigen::Vector2d>& blacklist() const { return blacklist_; }
-  const std::deque<Eigen::Vector2d>& abandoned() const { return abandoned_; }
+  // One entry per abandoned goal: its cell last, before it the trail (abandon_goal_trail).
+  const std::deque<std::vector<Eigen::Vector2d>>& abandoned() const { return abandoned_; }
   bool hasGoal() const { return has_goal_; }
   const Eigen::Vector2d& goal_m() const { return goal_m_; }
   void clearGoal() { has_goal_ = false; }
@@ -114,14 +119,15 @@ class GoalSelector {
  private:
   void setGoal(const GoalCandidate& goal, const Eigen::Vector2d& robot_m, double now_s,
                bool reset_timer);
-  void abandon(const Eigen::Vector2d& goal_m);
+  void abandon(const Eigen::Vector2d& goal_m, const std::vector<Eigen::Vector2d>& trail = {});
 
   GoalSelectorParams params_;
   std::vector<Eigen::Vector2d> blacklist_;
   int blacklist_retries_used_ = 0;
   bool abort_to_check_ = false;  // blacklist_.back() is the goal of the last abort
   std::vector<Eigen::Vector2d> reached_;
-  std::deque<Eigen::Vector2d> abandoned_;  // newest last, at most abandoned_memory
+  std::deque<std::vector<Eigen::Vector2d>> abandoned_;  // newest last, at most abandoned_memory
+  std::vector<Eigen::Vector2d> trail_;  // earlier cells of the goal in force, oldest first
   bool has_goal_ = false;
   Eigen::Vector2d goal_m_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d frontier_m_ = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
