@@ -227,3 +227,50 @@ TEST(GoalSelector, RejectsBadParameters) {
   p.hysteresis_abs = -1.0;
   EXPECT_THROW(GoalSelector{p}, std::invalid_argument);
 }
+
+TEST(GoalSelector, WithAbandonGoalTrailTheCellsAJumpingGoalLeftAreAbandonedWithIt) {
+  // hard:22 ig (spawn 2): the followed goal's cell jumped 1.6 m within its frontier
+  // (8.05, 14.45) -> (6.45, 14.45), a better score took over, and 7 cycles later the
+  // frontier's goal cell was back at (8.05, 14.45) and won again: A-B-A, since only
+  // (6.45, 14.45) had been abandoned. With abandon_goal_trail the earlier cell is abandoned
+  // too; without it (the old rule) the return happens.
+  for (const bool trail : {true, false}) {
+    SCOPED_TRACE(trail ? "abandon_goal_trail" : "off");
+    GoalSelectorParams p;
+    p.switch_confirm_cycles = 1;
+    p.abandon_goal_trail = trail;
+    GoalSelector s(p);
+    std::vector<GoalCandidate> c(2);
+    c[0].goal_m = {8.05, 14.45};
+    c[0].frontier_m = {7.2, 14.9};
+    c[0].score = 1.0;
+    c[1].goal_m = {4.25, 10.35};
+    c[1].frontier_m = {4.0, 10.0};
+    c[1].score = 0.5;
+    ASSERT_EQ(s.select(c, kRobot, 0.0).index, 0);
+    c[0].goal_m = {6.45, 14.45};  // the same frontier (centroid), its cell jumped
+    auto sel = s.select(c, kRobot, 1.0);
+    ASSERT_EQ(sel.index, 0);
+    EXPECT_FALSE(sel.changed);
+    c[1].score = 2.0;  // B clearly better: a switch, A abandoned
+    sel = s.select(c, kRobot, 2.0);
+    ASSERT_EQ(sel.index, 1);
+    EXPECT_TRUE(sel.changed);
+    ASSERT_EQ(s.abandoned().size(), 1u);
+    EXPECT_EQ(s.abandoned().back().size(), trail ? 2u : 1u);
+    // A's frontier is back at its first cell and beats B: suppressed only with the trail.
+    c[0].goal_m = {8.05, 14.45};
+    c[0].score = 3.0;
+    sel = s.select(c, kRobot, 3.0);
+    EXPECT_EQ(c[0].suppressed, trail);
+    EXPECT_EQ(sel.index, trail ? 1 : 0);
+    EXPECT_EQ(sel.changed, !trail);
+    // Nothing else left: a suppressed goal is still chosen (no dead end).
+    std::vector<GoalCandidate> only_a(1, c[0]);
+    GoalSelector alone = s;
+    if (trail) {
+      sel = alone.select(only_a, kRobot, 4.0);
+      EXPECT_EQ(sel.index, 0);
+    }
+  }
+}
