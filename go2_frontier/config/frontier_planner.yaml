@@ -29,7 +29,7 @@ stuck_window_s: 30.0
 stuck_max_move_m: 0.75
 blocked_spot_on_timeout: true   # also when progress_timeout blacklists the goal, robot stuck
 blocked_spot_lift: true       # no reachable frontier but open ones left: lift every blocked spot
-replan_while_recovering: false   # controller RECOVERING: each cycle a fresh path to the same goal
+replan_while_recovering: true    # controller RECOVERING: each cycle a fresh path to the same goal
 recovery_replan_max_shift_m: 0.25  # ... if the goal moved at most this (the controller continues it)
 unreachable_finish_s: 30.0    # only frontiers behind too narrow passages left this long (sim s), no blocked spot: finished, they are given up (0 = never)
 

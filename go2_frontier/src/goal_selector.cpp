@@ -57,13 +57,16 @@ bool GoalSelector::isBlacklisted(const Eigen::Vector2d& goal_m) const {
 
 bool GoalSelector::isRecentlyAbandoned(const Eigen::Vector2d& goal_m) const {
   const double r2 = params_.same_goal_radius_m * params_.same_goal_radius_m;
-  return std::any_of(abandoned_.begin(), abandoned_.end(), [&](const std::vector<Eigen::Vector2d>& g) {
-    return std::any_of(g.begin(), g.end(),
-                       [&](const Eigen::Vector2d& a) { return (a - goal_m).squaredNorm() <= r2; });
-  });
+  return std::any_of(abandoned_.begin(), abandoned_.end(),
+                     [&](const std::vector<Eigen::Vector2d>& g) {
+                       return std::any_of(g.begin(), g.end(), [&](const Eigen::Vector2d& a) {
+                         return (a - goal_m).squaredNorm() <= r2;
+                       });
+                     });
 }
 
-void GoalSelector::abandon(const Eigen::Vector2d& goal_m, const std::vector<Eigen::Vector2d>& trail) {
+void GoalSelector::abandon(const Eigen::Vector2d& goal_m,
+                           const std::vector<Eigen::Vector2d>& trail) {
   if (params_.abandoned_memory <= 0) {
     return;
   }

@@ -70,8 +70,10 @@ struct MissionParams {
   // recovery_replan_max_shift_m): the ladder's re-approach then tracks a path that starts
   // where the back-off and the turn left the robot, not the old one it had strayed from.
   // The controller continues a plan to the same goal (same_goal_radius_m), so its ladder
-  // count is kept.
-  bool replan_while_recovering = false;
+  // count is kept. On by default since 2026-12-24 (84-mission bench: standstill 50.9 ->
+  // 38.4 s, victims 175 -> 177, collisions 4 -> 2, flip-flops 18 -> 41; docs/exploration.md,
+  // eighth run).
+  bool replan_while_recovering = true;
   double recovery_replan_max_shift_m = 0.25;
 };
 
@@ -159,7 +161,7 @@ class FrontierMission {
   MissionState state_ = MissionState::kWaiting;
   int64_t handled_stamp_ns_ = -1;  // plan id of the last terminal status handled
   bool force_plan_ = true;
-  bool has_goal_plan_ = false;  // plan_ leads to a frontier goal
+  bool has_goal_plan_ = false;          // plan_ leads to a frontier goal
   bool controller_recovering_ = false;  // the last status of the plan in force: RECOVERING
   int no_frontier_cycles_ = 0;
   double no_reachable_since_s_ = 0.0;  // sim time kNoReachableFrontier began
