@@ -25,6 +25,10 @@ else:
 worlds=['s1','s2','medium:11','medium:12','medium:13','hard:21','hard:22']
 metrics=[('victims_confirmed','victims confirmed (4 methods)'),('flip_flops','flip-flops (4 methods)'),('standstill_active_s','standstill s, controller ACTIVE (mean of 4 methods)'),('explored_fraction_at_1000s','explored fraction at 1000 s (mean)')]
 runs_of = {p: json.load(open(p))['runs'] for _, p in cfg}
+# Every file has both standstill counts (bench runs since 2026-12-24): the issue's
+# (a goal in force, ACTIVE or RECOVERING) is drawn; else the ACTIVE-only count all have.
+if all('standstill_active_s' in runs[0] for runs in runs_of.values()):
+    metrics[2] = ('standstill_s', 'standstill s, ACTIVE or RECOVERING (mean of 4 methods)')
 # Files made before 2026-12-24's standstill_active_s: their standstill_s counted ACTIVE only.
 for runs in runs_of.values():
     for r in runs:
