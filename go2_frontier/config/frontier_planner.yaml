@@ -77,6 +77,7 @@ hysteresis_abs: 0.05
 hysteresis_rel: 0.1
 switch_confirm_cycles: 2      # a challenger must beat the goal by the margin this many cycles in a row
 abandoned_memory: 5           # the last 5 abandoned goals are not chosen again while others exist
+avoid_recent_goals: false     # a reached goal counts as abandoned; a followed goal moving onto an abandoned one is dropped
 abandon_goal_trail: false     # ... nor the cells each had before its goal cell jumped (> same_goal_radius_m)
 unreachable_hold_cycles: 3    # a reachable frontier stays a candidate this many unreachable cycles
 same_goal_radius_m: 1.0

@@ -104,6 +104,7 @@ FrontierPlannerConfig readFrontierPlannerConfig(const go2_params::ParamSource& s
   readInRange(s, "switch_confirm_cycles", sp.switch_confirm_cycles, 1, 1000);
   readInRange(s, "abandoned_memory", sp.abandoned_memory, 0, 1000);
   readBool(s, "abandon_goal_trail", sp.abandon_goal_trail);
+  readBool(s, "avoid_recent_goals", sp.avoid_recent_goals);
   readInRange(s, "blacklist_retries", sp.blacklist_retries, 0, 1000);
   readBool(s, "blacklist_occupied_aborts", sp.blacklist_occupied_aborts);
   if (ep.goal_keep_radius_m >= sp.same_goal_radius_m && ep.goal_keep_radius_m > 0.0) {

@@ -185,7 +185,15 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
     } else {
       challenger_cycles_ = 0;
     }
-    if (!beaten || challenger_cycles_ < params_.switch_confirm_cycles) {
+    // The followed goal's cell moved onto a recently abandoned goal (or one just reached):
+    // dropped while a fresh candidate exists (hard:21 nf: reached A, goal B, B's cell moved
+    // back to A, reached A again).
+    const bool drifted_back =
+        params_.avoid_recent_goals && cur.suppressed && !isRecentlyAbandoned(goal_m_) &&
+        std::any_of(candidates.begin(), candidates.end(), [](const GoalCandidate& c) {
+          return !c.blacklisted && c.reachable && !c.suppressed;
+        });
+    if (!drifted_back && (!beaten || challenger_cycles_ < params_.switch_confirm_cycles)) {
       // Keep following the same frontier (its goal may drift as the map grows).
       if (cur.reachable) {
         const double r = params_.same_goal_radius_m;
@@ -201,7 +209,7 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
       sel.index = current;
       return sel;
     }
-    reason = GoalSwitchReason::kBetterScore;
+    reason = drifted_back ? GoalSwitchReason::kGoalGone : GoalSwitchReason::kBetterScore;
   } else if (has_goal_) {
     reason = isBlacklisted(goal_m_) ? GoalSwitchReason::kBlacklisted : GoalSwitchReason::kGoalGone;
     for (const Eigen::Vector2d& u : unreachable_frontiers_m) {
@@ -243,6 +251,9 @@ void GoalSelector::reportReached() {
       blacklist_.push_back(goal_m_);
     }
     reached_.push_back(goal_m_);
+    if (params_.avoid_recent_goals) {
+      abandon(goal_m_, trail_);  // its frontier may stay: not chosen right back
+    }
     pending_reason_ = GoalSwitchReason::kReached;
   }
   has_goal_ = false;

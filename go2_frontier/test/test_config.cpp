@@ -126,6 +126,7 @@ TEST(FrontierPlannerConfig, ThePackageYamlHoldsTheCodeDefaults) {
   EXPECT_EQ(s.switch_confirm_cycles, sd.switch_confirm_cycles);
   EXPECT_EQ(s.abandoned_memory, sd.abandoned_memory);
   EXPECT_EQ(s.abandon_goal_trail, sd.abandon_goal_trail);
+  EXPECT_EQ(s.avoid_recent_goals, sd.avoid_recent_goals);
   EXPECT_EQ(c.core.footprint_free_radius_m, d.core.footprint_free_radius_m);
   EXPECT_EQ(c.core.incremental_extraction, d.core.incremental_extraction);
   EXPECT_EQ(c.core.unreachable_hold_cycles, d.core.unreachable_hold_cycles);

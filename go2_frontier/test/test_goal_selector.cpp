@@ -274,3 +274,56 @@ TEST(GoalSelector, WithAbandonGoalTrailTheCellsAJumpingGoalLeftAreAbandonedWithI
     }
   }
 }
+
+TEST(GoalSelector, WithAvoidRecentGoalsAReachedGoalAndACellMovedOntoItAreNotFollowedBack) {
+  // hard:21's pocket near (1, 17): two frontier cells 2 m apart, A (1.05, 18.25) and
+  // B (0.65, 16.35), stay frontiers when reached. Traced (nf, spawn 2): reached A, goal B,
+  // B's cell moved onto A (an unreported move), reached A again, B again: two flip-flops.
+  // With avoid_recent_goals a reached goal counts as abandoned (not chosen right back while
+  // another candidate exists), and a followed goal whose cell moves onto a recently
+  // abandoned one is dropped for the best fresh candidate (goal_gone). Off: both returns.
+  const Eigen::Vector2d a(1.05, 18.25), b(0.65, 16.35), c(6.0, 17.0);
+  for (const bool on : {true, false}) {
+    SCOPED_TRACE(on ? "avoid_recent_goals" : "off");
+    GoalSelectorParams p;
+    p.avoid_recent_goals = on;
+    GoalSelector s(p);
+    std::vector<GoalCandidate> cand(3);
+    cand[0].goal_m = a;
+    cand[0].frontier_m = {1.0, 18.6};
+    cand[0].score = 3.0;
+    cand[1].goal_m = b;
+    cand[1].frontier_m = {0.7, 16.9};
+    cand[1].score = 2.0;
+    cand[2].goal_m = c;
+    cand[2].frontier_m = {6.3, 17.0};
+    cand[2].score = 1.0;
+    ASSERT_EQ(s.select(cand, kRobot, 0.0).index, 0);
+    s.reportReached();
+    // A is still a frontier (and still scores best).
+    auto sel = s.select(cand, kRobot, 1.0);
+    EXPECT_STREQ(go2_frontier::toString(sel.reason), "reached");
+    EXPECT_EQ(sel.index, on ? 1 : 0);
+    if (!on) {
+      continue;  // off: back at A at once (the old rule)
+    }
+    EXPECT_TRUE(cand[0].suppressed);
+    // B's cell moves onto A (same frontier by centroid): dropped, C is the fresh choice.
+    cand[1].goal_m = a + Eigen::Vector2d(0.05, 0.0);
+    sel = s.select(cand, kRobot, 2.0);
+    EXPECT_TRUE(sel.changed);
+    EXPECT_STREQ(go2_frontier::toString(sel.reason), "goal_gone");
+    EXPECT_EQ(sel.index, 2);
+    // Without a fresh candidate left the moved goal is followed (no dead end).
+    GoalSelector t(p);
+    std::vector<GoalCandidate> two_left(cand.begin(), cand.begin() + 2);
+    two_left[1].goal_m = b;
+    ASSERT_EQ(t.select(two_left, kRobot, 0.0).index, 0);
+    t.reportReached();
+    ASSERT_EQ(t.select(two_left, kRobot, 1.0).index, 1);
+    two_left[1].goal_m = a + Eigen::Vector2d(0.05, 0.0);
+    sel = t.select(two_left, kRobot, 2.0);
+    EXPECT_FALSE(sel.changed);
+    EXPECT_EQ(sel.index, 1);
+  }
+}

@@ -41,6 +41,9 @@ struct GoalSelectorParams {
   int switch_confirm_cycles = 2;     // cycles a challenger must beat the goal by the margin (>= 1)
   int abandoned_memory = 5;          // last abandoned goals avoided while others exist (0 = off)
   bool abandon_goal_trail = false;   // ... with the earlier cells of each (see above)
+  // A reached goal counts as abandoned too, and a followed goal whose cell moves onto a
+  // recently abandoned one is dropped (goal_gone) while a fresh candidate exists.
+  bool avoid_recent_goals = false;
   // Only blacklisted candidates left (the mission would end with them unexplored): the
   // blacklist is cleared and they are tried again, at most this many times per mission.
   int blacklist_retries = 0;
