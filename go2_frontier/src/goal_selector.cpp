@@ -111,8 +111,9 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
       pending_reason_ = GoalSwitchReason::kBlacklisted;
     }
   }
+  bool any_fresh = false;  // a choosable candidate that was not abandoned recently (argmax)
   auto argmax = [&]() {
-    bool any_fresh = false;  // a choosable candidate that was not abandoned recently
+    any_fresh = false;
     for (GoalCandidate& c : candidates) {
       c.blacklisted = isBlacklisted(c.goal_m);
       c.suppressed = !c.blacklisted && c.reachable && isRecentlyAbandoned(c.goal_m);
@@ -189,10 +190,7 @@ GoalSelection GoalSelector::select(std::vector<GoalCandidate>& candidates,
     // dropped while a fresh candidate exists (hard:21 nf: reached A, goal B, B's cell moved
     // back to A, reached A again).
     const bool drifted_back =
-        params_.avoid_recent_goals && cur.suppressed && !isRecentlyAbandoned(goal_m_) &&
-        std::any_of(candidates.begin(), candidates.end(), [](const GoalCandidate& c) {
-          return !c.blacklisted && c.reachable && !c.suppressed;
-        });
+        params_.avoid_recent_goals && cur.suppressed && !isRecentlyAbandoned(goal_m_) && any_fresh;
     if (!drifted_back && (!beaten || challenger_cycles_ < params_.switch_confirm_cycles)) {
       // Keep following the same frontier (its goal may drift as the map grows).
       if (cur.reachable) {
